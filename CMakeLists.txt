@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.16)
+project(dronebee VERSION 0.1.0 LANGUAGES CXX)
+
+# ---- Build defaults -------------------------------------------------------------------------
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# Debian's ROS CMake code runs python helpers that only Debian's interpreter can import
+# (a pyenv python3 may come first on PATH): force it before any find_package.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Debian python3 (ROS modules)")
+set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Debian python3 (catkin)")
+
+option(DRONEBEE_BUILD_TESTS "Build the unit, conformance and integration tests" ON)
+option(DRONEBEE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(DronebeeTargets)
+
+# ---- One folder, one library (see ARCHITECTURE.md); order follows the dependency arrows ------
+foreach(component bt_core services control estimation sim perception actions conditions ros runtime apps)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
+    add_subdirectory(${component})
+  endif()
+endforeach()
+
+if(DRONEBEE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DRONEBEE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
