@@ -1,0 +1,15 @@
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+# Thrust laws (TMAF, DA-style), Lee attitude, per-axis outer loop, the flight-control service.
+dronebee_library(dronebee_control
+  SOURCES
+    force_limits.cpp
+    tmaf.cpp
+    da_style_thrust.cpp
+    lee_attitude.cpp
+    axis_controller.cpp
+    setpoint_monitor.cpp
+    flight_controller_config.cpp
+    flight_controller.cpp
+  PUBLIC_LIBS dronebee_services Eigen3::Eigen
+  PRIVATE_LIBS yaml-cpp)

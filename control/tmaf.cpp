@@ -1,0 +1,39 @@
+#include "control/tmaf.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dronebee::control {
+
+TmafThrust::TmafThrust(const TmafParams& params) : params_(params) {}
+
+void TmafThrust::reset(const Eigen::Vector3d& force_percent) {
+  force_ = limitForce(force_percent, params_.limits).force;
+  hover_estimate_ = force_.z();
+  previous_error_.reset();
+}
+
+LimitedForce TmafThrust::update(const ThrustLawInput& input) {
+  if (!isUsable(input)) return {force_};  // hold the last thrust
+  const Eigen::Vector3d error = input.accel_desired - input.accel_measured;
+  Eigen::Vector3d step = params_.alpha * error;
+  if (previous_error_ && input.dt >= params_.min_dt) {
+    step += params_.beta * (error - *previous_error_) / input.dt;
+  }
+  previous_error_ = error;
+
+  Eigen::Vector3d next = force_ + step;
+  if (input.on_ground) {
+    // Ground reaction cancels horizontal force, so a horizontal error is not the thrust's doing:
+    // integrating it would lift off already tilted.
+    next.head<2>().setZero();
+    next.z() = std::min(next.z(), hover_estimate_ + params_.ground_headroom_percent);
+  }
+  // Keeping the state itself feasible is the anti-windup of an incremental law: at a limit the
+  // state stops at the limit and leaves it as soon as the error changes sign.
+  const LimitedForce limited = limitForce(next, params_.limits);
+  force_ = limited.force;
+  return limited;
+}
+
+}  // namespace dronebee::control
