@@ -36,7 +36,9 @@ LimitedForce DaStyleThrust::update(const ThrustLawInput& input) {
   if (!input.on_ground && clipDistance(candidate) <= clipDistance(integral_) + 1e-12) {
     integral_ = candidate;
   }
-  const LimitedForce limited = limitForce(toPercent(integral_), params_.limits);
+  // Flags say what the law asked for; the force is what it may have.
+  LimitedForce limited = limitForce(toPercent(candidate), params_.limits);
+  limited.force = limitForce(toPercent(integral_), params_.limits).force;
   force_ = limited.force;
   return limited;
 }

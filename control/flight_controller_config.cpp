@@ -44,7 +44,7 @@ FlightControllerConfig loadFlightControllerConfig(const std::string& path) {
   yaml.readInRange("limits.max_accel_horizontal", c.max_accel_horizontal, 0.0, 30.0);
   yaml.readInRange("limits.max_accel_vertical", c.max_accel_vertical, 0.0, 30.0);
   double max_yaw_rate_deg = services::radToDeg(c.max_yaw_rate);
-  yaml.readInRange("limits.max_yaw_rate_deg", max_yaw_rate_deg, 0.0, 150.0);
+  yaml.readInRange("limits.max_yaw_rate_deg", max_yaw_rate_deg, 0.0, 150.0 + 1e-9);
   c.max_yaw_rate = services::degToRad(max_yaw_rate_deg);
 
   yaml.readInRange("tmaf.alpha", c.tmaf.alpha, 0.0, 100.0);

@@ -5,6 +5,7 @@
 #include "control/axis_controller.hpp"
 #include "control/da_style_thrust.hpp"
 #include "control/tmaf.hpp"
+#include "services/so3.hpp"
 
 namespace dronebee::control {
 
@@ -19,7 +20,7 @@ struct FlightControllerConfig {
   AxisGains vertical{1.5, 3.0, 0.8, 0.5};
   double max_accel_horizontal = 4.0;  // m/s^2, norm of the commanded horizontal acceleration
   double max_accel_vertical = 3.0;    // m/s^2, |a*_z|
-  double max_yaw_rate = 2.618;        // rad/s (150 deg/s, the autopilot's limit)
+  double max_yaw_rate = services::degToRad(150.0);  // rad/s, the autopilot's limit
   double hover_thrust_percent = 50.0; // initial TMAF state and DA-style bumpless start
   double idle_thrust_percent = 5.0;   // armed on the ground
   double accel_filter_hz = 15.0;      // first-order low-pass on the measured acceleration, 0 = off

@@ -1,0 +1,42 @@
+# Flight controller of Drone-Bee: TMAF thrust (or the DA-style baseline), Lee attitude, per-axis
+# outer loop. Units SI, angles in degrees here only. Loaded by control::loadFlightControllerConfig.
+thrust_law: tmaf            # tmaf | da_style
+
+limits:
+  max_tilt_deg: 35.0        # the DJI autopilot's roll/pitch limit
+  thrust_min_percent: 0.0
+  thrust_max_percent: 100.0
+  max_accel_horizontal: 4.0 # m/s^2, norm of a*_xy from the outer loop
+  max_accel_vertical: 3.0   # m/s^2
+  max_yaw_rate_deg: 150.0   # the autopilot's yaw-rate limit
+
+# TMAF: f(k) = f(k-1) + alpha e_a(k) + beta (e_a(k) - e_a(k-1)) / dt(k)
+# Per-step contraction (beta = 0) needs alpha < 2 m / eta (m mass, eta N per %); for the
+# 3.4 kg vehicle hovering near 50 % that bound is about 10, so 0.6 leaves a wide margin for the
+# autopilot's and the rotors' lag and for heavier payloads.
+tmaf:
+  alpha: 0.6
+  beta: 0.005
+  ground_headroom_percent: 30.0
+
+# DA-style baseline: F = m_hat (a_r - g) + K_a integral(a_r - a). Its model: the nominal vehicle
+# (3.4 kg with the gripper) and the thrust per percent at full battery.
+da_style:
+  mass_estimate: 3.4
+  newtons_per_percent: 0.667
+  k_a: 2.0
+
+outer_loop:
+  horizontal: {kp: 1.2, kv: 2.5, max_velocity: 1.0, bumpless_tau: 0.5}
+  vertical:   {kp: 1.5, kv: 3.0, max_velocity: 0.8, bumpless_tau: 0.5}
+
+hover_thrust_percent: 50.0  # TMAF's initial state; a guess is enough, TMAF finds the rest
+idle_thrust_percent: 5.0
+accel_filter_hz: 15.0       # low-pass on the EKF's acceleration (rotor vibration), 0 = off
+takeoff_speed: 0.5
+landing_speed: 0.3
+ground_height: 0.05
+touchdown_time: 0.5
+nominal_period: 0.01        # 100 Hz
+monitor_window: 10.0
+max_state_age: 0.2

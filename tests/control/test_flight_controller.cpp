@@ -1,0 +1,144 @@
+// The flight-control service in closed loop with a point-mass plant: arm / take off / land,
+// per-axis servoing, "reached and stable" on the injected clock, saturation, refusals.
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "control/flight_controller.hpp"
+#include "tests/control/point_mass_plant.hpp"
+
+namespace dronebee::control {
+namespace {
+
+using services::AxisSetpoint;
+using services::FlightPhase;
+using testing::PointMassPlant;
+
+class FlightControllerLoop : public ::testing::Test {
+ protected:
+  FlightControllerLoop() : controller_(config(), clock_) {}
+
+  static FlightControllerConfig config() {
+    FlightControllerConfig c;
+    c.tmaf.limits = c.limits;
+    c.da_style.limits = c.limits;
+    return c;
+  }
+
+  /// Runs `seconds` of closed loop: controller at 100 Hz, plant at 1 kHz.
+  void run(double seconds) {
+    const int steps = static_cast<int>(std::lround(seconds * 100.0));
+    for (int k = 0; k < steps; ++k) {
+      const services::AttitudeCommand cmd = controller_.update(plant_.state());
+      for (int i = 0; i < 10; ++i) plant_.step(cmd, 0.001);
+      clock_.set(plant_.stamp);
+      max_abs_y_ = std::max(max_abs_y_, std::abs(plant_.position.y()));
+    }
+  }
+
+  void flyTo1m() {
+    controller_.update(plant_.state());
+    ASSERT_TRUE(controller_.arm());
+    ASSERT_TRUE(controller_.takeOff(1.0));
+    run(8.0);
+    ASSERT_EQ(controller_.phase(), FlightPhase::kFlying);
+  }
+
+  bt::SimClock clock_;
+  PointMassPlant plant_;
+  FlightController controller_;
+  double max_abs_y_ = 0.0;
+};
+
+TEST_F(FlightControllerLoop, ArmTakeOffHoverLandDisarm) {
+  EXPECT_FALSE(controller_.arm());  // no state yet
+  EXPECT_FALSE(controller_.takeOff(1.0));
+  flyTo1m();
+  EXPECT_NEAR(plant_.position.z(), 1.0, 0.02);
+  EXPECT_FALSE(controller_.disarm());  // flying
+  ASSERT_TRUE(controller_.land());
+  run(8.0);
+  EXPECT_EQ(controller_.phase(), FlightPhase::kIdle);
+  EXPECT_NEAR(plant_.position.z(), 0.0, 1e-9);
+  EXPECT_TRUE(controller_.disarm());
+  EXPECT_EQ(controller_.phase(), FlightPhase::kDisarmed);
+}
+
+TEST_F(FlightControllerLoop, ReachedAndStableUsesTheInjectedClock) {
+  flyTo1m();
+  const services::SetpointTolerance tol{0.05, 0.1, 0.05, 1.0};
+  ASSERT_TRUE(controller_.goTo(Eigen::Vector3d(0.5, 0.0, 1.0), 0.0));
+  EXPECT_FALSE(controller_.setpointReached(tol));
+  run(0.5);
+  EXPECT_FALSE(controller_.setpointReached(tol));  // still moving
+  run(6.0);
+  EXPECT_TRUE(controller_.setpointReached(tol));
+  // A new setpoint at the same place: reached only once it has been held for hold_time again.
+  ASSERT_TRUE(controller_.goTo(Eigen::Vector3d(0.5, 0.0, 1.0), 0.0));
+  run(0.5);
+  EXPECT_FALSE(controller_.setpointReached(tol));
+  run(0.6);
+  EXPECT_TRUE(controller_.setpointReached(tol));
+  // The controller stops being stepped: time passes on the clock, nothing is "reached".
+  clock_.advance(bt::fromSeconds(1.0));
+  EXPECT_FALSE(controller_.setpointReached(tol));
+}
+
+TEST_F(FlightControllerLoop, PerAxisVelocityInXWhileHoldingYAndZ) {
+  flyTo1m();
+  services::FlightSetpoint sp;
+  sp.x = AxisSetpoint::moveAt(0.3);
+  sp.y = AxisSetpoint::holdAt(0.0);
+  sp.z = AxisSetpoint::holdAt(1.0);
+  sp.yaw = AxisSetpoint::holdAt(0.0);
+  ASSERT_TRUE(controller_.setSetpoint(sp));
+  max_abs_y_ = 0.0;
+  run(4.0);
+  EXPECT_NEAR(plant_.velocity.x(), 0.3, 0.01);
+  EXPECT_LT(max_abs_y_, 0.01);
+  EXPECT_NEAR(plant_.position.z(), 1.0, 0.01);
+  const services::SetpointTolerance tol{0.05, 0.05, 0.05, 1.0};
+  EXPECT_TRUE(controller_.setpointReached(tol));  // velocity target reached, y/z held
+}
+
+TEST_F(FlightControllerLoop, TmafAbsorbsAPayloadWithoutAModel) {
+  flyTo1m();
+  run(2.0);
+  plant_.mass += 0.3;  // a 300 g apple; the controller is not told
+  double worst = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    run(0.01);
+    worst = std::max(worst, std::abs(plant_.position.z() - 1.0));
+  }
+  EXPECT_LT(worst, 0.05);
+  EXPECT_NEAR(plant_.position.z(), 1.0, 0.005);
+}
+
+TEST_F(FlightControllerLoop, ReportsTiltSaturationUnderALargePush) {
+  flyTo1m();
+  EXPECT_EQ(controller_.saturation().tilt_saturated_steps, 0u);
+  EXPECT_EQ(controller_.saturation().thrust_saturated_steps, 0u);
+  plant_.external_force = Eigen::Vector3d(30.0, 0.0, 0.0);  // needs ~42 deg to resist
+  run(2.0);
+  EXPECT_TRUE(controller_.saturation().tilt);
+  EXPECT_GT(controller_.saturation().tilt_saturated_steps, 0u);
+  EXPECT_NEAR(controller_.saturation().tilt_angle, controller_.config().limits.max_tilt, 1e-9);
+}
+
+TEST_F(FlightControllerLoop, RefusesWhatItCannotDo) {
+  controller_.update(plant_.state());
+  EXPECT_FALSE(controller_.holdPosition());  // not flying
+  ASSERT_TRUE(controller_.arm());
+  EXPECT_FALSE(controller_.arm());
+  EXPECT_FALSE(controller_.takeOff(-1.0));
+  ASSERT_TRUE(controller_.takeOff(1.0));
+  run(8.0);
+  services::FlightSetpoint bad;
+  bad.x = AxisSetpoint::holdAt(NAN);
+  EXPECT_FALSE(controller_.setSetpoint(bad));
+  EXPECT_FALSE(controller_.setSetpoint(bad).reason.empty());
+}
+
+}  // namespace
+}  // namespace dronebee::control
