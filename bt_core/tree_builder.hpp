@@ -1,0 +1,50 @@
+#pragma once
+// Internal: turns a <BehaviorTree> into nodes, binding ports and checking the tree as it goes.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "bt_core/factory_impl.hpp"
+
+namespace dronebee::bt {
+
+class TreeBuilder {
+ public:
+  TreeBuilder(const BehaviorTreeFactory::Impl& factory, Tree& tree) : factory_(factory), tree_(tree) {}
+  /// Throws BuildError.
+  void build(const std::string& tree_id, const Blackboard::Ptr& root_blackboard);
+
+ private:
+  struct Location {
+    std::string file;
+    int line = 0;
+  };
+  TreeNode* buildElement(const tinyxml2::XMLElement* element, const std::string& parent_path,
+                         const Blackboard::Ptr& bb, const std::string& file);
+  TreeNode* buildSubTree(const tinyxml2::XMLElement* element, const std::string& parent_path,
+                         const Blackboard::Ptr& bb, const std::string& file);
+  /// Registered manifest + builder for an ID, or a mock/placeholder; throws for unknown IDs.
+  std::vector<PortBinding> bindPorts(const tinyxml2::XMLElement* element, const NodeManifest& manifest,
+                                     const std::string& path, const Blackboard::Ptr& bb,
+                                     const Location& where);
+  void compileConditions(const tinyxml2::XMLElement* element, NodeConfig& config, const Location& where);
+  void checkChildren(const tinyxml2::XMLElement* element, const NodeManifest& manifest, const Location& where);
+  Entry& declareKey(const Blackboard::Ptr& bb, const std::string& key, const TypeInfo* type,
+                    const std::string& user, const Location& where);
+  TreeNode* adopt(std::unique_ptr<TreeNode> node);
+  std::uint16_t nextUid();
+  void collectWarnings();
+
+  const BehaviorTreeFactory::Impl& factory_;
+  Tree& tree_;
+  std::vector<std::string> subtree_stack_;
+  std::map<const Entry*, std::string> typed_by_;  // who gave an entry its type, for messages
+  struct KeyUse {
+    bool written = false;
+    std::string first_reader;
+  };
+  std::map<const Entry*, KeyUse> key_uses_;
+  std::map<std::string, std::shared_ptr<const NodeManifest>> subtree_manifests_;
+};
+
+}  // namespace dronebee::bt
