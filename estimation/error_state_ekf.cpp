@@ -52,14 +52,24 @@ void ErrorStateEkf::initialize(const services::PoseStamped& pose, const Eigen::V
                                const Eigen::Vector3d& accel_bias,
                                const Eigen::Vector3d& gyro_bias) {
   current_ = initialPoint(pose, velocity, accel_bias, gyro_bias);
-  if (has_imu_) {
-    current_.held_imu = last_imu_;
-    current_.has_imu = true;
-  }
-  base_ = current_;
   timeline_.clear();
   queued_.clear();
   initialized_ = true;
+  // The pose may be late: hold the sample in effect at its stamp, replay the newer ones.
+  auto newer = early_imu_.begin();
+  while (newer != early_imu_.end() && newer->stamp <= pose.stamp) {
+    current_.held_imu = *newer++;
+    current_.has_imu = true;
+  }
+  base_ = current_;
+  for (; newer != early_imu_.end(); ++newer) {
+    Entry e;
+    e.imu = *newer;
+    apply(e, current_);
+    timeline_.push_back(std::move(e));
+  }
+  early_imu_.clear();
+  trimHistory();
 }
 
 bool ErrorStateEkf::lost(const FilterPoint& point) const {
@@ -110,7 +120,13 @@ void ErrorStateEkf::addImu(const services::ImuSample& raw) {
   last_imu_ = s;
   has_imu_ = true;
   ++stats_.imu_samples;
-  if (!initialized_) return;
+  if (!initialized_) {
+    early_imu_.push_back(s);
+    while (early_imu_.front().stamp < s.stamp - bt::fromSeconds(config_.history)) {
+      early_imu_.pop_front();
+    }
+    return;
+  }
   if (s.stamp <= current_.x.stamp) {
     // Older than the pose that started the filter: it is only the rate to hold from there.
     current_.held_imu = s;

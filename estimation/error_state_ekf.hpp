@@ -57,8 +57,8 @@ class ErrorStateEkf {
  public:
   explicit ErrorStateEkf(const EkfConfig& config);
 
-  /// Starts the filter at a pose (velocity and biases given or zero). Normally the first pose
-  /// does this by itself.
+  /// Starts the filter at a pose (velocity and biases given or zero) and replays the IMU samples
+  /// newer than it that arrived before. Normally the first pose does this by itself.
   void initialize(const services::PoseStamped& pose,
                   const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero(),
                   const Eigen::Vector3d& accel_bias = Eigen::Vector3d::Zero(),
@@ -110,6 +110,7 @@ class ErrorStateEkf {
   bool initialized_ = false;
   services::ImuSample last_imu_;  // newest sample, body frame
   bool has_imu_ = false;
+  std::deque<services::ImuSample> early_imu_;  // before initialisation, `history` long
   FilterPoint base_;     // the filter just before timeline_.front()
   FilterPoint current_;  // the filter after timeline_.back()
   std::deque<Entry> timeline_;
