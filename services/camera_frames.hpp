@@ -1,0 +1,22 @@
+#pragma once
+// Camera frames as the stack receives them: a stereo pair (grey, possibly captured with a skew
+// between the two cameras) and an RGB-D frame (colour, depth registered to it and, in simulation,
+// ground-truth labels). Plain buffers; see sensor_data.hpp.
+#include "services/ground_truth.hpp"
+#include "services/sensor_data.hpp"
+
+namespace dronebee::services {
+
+/// left.stamp and right.stamp are each camera's own capture time; they differ by the rig's skew.
+struct StereoFrame {
+  Image left;   // cam0, channels = 1
+  Image right;  // cam1, channels = 1
+};
+
+struct RgbdFrame {
+  Image color;         // channels = 3, RGB
+  DepthImage depth;    // registered to color, metres, 0 = invalid
+  FrameLabels labels;  // ground truth (simulation only; empty on the drone)
+};
+
+}  // namespace dronebee::services

@@ -1,0 +1,23 @@
+# dronebee_sim: the embedded simulator (see sim/simulator.hpp and docs/sim/README.md).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+dronebee_library(dronebee_sim
+  SOURCES
+    autopilot.cpp
+    battery.cpp
+    config_loader.cpp
+    disturbances.cpp
+    dryden.cpp
+    gripper.cpp
+    ground_contact.cpp
+    imu_model.cpp
+    mass_properties.cpp
+    pose_sensor.cpp
+    rigid_body.cpp
+    rotors.cpp
+    simulator.cpp
+    world.cpp
+    yaml_reader.cpp
+  PUBLIC_LIBS dronebee_services Eigen3::Eigen
+  PRIVATE_LIBS yaml-cpp ${OpenCV_LIBS})

@@ -1,0 +1,56 @@
+#pragma once
+// Internal to sim/: typed, located access to a YAML file, so that every loader reports errors the
+// same way ("file:line: key: what is wrong"). Only sim/*.cpp include this (it pulls in yaml-cpp).
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
+
+namespace dronebee::sim {
+
+class YamlReader {
+ public:
+  /// Opens and parses `path`; throws ConfigError if it is missing or not valid YAML.
+  explicit YamlReader(const std::string& path);
+
+  /// A view of one mapping inside the file; `where` is the dotted key path for messages.
+  class Section {
+   public:
+    Section(const YamlReader* file, YAML::Node node, std::string where)
+        : file_(file), node_(std::move(node)), where_(std::move(where)) {}
+    bool has(const std::string& key) const;
+    Section section(const std::string& key) const;           // required mapping
+    std::vector<Section> list(const std::string& key) const;  // optional sequence of mappings
+    double number(const std::string& key) const;
+    double number(const std::string& key, double fallback) const;
+    /// A number with bounds checked (inclusive).
+    double number(const std::string& key, double lo, double hi) const;
+    int integer(const std::string& key, int lo, int hi) const;
+    bool boolean(const std::string& key, bool fallback) const;
+    std::string text(const std::string& key) const;
+    std::string text(const std::string& key, const std::string& fallback) const;
+    Eigen::Vector3d vec3(const std::string& key) const;
+    Eigen::Vector3d vec3(const std::string& key, const Eigen::Vector3d& fallback) const;
+    std::vector<double> numbers(const std::string& key) const;
+    /// A list of [x, y, z] points with at least `min_count` entries.
+    std::vector<Eigen::Vector3d> points(const std::string& key, std::size_t min_count) const;
+    /// Throws ConfigError located at this section's key (or its child `key`).
+    [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+
+   private:
+    YAML::Node child(const std::string& key) const;  // required
+    const YamlReader* file_;
+    YAML::Node node_;
+    std::string where_;
+  };
+
+  Section root() const { return Section(this, root_, ""); }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  YAML::Node root_;
+};
+
+}  // namespace dronebee::sim

@@ -1,0 +1,10 @@
+# Tests of the embedded simulator (deterministic; no sleeps, no timing assertions).
+dronebee_gtest(test_sim
+  SOURCES
+    test_physics.cpp
+    test_sensors.cpp
+    test_gripper.cpp
+    test_config.cpp
+    test_determinism.cpp
+  LIBS dronebee_sim
+  LABELS sim)

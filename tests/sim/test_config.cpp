@@ -1,0 +1,73 @@
+// Configuration errors are reported with the file, the key and the line.
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "sim/config_loader.hpp"
+#include "sim_test_util.hpp"
+
+namespace dronebee::sim {
+namespace {
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SimConfig, ProvidedFilesLoad) {
+  for (const char* w : {"nominal", "crowded", "sparse", "edges"}) {
+    const SimulatorConfig c = testing::defaultConfig(w);
+    EXPECT_EQ(c.world.name, w);
+    Simulator sim(c, 1);
+    EXPECT_GE(sim.apples().size(), 4u);
+  }
+  const SimulatorConfig c = testing::defaultConfig();
+  EXPECT_NEAR(c.vehicle.autopilot.max_tilt, 35.0 * M_PI / 180, 1e-12);
+  EXPECT_EQ(c.sensors.stereo.cam0.intrinsics.width, 432);
+  EXPECT_EQ(c.sensors.rgbd.color.intrinsics.width, 320);
+}
+
+TEST(SimConfig, MissingFileNamesThePath) {
+  const std::string e = errorOf([] { loadWorldParams("/nonexistent/world.yaml"); });
+  EXPECT_NE(e.find("/nonexistent/world.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("cannot open"), std::string::npos) << e;
+}
+
+TEST(SimConfig, InvalidYamlGivesTheLine) {
+  const std::string p = writeTemp("bad.yaml", "name: x\nroom: [1, 2\n");
+  const std::string e = errorOf([&] { loadWorldParams(p); });
+  EXPECT_NE(e.find("bad.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("invalid YAML"), std::string::npos) << e;
+}
+
+TEST(SimConfig, MissingAndOutOfRangeKeysAreNamed) {
+  std::ifstream in(testing::repoPath("configs/worlds/nominal.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string no_count = text;
+  no_count.replace(no_count.find("  count: 12"), 11, "  cuont: 12");
+  std::string e = errorOf([&] { loadWorldParams(writeTemp("w1.yaml", no_count)); });
+  EXPECT_NE(e.find("apples.count: missing"), std::string::npos) << e;
+  std::string big = text;
+  big.replace(big.find("  radius_min: 0.03"), 18, "  radius_min: 9.00");
+  e = errorOf([&] { loadWorldParams(writeTemp("w2.yaml", big)); });
+  EXPECT_NE(e.find("w2.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("apples.radius_min"), std::string::npos) << e;
+  EXPECT_NE(e.find("outside"), std::string::npos) << e;
+  std::string word = text;
+  word.replace(word.find("  height: 1.5 "), 14, "  height: tall");
+  e = errorOf([&] { loadWorldParams(writeTemp("w3.yaml", word)); });
+  EXPECT_NE(e.find("rig.height: expected a number"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace dronebee::sim
