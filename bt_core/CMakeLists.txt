@@ -36,4 +36,9 @@ dronebee_library(dronebee_bt
     decorators/run_once_node.cpp
     decorators/precondition_node.cpp
     actions/builtin_actions.cpp
+    loggers/transition_recorder.cpp
+    loggers/console_logger.cpp
+    loggers/jsonl_trace_logger.cpp
+    model_export.cpp
+    tree_printer.cpp
   PRIVATE_LIBS tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)

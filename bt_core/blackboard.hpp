@@ -116,9 +116,11 @@ class Blackboard {
   const std::map<std::string, std::string>& remaps() const { return remaps_; }
 
   /// Convenience access by key for application code and leaves (a map lookup each call).
+  /// Writes into the existing entry (converting, or refusing a type change), else creates one.
   template <class T>
   void set(std::string_view key, T value) {
-    declare(key, typeInfoOf<T>()).set(std::move(value));
+    Entry* e = getEntry(key);
+    (e ? *e : declare(key, typeInfoOf<T>())).set(std::move(value));
   }
   template <class T>
   std::optional<T> get(std::string_view key) const {

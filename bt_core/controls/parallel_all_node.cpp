@@ -12,7 +12,7 @@ NodeStatus ParallelAllNode::tick() {
   if (threshold > n)
     throw RuntimeError("ParallelAll: max_failures " + std::to_string(threshold) + " exceeds its " +
                        std::to_string(n) + " children");
-  if (status() == NodeStatus::IDLE || completed_.size() != n) {
+  if (status() != NodeStatus::RUNNING || completed_.size() != n) {
     completed_.assign(n, false);
     done_ = 0;
     failures_ = 0;

@@ -27,7 +27,7 @@ NodeStatus ParallelNode::tick() {
   if (need_failure > n)
     throw RuntimeError("Parallel: failure_count " + std::to_string(need_failure) + " exceeds its " +
                        std::to_string(n) + " children; it can never fail");
-  if (status() == NodeStatus::IDLE || completed_.size() != n) clear();
+  if (status() != NodeStatus::RUNNING || completed_.size() != n) clear();
   setStatus(NodeStatus::RUNNING);
   std::size_t skipped = 0;
   for (std::size_t i = 0; i < n; ++i) {

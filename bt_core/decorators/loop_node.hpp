@@ -26,7 +26,7 @@ class LoopNode final : public DecoratorNode {
 
  protected:
   NodeStatus tick() override {
-    if (status() == NodeStatus::IDLE) {
+    if (status() != NodeStatus::RUNNING) {
       child_running_ = false;
       const SharedQueue<T> q = getInput<SharedQueue<T>>("queue").value();
       // A literal queue is parsed once at build time: loop over a fresh copy at each start.

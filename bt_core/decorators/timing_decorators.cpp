@@ -4,7 +4,7 @@ namespace dronebee::bt {
 
 NodeStatus TimeoutNode::tick() {
   const Nanoseconds limit = static_cast<Nanoseconds>(getInput<unsigned>("msec").value()) * kNanosPerMilli;
-  if (status() == NodeStatus::IDLE) {
+  if (status() != NodeStatus::RUNNING) {
     start_ = now();
   } else if (now() - start_ >= limit) {
     resetChild();

@@ -1,0 +1,10 @@
+dronebee_gtest(test_bt_core
+  SOURCES
+    test_controls.cpp
+    test_decorators.cpp
+    test_leaves_and_scripts.cpp
+    test_ports_and_blackboard.cpp
+    test_subtrees_and_xml.cpp
+    test_observers_and_mocks.cpp
+  LIBS dronebee_bt
+  LABELS bt_core conformance)

@@ -1,0 +1,227 @@
+// Conformance: control nodes behave as in BehaviorTree.CPP v4.
+#include "tests/bt_core/bt_fixture.hpp"
+
+namespace dronebee::bt::testing {
+namespace {
+
+using S = NodeStatus;
+
+TEST_F(BtTest, SequenceSucceedsWhenAllChildrenSucceedAndResetsThem) {
+  auto tree = build(R"(<Sequence><Probe name="a"/><Probe name="b"/></Sequence>)");
+  EXPECT_EQ(tick(tree), S::SUCCESS);
+  EXPECT_EQ(ticks("a"), 1);
+  EXPECT_EQ(ticks("b"), 1);
+  EXPECT_EQ(tree.rootNode()->status(), S::SUCCESS);  // the root keeps its result
+  for (const auto* n : tree.rootNode()->children()) EXPECT_EQ(n->status(), S::IDLE) << n->path();
+}
+
+TEST_F(BtTest, SequenceStopsAtFailureAndRestartsFromFirstChild) {
+  auto tree = build(R"(<Sequence><Probe name="a"/><Probe name="b" result="FAILURE"/><Probe name="c"/></Sequence>)");
+  EXPECT_EQ(tick(tree), S::FAILURE);
+  EXPECT_EQ(tick(tree), S::FAILURE);
+  EXPECT_EQ(ticks("a"), 2);
+  EXPECT_EQ(ticks("c"), 0);
+}
+
+TEST_F(BtTest, SequenceResumesRunningChildWithoutRetickingEarlierOnes) {
+  auto tree = build(R"(<Sequence><Probe name="a"/><Async name="b" ticks="2"/><Probe name="c"/></Sequence>)");
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  EXPECT_EQ(tick(tree), S::SUCCESS);
+  EXPECT_EQ(ticks("a"), 1);
+  EXPECT_EQ(ticks("b"), 3);
+  EXPECT_EQ(ticks("c"), 1);
+}
+
+TEST_F(BtTest, SequenceOfSkippedChildrenIsSkipped) {
+  auto tree = build(R"(<Sequence><Probe name="a" _skipIf="true"/><Probe name="b" _skipIf="true"/></Sequence>)");
+  EXPECT_EQ(tick(tree), S::SKIPPED);
+  EXPECT_EQ(ticks("a") + ticks("b"), 0);
+}
+
+TEST_F(BtTest, SequenceWithMemoryResumesAtTheFailedChild) {
+  auto tree = build(R"(<SequenceWithMemory><Probe name="a"/><Probe name="b" result="{r}"/></SequenceWithMemory>)");
+  tree.rootBlackboard()->set<NodeStatus>("r", S::FAILURE);
+  EXPECT_EQ(tick(tree), S::FAILURE);
+  tree.rootBlackboard()->set<NodeStatus>("r", S::SUCCESS);
+  EXPECT_EQ(tick(tree), S::SUCCESS);
+  EXPECT_EQ(ticks("a"), 1);  // not re-ticked after b failed
+  EXPECT_EQ(ticks("b"), 2);
+}
+
+TEST_F(BtTest, ReactiveSequenceRechecksConditionsEveryTick) {
+  auto tree = build(R"(<ReactiveSequence><Flag name="guard" value="true"/><Async name="act" ticks="3"/></ReactiveSequence>)");
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  EXPECT_EQ(tick(tree), S::SUCCESS);
+  EXPECT_EQ(ticks("guard"), 4);
+  EXPECT_EQ(probes["act"].starts, 1);
+}
+
+TEST_F(BtTest, ReactiveSequenceHaltsRunningActionWhenGuardFails) {
+  auto tree = build(R"(<ReactiveSequence><Flag name="guard" value="{ok}"/><Async name="act" ticks="5"/></ReactiveSequence>)");
+  tree.rootBlackboard()->set("ok", true);
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  tree.rootBlackboard()->set("ok", false);
+  EXPECT_EQ(tick(tree), S::FAILURE);
+  EXPECT_EQ(halts("act"), 1);
+  EXPECT_EQ(tree.findNode("Main/ReactiveSequence/act")->status(), S::IDLE);
+}
+
+TEST_F(BtTest, FallbackStopsAtFirstSuccess) {
+  auto tree = build(R"(<Fallback><Probe name="a" result="FAILURE"/><Probe name="b"/><Probe name="c"/></Fallback>)");
+  EXPECT_EQ(tick(tree), S::SUCCESS);
+  EXPECT_EQ(ticks("a"), 1);
+  EXPECT_EQ(ticks("b"), 1);
+  EXPECT_EQ(ticks("c"), 0);
+}
+
+TEST_F(BtTest, FallbackFailsWhenAllChildrenFail) {
+  auto tree = build(R"(<Fallback><Probe name="a" result="FAILURE"/><AlwaysFailure/></Fallback>)");
+  EXPECT_EQ(tick(tree), S::FAILURE);
+}
+
+TEST_F(BtTest, FallbackResumesRunningChild) {
+  auto tree = build(R"(<Fallback><Probe name="a" result="FAILURE"/><Async name="b" ticks="1"/></Fallback>)");
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  EXPECT_EQ(tick(tree), S::SUCCESS);
+  EXPECT_EQ(ticks("a"), 1);
+}
+
+TEST_F(BtTest, ReactiveFallbackHaltsRunningChildWhenEarlierOneSucceeds) {
+  auto tree = build(R"(<ReactiveFallback><Flag name="done" value="{done}"/><Async name="work" ticks="9"/></ReactiveFallback>)");
+  tree.rootBlackboard()->set("done", false);
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  tree.rootBlackboard()->set("done", true);
+  EXPECT_EQ(tick(tree), S::SUCCESS);
+  EXPECT_EQ(halts("work"), 1);
+}
+
+TEST_F(BtTest, ParallelSucceedsAtSuccessThresholdAndHaltsTheRest) {
+  auto tree = build(R"(<Parallel success_count="2" failure_count="2">
+      <Probe name="a"/><Async name="b" ticks="1"/><Async name="c" ticks="9"/></Parallel>)");
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  EXPECT_EQ(tick(tree), S::SUCCESS);
+  EXPECT_EQ(halts("c"), 1);
+  EXPECT_EQ(ticks("a"), 1);  // a completed child is not ticked again
+}
+
+TEST_F(BtTest, ParallelFailsAtFailureThreshold) {
+  auto tree = build(R"(<Parallel success_count="-1" failure_count="1">
+      <Async name="a" ticks="5"/><Probe name="b" result="FAILURE"/></Parallel>)");
+  EXPECT_EQ(tick(tree), S::FAILURE);
+  EXPECT_EQ(halts("a"), 1);
+}
+
+TEST_F(BtTest, ParallelNegativeSuccessCountMeansAllChildren) {
+  auto tree = build(R"(<Parallel success_count="-1"><Probe name="a"/><Async name="b" ticks="2"/></Parallel>)");
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  EXPECT_EQ(tick(tree), S::SUCCESS);
+}
+
+TEST_F(BtTest, ParallelFailsWhenSuccessBecomesImpossible) {
+  auto tree = build(R"(<Parallel success_count="2" failure_count="3">
+      <Probe name="a" result="FAILURE"/><Probe name="b" result="FAILURE"/><Async name="c" ticks="9"/></Parallel>)");
+  EXPECT_EQ(tick(tree), S::FAILURE);
+}
+
+TEST_F(BtTest, ParallelThresholdAboveChildCountIsAnErrorWithThePath) {
+  auto tree = build(R"(<Parallel success_count="3"><Probe name="a"/><Probe name="b"/></Parallel>)");
+  try {
+    tick(tree);
+    FAIL() << "expected NodeError";
+  } catch (const NodeError& e) {
+    EXPECT_EQ(e.path(), "Main/Parallel");
+    EXPECT_NE(std::string(e.what()).find("can never succeed"), std::string::npos);
+  }
+}
+
+TEST_F(BtTest, ParallelAllWaitsForEveryChildAndCountsFailures) {
+  auto tree = build(R"(<ParallelAll max_failures="2">
+      <Probe name="a" result="FAILURE"/><Async name="b" ticks="2"/></ParallelAll>)");
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  EXPECT_EQ(tick(tree), S::SUCCESS);  // one failure < max_failures
+  auto tree2 = build(R"(<ParallelAll max_failures="1">
+      <Probe name="x" result="FAILURE"/><Probe name="y"/></ParallelAll>)");
+  EXPECT_EQ(tick(tree2), S::FAILURE);
+}
+
+TEST_F(BtTest, IfThenElseTakesTheRightBranch) {
+  auto tree = build(R"(<IfThenElse><Flag name="c" value="{c}"/><Probe name="then"/><Probe name="else" result="FAILURE"/></IfThenElse>)");
+  tree.rootBlackboard()->set("c", true);
+  EXPECT_EQ(tick(tree), S::SUCCESS);
+  tree.rootBlackboard()->set("c", false);
+  EXPECT_EQ(tick(tree), S::FAILURE);
+  EXPECT_EQ(ticks("then"), 1);
+  EXPECT_EQ(ticks("else"), 1);
+}
+
+TEST_F(BtTest, IfThenElseWithoutElseFailsWhenConditionFails) {
+  auto tree = build(R"(<IfThenElse><Flag value="false"/><Probe name="then"/></IfThenElse>)");
+  EXPECT_EQ(tick(tree), S::FAILURE);
+  EXPECT_EQ(ticks("then"), 0);
+}
+
+TEST_F(BtTest, IfThenElseDoesNotRecheckConditionWhileBranchRuns) {
+  auto tree = build(R"(<IfThenElse><Flag name="c" value="true"/><Async name="then" ticks="2"/></IfThenElse>)");
+  tick(tree);
+  tick(tree);
+  EXPECT_EQ(tick(tree), S::SUCCESS);
+  EXPECT_EQ(ticks("c"), 1);
+}
+
+TEST_F(BtTest, WhileDoElseHaltsTheRunningBranchWhenTheConditionChanges) {
+  auto tree = build(R"(<WhileDoElse><Flag name="c" value="{c}"/><Async name="do" ticks="9"/><Async name="else" ticks="9"/></WhileDoElse>)");
+  tree.rootBlackboard()->set("c", true);
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  tree.rootBlackboard()->set("c", false);
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  EXPECT_EQ(halts("do"), 1);
+  EXPECT_EQ(probes["else"].starts, 1);
+}
+
+TEST_F(BtTest, SwitchSelectsCaseByStringNumberOrEnumAndFallsBackToDefault) {
+  factory.registerScriptingEnum("RED", 1);
+  factory.registerScriptingEnum("GREEN", 2);
+  auto tree = build(R"(<Switch3 variable="{v}" case_1="RED" case_2="2" case_3="apple">
+      <Probe name="one"/><Probe name="two"/><Probe name="three"/><Probe name="other"/></Switch3>)");
+  auto bb = tree.rootBlackboard();
+  bb->set<std::string>("v", "1");
+  tick(tree);  // "1" == RED's value
+  bb->set<std::string>("v", "GREEN");
+  tick(tree);  // GREEN (2) == "2"
+  bb->set<std::string>("v", "apple");
+  tick(tree);
+  bb->set<std::string>("v", "pear");
+  tick(tree);
+  EXPECT_EQ(ticks("one"), 1);
+  EXPECT_EQ(ticks("two"), 1);
+  EXPECT_EQ(ticks("three"), 1);
+  EXPECT_EQ(ticks("other"), 1);
+}
+
+TEST_F(BtTest, SwitchHaltsRunningCaseWhenTheVariableChanges) {
+  auto tree = build(R"(<Switch2 variable="{v}" case_1="a" case_2="b">
+      <Async name="A" ticks="9"/><Async name="B" ticks="9"/><Probe name="D"/></Switch2>)");
+  tree.rootBlackboard()->set<std::string>("v", "a");
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  tree.rootBlackboard()->set<std::string>("v", "b");
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  EXPECT_EQ(halts("A"), 1);
+  EXPECT_EQ(probes["B"].starts, 1);
+}
+
+TEST_F(BtTest, HaltTreeHaltsEveryRunningNode) {
+  auto tree = build(R"(<Parallel success_count="-1"><Async name="a" ticks="9"/><Async name="b" ticks="9"/></Parallel>)");
+  tick(tree);
+  tree.haltTree();
+  EXPECT_EQ(halts("a"), 1);
+  EXPECT_EQ(halts("b"), 1);
+  for (const auto& n : tree.nodes()) EXPECT_EQ(n->status(), S::IDLE);
+}
+
+}  // namespace
+}  // namespace dronebee::bt::testing
