@@ -49,6 +49,8 @@ FlightControllerConfig loadFlightControllerConfig(const std::string& path) {
 
   yaml.readInRange("tmaf.alpha", c.tmaf.alpha, 0.0, 100.0);
   yaml.readInRange("tmaf.beta", c.tmaf.beta, 0.0, 10.0);
+  yaml.readInRange("tmaf.alpha_horizontal", c.tmaf.alpha_horizontal, -1.0, 100.0);
+  yaml.readInRange("tmaf.beta_horizontal", c.tmaf.beta_horizontal, -1.0, 10.0);
   yaml.readInRange("tmaf.ground_headroom_percent", c.tmaf.ground_headroom_percent, 0.0, 100.0);
 
   yaml.readInRange("da_style.mass_estimate", c.da_style.mass_estimate, 0.01, 100.0);

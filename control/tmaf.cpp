@@ -16,9 +16,13 @@ void TmafThrust::reset(const Eigen::Vector3d& force_percent) {
 LimitedForce TmafThrust::update(const ThrustLawInput& input) {
   if (!isUsable(input)) return {force_};  // hold the last thrust
   const Eigen::Vector3d error = input.accel_desired - input.accel_measured;
-  Eigen::Vector3d step = params_.alpha * error;
+  const double alpha_h = params_.alpha_horizontal >= 0.0 ? params_.alpha_horizontal : params_.alpha;
+  const double beta_h = params_.beta_horizontal >= 0.0 ? params_.beta_horizontal : params_.beta;
+  const Eigen::Vector3d alpha(alpha_h, alpha_h, params_.alpha);
+  const Eigen::Vector3d beta(beta_h, beta_h, params_.beta);
+  Eigen::Vector3d step = alpha.cwiseProduct(error);
   if (previous_error_ && input.dt >= params_.min_dt) {
-    step += params_.beta * (error - *previous_error_) / input.dt;
+    step += beta.cwiseProduct(error - *previous_error_) / input.dt;
   }
   previous_error_ = error;
 

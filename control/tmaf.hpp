@@ -16,8 +16,13 @@
 namespace dronebee::control {
 
 struct TmafParams {
-  double alpha = 0.5;   // %/(m/s^2) per step
-  double beta = 0.002;  // % s/(m/s^2)
+  double alpha = 0.5;   // %/(m/s^2) per step, vertical
+  double beta = 0.002;  // % s/(m/s^2), vertical
+  // Horizontal force acts through the autopilot's attitude loop (~0.2 s), far slower than the
+  // rotors act on thrust (~35 ms), so the horizontal components need gentler gains than the
+  // vertical one or the tilt limit-cycles. Negative: same as vertical.
+  double alpha_horizontal = -1.0;
+  double beta_horizontal = -1.0;
   ForceLimits limits;
   /// On the ground the vertical state may exceed the hover estimate by at most this much (%):
   /// a vehicle held down (tether, gripper on the trellis) must not wind thrust up to 100 %.

@@ -17,6 +17,9 @@ limits:
 tmaf:
   alpha: 0.6
   beta: 0.005
+  # Horizontal force goes through the autopilot's attitude loop (~0.2 s lag): gentler gains.
+  alpha_horizontal: 0.35
+  beta_horizontal: 0.0
   ground_headroom_percent: 30.0
 
 # DA-style baseline: F = m_hat (a_r - g) + K_a integral(a_r - a). Its model: the nominal vehicle

@@ -1,0 +1,340 @@
+#include "bench/control/control_experiments.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "services/so3.hpp"
+
+namespace dronebee::bench {
+namespace {
+
+using control::ThrustLawKind;
+using services::AxisSetpoint;
+using services::FlightPhase;
+
+constexpr double kHoverAltitude = 1.0;  // m
+constexpr double kGravity = 9.81;
+
+// ---- set-up ------------------------------------------------------------------------------
+
+struct Setup {
+  const ExperimentOptions& options;
+  double hover_percent_full = 0.0;  // measured once at full battery, see calibrate()
+
+  LoopConfig config(ThrustLawKind law, double soc) const {
+    LoopConfig c;
+    c.sim = sim::SimulatorConfig::fromFiles(options.vehicle_yaml, options.world_yaml,
+                                            options.sensors_yaml);
+    c.sim.enable_cameras = false;  // control experiments need IMU + pose sensor only
+    c.sim.enable_labels = false;
+    c.sim.vehicle.battery.initial_soc = soc;
+    c.controller = control::loadFlightControllerConfig(options.controller_yaml);
+    c.controller.thrust_law = law;
+    // Both laws get the same one-time hover calibration at full battery: TMAF only as its
+    // starting value, DA-style as its thrust model (N per %). At 50 % battery that model is
+    // wrong, which is the case the paper makes.
+    c.controller.hover_thrust_percent = hover_percent_full;
+    c.controller.da_style.newtons_per_percent =
+        c.controller.da_style.mass_estimate * kGravity / hover_percent_full;
+    c.ekf = estimation::loadEkfConfig(options.ekf_yaml);
+    c.seed = options.seed;
+    return c;
+  }
+};
+
+double calibrateHoverPercent(const ExperimentOptions& options) {
+  sim::SimulatorConfig c = sim::SimulatorConfig::fromFiles(
+      options.vehicle_yaml, options.world_yaml, options.sensors_yaml);
+  c.enable_cameras = false;
+  c.start_height = kHoverAltitude;
+  c.vehicle.battery.initial_soc = 1.0;
+  const sim::Simulator s(c, options.seed);
+  return s.hoverThrustPercent();
+}
+
+/// Arm, take off to 1 m, hold the take-off point for `settle` s. Returns a reason on failure.
+std::string takeOffAndSettle(ClosedLoop& loop, double settle) {
+  if (!loop.runUntil([&] { return loop.ekf().initialized(); }, 2.0)) return "EKF never started";
+  loop.run(0.5);
+  if (auto r = loop.controller().arm(); !r) return "arm refused: " + r.reason;
+  if (auto r = loop.controller().takeOff(kHoverAltitude); !r) return "take-off refused: " + r.reason;
+  const bool done =
+      loop.runUntil([&] { return loop.controller().phase() == FlightPhase::kFlying; }, 20.0);
+  // The world origin is the take-off point: hover right above it (also when the take-off never
+  // settled inside its tolerance; the scored figures then show how far off it stays).
+  loop.controller().goTo(Eigen::Vector3d(0.0, 0.0, kHoverAltitude), 0.0);
+  loop.run(settle);
+  return done ? std::string() : "take-off did not settle within tolerance in 20 s (scored anyway)";
+}
+
+std::vector<LoopSample> since(const ClosedLoop& loop, std::size_t first) {
+  return {loop.samples().begin() + static_cast<long>(first), loop.samples().end()};
+}
+
+double rms(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x * x;
+  return v.empty() ? 0.0 : std::sqrt(s / v.size());
+}
+
+void addSaturation(CaseResult& r) {
+  double thrust = 0, tilt = 0, mean_thrust = 0;
+  for (const LoopSample& s : r.trace) {
+    thrust += s.thrust_saturated;
+    tilt += s.tilt_saturated;
+    mean_thrust += s.thrust_percent / r.trace.size();
+  }
+  r.metrics.push_back({"thrust_saturated_steps", thrust, ""});
+  r.metrics.push_back({"tilt_saturated_steps", tilt, ""});
+  r.metrics.push_back({"mean_thrust", mean_thrust, "%"});
+}
+
+// ---- experiments -------------------------------------------------------------------------
+
+CaseResult hover(const Setup& setup, ThrustLawKind law, double soc, double seconds) {
+  CaseResult r{"hover", control::toString(law), "battery " + std::to_string(int(soc * 100)) + " %",
+               {}, {}, {}};
+  ClosedLoop loop(setup.config(law, soc));
+  r.note = takeOffAndSettle(loop, 5.0);
+  const std::size_t first = loop.samples().size();
+  loop.run(seconds);
+  r.trace = since(loop, first);
+  std::vector<double> e, ez, exy, eekf;
+  double worst = 0;
+  for (const LoopSample& s : r.trace) {
+    const Eigen::Vector3d d = s.position - s.setpoint;
+    e.push_back(d.norm());
+    ez.push_back(d.z());
+    exy.push_back(d.head<2>().norm());
+    eekf.push_back((s.estimate - s.position).norm());
+    worst = std::max(worst, d.norm());
+  }
+  r.metrics = {{"rmse", rms(e), "m"},
+               {"rmse_z", rms(ez), "m"},
+               {"rmse_xy", rms(exy), "m"},
+               {"max_error", worst, "m"},
+               {"ekf_rmse", rms(eekf), "m"}};
+  addSaturation(r);
+  return r;
+}
+
+/// Six 15 N half-sine pulses of 1 s, every 15 s, horizontal at 0, 90, 180, 270, 45, 225 deg.
+CaseResult pulses(const Setup& setup, ThrustLawKind law, double seconds) {
+  CaseResult r{"pulses", control::toString(law), "6 x 15 N half-sine 1 s", {}, {}, {}};
+  ClosedLoop loop(setup.config(law, 1.0));
+  r.note = takeOffAndSettle(loop, 5.0);
+  const double t0 = loop.time();
+  const double angles_deg[6] = {0, 90, 180, 270, 45, 225};
+  std::vector<double> onsets;
+  for (int k = 0; k < 6; ++k) {
+    sim::ForcePulse p;
+    p.start = bt::fromSeconds(t0 + 15.0 * (k + 1));
+    p.duration = 1.0;
+    p.magnitude = 15.0;
+    const double a = services::degToRad(angles_deg[k]);
+    p.direction = Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+    p.shape = sim::PulseShape::kHalfSine;
+    loop.sim().addForcePulse(p);
+    onsets.push_back(15.0 * (k + 1));
+  }
+  const std::size_t first = loop.samples().size();
+  loop.run(seconds);
+  r.trace = since(loop, first);
+  for (LoopSample& s : r.trace) s.t -= t0;
+
+  std::vector<double> quiet;
+  for (const LoopSample& s : r.trace) {
+    if (s.t < onsets.front()) quiet.push_back((s.position - s.setpoint).norm());
+  }
+  const double baseline = rms(quiet);
+  const double band = std::max(0.01, 2.0 * baseline);
+  double peak_sum = 0, peak_max = 0, rec_sum = 0, rec_max = 0;
+  int recovered = 0;
+  for (double onset : onsets) {
+    double peak = 0, last_out = onset;
+    for (const LoopSample& s : r.trace) {
+      if (s.t < onset || s.t >= onset + 15.0) continue;
+      const double e = (s.position - s.setpoint).norm();
+      peak = std::max(peak, e);
+      if (e > band) last_out = s.t;
+    }
+    peak_sum += peak / onsets.size();
+    peak_max = std::max(peak_max, peak);
+    // Recovered: back inside the band for good (the rest of the 15 s window, at least 1 s).
+    if (last_out < onset + 14.0) {
+      ++recovered;
+      rec_sum += last_out - onset;
+      rec_max = std::max(rec_max, last_out - onset);
+    }
+  }
+  r.metrics = {{"baseline_rmse", baseline, "m"},
+               {"peak_offset_mean", peak_sum, "m"},
+               {"peak_offset_max", peak_max, "m"},
+               {"recovery_band", band, "m"},
+               {"recovery_time_mean", recovered ? rec_sum / recovered : NAN, "s"},
+               {"recovery_time_max", recovered ? rec_max : NAN, "s"},
+               {"pulses_recovered", double(recovered), "of 6"}};
+  addSaturation(r);
+  return r;
+}
+
+/// Picks the apple nearest the middle of the harvesting region, flies the jaw around it, closes
+/// the gripper, then backs off at 0.15 m/s (x velocity mode, y and z held) until the stem lets go.
+CaseResult grasp(const Setup& setup, ThrustLawKind law) {
+  CaseResult r{"grasp", control::toString(law), "apple gripped and pulled off", {}, {}, {}};
+  ClosedLoop loop(setup.config(law, 1.0));
+  r.note = takeOffAndSettle(loop, 3.0);
+  const std::vector<services::AppleTruth> apples = loop.sim().apples();
+  if (apples.empty()) {
+    r.note = "world has no apples";
+    return r;
+  }
+  const Eigen::Vector3d jaw = loop.sim().config().vehicle.jaw.jaw_center;
+  const auto score = [&](const services::AppleTruth& a) {
+    return std::abs(a.center.y()) + std::abs(a.center.z() - 1.15);
+  };
+  const services::AppleTruth apple = *std::min_element(
+      apples.begin(), apples.end(), [&](const auto& a, const auto& b) { return score(a) < score(b); });
+  const Eigen::Vector3d at = apple.center - jaw;  // yaw 0: body axes are world axes
+  auto& fc = loop.controller();
+  const services::SetpointTolerance tol{0.02, 0.05, 0.05, 1.0};
+  fc.goTo(at - Eigen::Vector3d(0.35, 0, 0), 0.0);
+  loop.runUntil([&] { return fc.setpointReached(tol); }, 20.0);
+  fc.goTo(at, 0.0);
+  if (!loop.runUntil([&] { return fc.setpointReached(tol); }, 20.0)) {
+    r.note = "did not settle at the grasp pose";
+  }
+  const std::size_t first = loop.samples().size();
+  const double t0 = loop.time();
+  loop.sim().closeGripper();
+  loop.runUntil([&] { return loop.sim().gripper().grasp != services::GraspKind::kNone; }, 5.0);
+  const services::GraspKind kind = loop.sim().gripper().grasp;
+  loop.run(1.0);
+  services::FlightSetpoint back = fc.setpoint();
+  back.x = AxisSetpoint::moveAt(-0.15);
+  fc.setSetpoint(back);
+  const auto harvested = [&] {
+    for (const auto& a : loop.sim().apples()) {
+      if (a.id == apple.id) return a.status == services::AppleStatus::kHarvested;
+    }
+    return false;
+  };
+  const bool detached = loop.runUntil(harvested, 5.0);
+  const double t_detach = loop.time() - t0;
+  loop.run(1.0);
+  fc.holdPosition();
+  loop.run(5.0);
+  r.trace = since(loop, first);
+  for (LoopSample& s : r.trace) s.t -= t0;
+
+  double pitch0 = 0;
+  for (std::size_t i = 0; i < std::min<std::size_t>(50, r.trace.size()); ++i) {
+    pitch0 += r.trace[i].rpy.y() / std::min<std::size_t>(50, r.trace.size());
+  }
+  double peak_pitch = 0, peak_yz = 0, peak_z = 0, peak_hold = 0;
+  for (const LoopSample& s : r.trace) {
+    peak_pitch = std::max(peak_pitch, std::abs(s.rpy.y() - pitch0));
+    const Eigen::Vector3d d = s.position - s.setpoint;
+    peak_yz = std::max(peak_yz, d.tail<2>().norm());
+    peak_z = std::max(peak_z, std::abs(d.z()));
+    if (s.t > t_detach + 1.0) peak_hold = std::max(peak_hold, d.norm());
+  }
+  r.metrics = {{"apple_mass", apple.mass, "kg"},
+               {"grasp_full", kind == services::GraspKind::kFull ? 1.0 : 0.0, "bool"},
+               {"detached", detached ? 1.0 : 0.0, "bool"},
+               {"detach_time", t_detach, "s"},
+               {"peak_pitch", services::radToDeg(peak_pitch), "deg"},
+               {"peak_excursion_yz", peak_yz, "m"},
+               {"peak_excursion_z", peak_z, "m"},
+               {"peak_excursion_hold", peak_hold, "m"}};
+  if (kind == services::GraspKind::kNone) r.note += " gripper closed on nothing;";
+  if (kind == services::GraspKind::kTrellis) r.note += " gripper closed on the trellis;";
+  if (!detached) r.note += " apple did not come off its stem in 5 s;";
+  addSaturation(r);
+  return r;
+}
+
+/// From hover, x at 0.25 m/s toward a point 1.2 m ahead while y and z hold; x switches to
+/// position mode (bumplessly) where that mode's own reference speed equals 0.25 m/s, so it stops
+/// 0.20 m short of the point.
+CaseResult servo(const Setup& setup, ThrustLawKind law) {
+  CaseResult r{"servo", control::toString(law), "vx 0.25 m/s, stop 0.20 m short", {}, {}, {}};
+  LoopConfig config = setup.config(law, 1.0);
+  const double kp = config.controller.horizontal.kp;
+  ClosedLoop loop(config);
+  r.note = takeOffAndSettle(loop, 3.0);
+  auto& fc = loop.controller();
+  const Eigen::Vector3d start = fc.setpoint().x.position * Eigen::Vector3d::UnitX() +
+                                fc.setpoint().y.position * Eigen::Vector3d::UnitY() +
+                                fc.setpoint().z.position * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d target = start + Eigen::Vector3d(1.2, 0, 0);
+  const double speed = 0.25, standoff = 0.20;
+  const double stop_x = target.x() - standoff;
+  services::FlightSetpoint sp = fc.setpoint();
+  sp.x = AxisSetpoint::moveAt(speed);
+  const std::size_t first = loop.samples().size();
+  const double t0 = loop.time();
+  fc.setSetpoint(sp);
+  loop.runUntil([&] { return loop.ekf().state().pose.position.x() >= stop_x - speed / kp; }, 20.0);
+  const double t_switch = loop.time() - t0;
+  sp.x = AxisSetpoint::holdAt(stop_x);
+  fc.setSetpoint(sp);
+  loop.run(6.0);
+  r.trace = since(loop, first);
+  for (LoopSample& s : r.trace) s.t -= t0;
+
+  std::vector<double> v_err;
+  double dev_y = 0, dev_z = 0, overshoot = 0, final_gap = 0, jump = 0;
+  int n_final = 0;
+  for (std::size_t i = 0; i < r.trace.size(); ++i) {
+    const LoopSample& s = r.trace[i];
+    dev_y = std::max(dev_y, std::abs(s.position.y() - start.y()));
+    dev_z = std::max(dev_z, std::abs(s.position.z() - start.z()));
+    if (s.t > 2.0 && s.t < t_switch) v_err.push_back(s.velocity.x() - speed);
+    if (s.t > t_switch) overshoot = std::max(overshoot, s.position.x() - stop_x);
+    if (s.t > r.trace.back().t - 1.0) final_gap += target.x() - s.position.x(), ++n_final;
+    if (i > 0 && std::abs(s.t - t_switch) < 0.05) {
+      jump = std::max(jump, std::abs(s.accel_desired.x() - r.trace[i - 1].accel_desired.x()));
+    }
+  }
+  r.metrics = {{"stop_gap", n_final ? final_gap / n_final : NAN, "m"},
+               {"stop_gap_error", n_final ? final_gap / n_final - standoff : NAN, "m"},
+               {"overshoot", overshoot, "m"},
+               {"vx_rmse", rms(v_err), "m/s"},
+               {"max_dev_y", dev_y, "m"},
+               {"max_dev_z", dev_z, "m"},
+               {"switch_accel_step", jump, "m/s^2"}};
+  addSaturation(r);
+  return r;
+}
+
+bool wants(const ExperimentOptions& o, const std::string& name) {
+  return std::find(o.experiments.begin(), o.experiments.end(), name) != o.experiments.end();
+}
+
+}  // namespace
+
+double CaseResult::metric(const std::string& name) const {
+  for (const Metric& m : metrics) {
+    if (m.name == name) return m.value;
+  }
+  return NAN;
+}
+
+std::vector<CaseResult> runControlExperiments(const ExperimentOptions& options) {
+  Setup setup{options, calibrateHoverPercent(options)};
+  std::vector<CaseResult> out;
+  for (ThrustLawKind law : {ThrustLawKind::kTmaf, ThrustLawKind::kDaStyle}) {
+    if (wants(options, "hover")) {
+      out.push_back(hover(setup, law, 1.0, options.hover_seconds));
+      out.push_back(hover(setup, law, 0.5, options.hover_seconds));
+    }
+    if (wants(options, "pulses")) out.push_back(pulses(setup, law, options.pulse_seconds));
+    if (wants(options, "grasp")) out.push_back(grasp(setup, law));
+    if (wants(options, "servo")) out.push_back(servo(setup, law));
+  }
+  return out;
+}
+
+}  // namespace dronebee::bench

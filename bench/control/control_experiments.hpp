@@ -1,0 +1,51 @@
+#pragma once
+// The control experiments of issue 4, all in the simulator with the EKF in the loop and the same
+// seed for both thrust laws:
+//  hover      - 20 s at 1 m, full and 50 % battery: position RMSE
+//  pulses     - 120 s hover with six 15 N horizontal force pulses: peak offset, recovery time
+//  grasp      - a ~300 g apple gripped at the jaw 0.84 m ahead and pulled off its stem while the
+//               vehicle holds y and z: peak pitch and position excursion
+//  servo      - x in velocity mode toward a point while y and z hold, stop 0.20 m before it
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "bench/control/closed_loop.hpp"
+
+namespace dronebee::bench {
+
+struct ExperimentOptions {
+  std::string vehicle_yaml = "configs/vehicle/drone_bee.yaml";
+  std::string world_yaml = "configs/worlds/nominal.yaml";
+  std::string sensors_yaml = "configs/sensors/default.yaml";
+  std::string controller_yaml = "configs/control/flight_controller.yaml";
+  std::string ekf_yaml = "configs/estimation/ekf.yaml";
+  std::uint64_t seed = 1;
+  double hover_seconds = 20.0;
+  double pulse_seconds = 120.0;
+  std::vector<std::string> experiments = {"hover", "pulses", "grasp", "servo"};
+};
+
+/// One named figure of one run (e.g. "rmse_m" = 0.021).
+struct Metric {
+  std::string name;
+  double value = 0.0;
+  std::string unit;
+};
+
+/// One experiment with one thrust law under one condition, with its trace for plots.
+struct CaseResult {
+  std::string experiment;  // hover | pulses | grasp | servo
+  std::string law;         // TMAF | DA-style
+  std::string condition;   // e.g. "battery 50 %"
+  std::vector<Metric> metrics;
+  std::vector<LoopSample> trace;  // the scored window only
+  std::string note;        // what went wrong, if anything
+
+  double metric(const std::string& name) const;
+};
+
+/// Runs the chosen experiments for both laws; throws std::runtime_error on bad configuration.
+std::vector<CaseResult> runControlExperiments(const ExperimentOptions& options);
+
+}  // namespace dronebee::bench
