@@ -6,7 +6,10 @@ dronebee_library(dronebee_sim
   SOURCES
     autopilot.cpp
     battery.cpp
+    camera_model.cpp
+    camera_sensors.cpp
     config_loader.cpp
+    depth_model.cpp
     disturbances.cpp
     dryden.cpp
     gripper.cpp
@@ -14,9 +17,11 @@ dronebee_library(dronebee_sim
     imu_model.cpp
     mass_properties.cpp
     pose_sensor.cpp
+    renderer.cpp
     rigid_body.cpp
     rotors.cpp
     simulator.cpp
+    textures.cpp
     world.cpp
     yaml_reader.cpp
   PUBLIC_LIBS dronebee_services Eigen3::Eigen

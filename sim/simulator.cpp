@@ -1,11 +1,13 @@
 #include "sim/simulator.hpp"
 
 #include <algorithm>
+#include <deque>
 #include <cmath>
 #include <stdexcept>
 
 #include "sim/autopilot.hpp"
 #include "sim/battery.hpp"
+#include "sim/camera_sensors.hpp"
 #include "sim/config_loader.hpp"
 #include "sim/dryden.hpp"
 #include "sim/gripper.hpp"
@@ -74,7 +76,9 @@ struct Simulator::Impl {
         wash_noise(world.apples().size(), Eigen::Vector3d::Zero()),
         imu_clock(start, config.sensors.imu.rate_hz),
         pose_clock(start, config.sensors.pose.rate_hz),
-        gripper_clock(start, config.vehicle.jaw.feedback_rate_hz) {
+        gripper_clock(start, config.vehicle.jaw.feedback_rate_hz),
+        stereo_clock(start, config.sensors.stereo.rate_hz),
+        rgbd_clock(start, config.sensors.rgbd.rate_hz) {
     if (start % kPhysicsStep != 0) {
       throw std::invalid_argument("Simulator: the clock must start on a whole millisecond");
     }
@@ -105,6 +109,19 @@ struct Simulator::Impl {
     }
     cur = snapshotNow();
     prev = cur;
+    stereo_on = config.enable_cameras && config.sensors.stereo.enabled;
+    rgbd_on = config.enable_cameras && config.sensors.rgbd.enabled;
+    if (stereo_on || rgbd_on) cameras = std::make_unique<CameraSensors>(config.sensors, world, seed);
+    history.push_back(cur);
+  }
+
+  /// Body pose at time t from the recent physics history (clamped to what is kept).
+  services::Pose poseAt(bt::Nanoseconds t) const {
+    if (t <= history.front().t) return interpolatePose(history.front(), history.front(), t);
+    for (std::size_t i = history.size() - 1; i > 0; --i) {
+      if (history[i - 1].t <= t) return interpolatePose(history[i - 1], history[i], t);
+    }
+    return interpolatePose(history.back(), history.back(), t);
   }
 
   // ---- physics -------------------------------------------------------------------------------
@@ -206,6 +223,8 @@ struct Simulator::Impl {
     physics_time = t0 + kPhysicsStep;
     prev = cur;
     cur = snapshotNow();
+    history.push_back(cur);
+    if (history.size() > 256) history.pop_front();
     if (gripper.appleId() >= 0) {  // keep the held apple's ground truth on the jaw
       Apple& a = world.apples()[static_cast<std::size_t>(gripper.appleId())];
       a.center = cur.state.position + cur.state.orientation * gripper.appleOffset();
@@ -234,6 +253,25 @@ struct Simulator::Impl {
       while (pose_clock.next() <= cur.t) {
         pose_sensor.capture(pose_clock.next(), interpolatePose(prev, cur, pose_clock.next()));
         pose_clock.advance();
+      }
+    }
+    if (stereo_on) {
+      // A pair is complete once the later camera has captured (skew may be either sign).
+      const bt::Nanoseconds skew = bt::fromSeconds(config.sensors.stereo.skew);
+      while (stereo_clock.next() + std::max<bt::Nanoseconds>(skew, 0) <= cur.t) {
+        const bt::Nanoseconds t0 = stereo_clock.next();
+        services::StereoFrame f;
+        f.left = cameras->renderGrey(0, poseAt(t0), t0);
+        f.right = cameras->renderGrey(1, poseAt(t0 + skew), t0 + skew);
+        stereo_queue.push_back(std::move(f));
+        stereo_clock.advance();
+      }
+    }
+    if (rgbd_on) {
+      while (rgbd_clock.next() <= cur.t) {
+        const bt::Nanoseconds t = rgbd_clock.next();
+        rgbd_queue.push_back(cameras->renderRgbd(poseAt(t), t, config.enable_labels));
+        rgbd_clock.advance();
       }
     }
     if (config.enable_gripper_feedback) {
@@ -267,7 +305,10 @@ struct Simulator::Impl {
   Eigen::Vector3d wind = Eigen::Vector3d::Zero();
   bool armed = false;
   Snapshot prev, cur;
-  SensorClock imu_clock, pose_clock, gripper_clock;
+  SensorClock imu_clock, pose_clock, gripper_clock, stereo_clock, rgbd_clock;
+  bool stereo_on = false, rgbd_on = false;
+  std::unique_ptr<CameraSensors> cameras;
+  std::deque<Snapshot> history;
   std::vector<services::ImuSample> imu_queue;
   std::vector<services::PoseStamped> pose_queue;
   std::vector<services::StereoFrame> stereo_queue;
@@ -302,6 +343,8 @@ void Simulator::setVehicleState(const services::VehicleState& state) {
   s.angular_velocity = state.angular_velocity;
   impl_->cur = impl_->snapshotNow();
   impl_->prev = impl_->cur;
+  impl_->history.clear();
+  impl_->history.push_back(impl_->cur);
 }
 
 void Simulator::step(bt::Nanoseconds dt) {

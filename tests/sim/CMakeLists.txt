@@ -6,5 +6,6 @@ dronebee_gtest(test_sim
     test_gripper.cpp
     test_config.cpp
     test_determinism.cpp
+    test_render.cpp
   LIBS dronebee_sim
   LABELS sim)

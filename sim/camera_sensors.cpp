@@ -1,0 +1,194 @@
+#include "sim/camera_sensors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sim/camera_model.hpp"
+#include "sim/depth_model.hpp"
+
+namespace dronebee::sim {
+
+namespace {
+
+bool hasDistortion(const services::CameraIntrinsics& k) {
+  return k.k1 != 0 || k.k2 != 0 || k.p1 != 0 || k.p2 != 0 || k.k3 != 0;
+}
+
+/// Inverse of distortNormalised by fixed-point iteration (as OpenCV's undistortPoints does).
+Eigen::Vector2d undistortNormalised(const services::CameraIntrinsics& k, const Eigen::Vector2d& xd) {
+  Eigen::Vector2d x = xd;
+  for (int i = 0; i < 30; ++i) x += xd - distortNormalised(k, x);
+  return x;
+}
+
+std::uint8_t toByte(double linear, double noise) {
+  const double g = 255.0 * std::pow(std::clamp(linear, 0.0, 1.0), 1.0 / 2.2) + noise;
+  return static_cast<std::uint8_t>(std::clamp(std::lround(g), 0L, 255L));
+}
+
+}  // namespace
+
+struct CameraSensors::Channel {
+  CameraParams params;
+  PinholeView canvas;
+  bool distorted = false;
+  std::vector<float> map_x, map_y;  // output pixel -> canvas pixel
+  RenderBuffers buffers;
+  Rng noise;
+
+  Channel(const CameraParams& p, std::uint64_t seed, const char* stream)
+      : params(p), noise(seed, stream) {
+    const services::CameraIntrinsics& k = p.intrinsics;
+    distorted = hasDistortion(k);
+    canvas = PinholeView{k.fx, k.fy, k.cx, k.cy, k.width, k.height};
+    if (!distorted) return;
+    const std::size_t n = static_cast<std::size_t>(k.width * k.height);
+    map_x.resize(n);
+    map_y.resize(n);
+    double u0 = 1e18, u1 = -1e18, v0 = 1e18, v1 = -1e18;
+    for (int y = 0; y < k.height; ++y) {
+      for (int x = 0; x < k.width; ++x) {
+        const Eigen::Vector2d xu =
+            undistortNormalised(k, Eigen::Vector2d((x - k.cx) / k.fx, (y - k.cy) / k.fy));
+        const double u = k.fx * xu.x() + k.cx, v = k.fy * xu.y() + k.cy;
+        map_x[static_cast<std::size_t>(y * k.width + x)] = static_cast<float>(u);
+        map_y[static_cast<std::size_t>(y * k.width + x)] = static_cast<float>(v);
+        u0 = std::min(u0, u);
+        u1 = std::max(u1, u);
+        v0 = std::min(v0, v);
+        v1 = std::max(v1, v);
+      }
+    }
+    // Canvas: same focal length, shifted so that it spans every ideal coordinate (+1 px margin).
+    const double ox = std::floor(u0) - 1, oy = std::floor(v0) - 1;
+    canvas.cx = k.cx - ox;
+    canvas.cy = k.cy - oy;
+    canvas.width = static_cast<int>(std::ceil(u1) - ox) + 2;
+    canvas.height = static_cast<int>(std::ceil(v1) - oy) + 2;
+    for (float& m : map_x) m -= static_cast<float>(ox);
+    for (float& m : map_y) m -= static_cast<float>(oy);
+  }
+
+  /// Colour at output pixel i (bilinear through the lens map).
+  Eigen::Vector3f color(std::size_t i) const {
+    if (!distorted) return buffers.color[i];
+    const float fx = map_x[i], fy = map_y[i];
+    const int x = static_cast<int>(std::floor(fx)), y = static_cast<int>(std::floor(fy));
+    const float ax = fx - x, ay = fy - y;
+    const int w = buffers.width;
+    auto at = [&](int xx, int yy) {
+      xx = std::clamp(xx, 0, buffers.width - 1);
+      yy = std::clamp(yy, 0, buffers.height - 1);
+      return buffers.color[static_cast<std::size_t>(yy * w + xx)];
+    };
+    return (at(x, y) * (1 - ax) + at(x + 1, y) * ax) * (1 - ay) +
+           (at(x, y + 1) * (1 - ax) + at(x + 1, y + 1) * ax) * ay;
+  }
+  /// Canvas index nearest to output pixel i (depth and labels are not blended).
+  std::size_t nearest(std::size_t i) const {
+    if (!distorted) return i;
+    const int x = std::clamp(static_cast<int>(std::lround(map_x[i])), 0, buffers.width - 1);
+    const int y = std::clamp(static_cast<int>(std::lround(map_y[i])), 0, buffers.height - 1);
+    return static_cast<std::size_t>(y * buffers.width + x);
+  }
+};
+
+CameraSensors::CameraSensors(const SensorParams& params, const World& world, std::uint64_t seed)
+    : renderer_(std::make_unique<Renderer>(world, seed)),
+      params_(params),
+      world_(world),
+      depth_rng_(seed, "rgbd.depth") {
+  channels_.push_back(std::make_unique<Channel>(params.stereo.cam0, seed, "cam0"));
+  channels_.push_back(std::make_unique<Channel>(params.stereo.cam1, seed, "cam1"));
+  channels_.push_back(std::make_unique<Channel>(params.rgbd.color, seed, "rgbd.color"));
+}
+
+CameraSensors::~CameraSensors() = default;
+
+services::Image CameraSensors::renderGrey(int camera_index, const services::Pose& body,
+                                          bt::Nanoseconds stamp) {
+  Channel& ch = *channels_.at(static_cast<std::size_t>(camera_index));
+  renderer().render(cameraPose(body, ch.params), ch.canvas, ch.buffers);
+  services::Image img;
+  img.stamp = stamp;
+  img.width = ch.params.intrinsics.width;
+  img.height = ch.params.intrinsics.height;
+  img.channels = 1;
+  img.data.resize(static_cast<std::size_t>(img.width * img.height));
+  for (std::size_t i = 0; i < img.data.size(); ++i) {
+    const Eigen::Vector3f c = ch.color(i);
+    const double luma = 0.299 * c.x() + 0.587 * c.y() + 0.114 * c.z();
+    img.data[i] = toByte(luma, ch.params.read_noise * ch.noise.gaussian());
+  }
+  return img;
+}
+
+services::RgbdFrame CameraSensors::renderRgbd(const services::Pose& body, bt::Nanoseconds stamp,
+                                              bool labels) {
+  Channel& ch = *channels_[2];
+  const CameraPose pose = cameraPose(body, ch.params);
+  renderer().render(pose, ch.canvas, ch.buffers);
+  const int w = ch.params.intrinsics.width, h = ch.params.intrinsics.height;
+  const std::size_t n = static_cast<std::size_t>(w * h);
+  services::RgbdFrame f;
+  f.color.stamp = f.depth.stamp = f.labels.stamp = stamp;
+  f.color.width = f.depth.width = w;
+  f.color.height = f.depth.height = h;
+  f.color.channels = 3;
+  f.color.data.resize(3 * n);
+  std::vector<float> truth(n);
+  std::vector<std::uint16_t> mask(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3f c = ch.color(i);
+    for (int k = 0; k < 3; ++k) f.color.data[3 * i + static_cast<std::size_t>(k)] = toByte(c(k), ch.params.read_noise * ch.noise.gaussian());
+    const std::size_t j = ch.nearest(i);
+    truth[i] = ch.buffers.depth[j];
+    mask[i] = ch.buffers.label[j];
+  }
+  f.depth.data = applyDepthNoise(truth, w, h, params_.rgbd.depth, depth_rng_);
+  if (!labels) return f;
+  f.labels.width = w;
+  f.labels.height = h;
+  const std::size_t apples = world_.apples().size();
+  std::vector<services::AppleBox> boxes(apples);
+  for (std::size_t a = 0; a < apples; ++a) {
+    boxes[a].id = static_cast<int>(a);
+    boxes[a].x_min = w;
+    boxes[a].y_min = h;
+    boxes[a].x_max = boxes[a].y_max = -1;
+  }
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const std::uint16_t id = mask[static_cast<std::size_t>(y * w + x)];
+      if (id == 0 || id > apples) continue;
+      services::AppleBox& b = boxes[id - 1u];
+      b.x_min = std::min(b.x_min, x);
+      b.x_max = std::max(b.x_max, x);
+      b.y_min = std::min(b.y_min, y);
+      b.y_max = std::max(b.y_max, y);
+      ++b.visible_pixels;
+    }
+  }
+  for (std::size_t a = 0; a < apples; ++a) {
+    services::AppleBox& b = boxes[a];
+    if (b.visible_pixels == 0) continue;
+    const int covered = ch.buffers.apple_pixels[a];
+    b.visible_fraction = covered > 0 ? std::min(1.0, static_cast<double>(b.visible_pixels) / covered) : 0.0;
+    b.center_depth = pose.toCamera(world_.apples()[a].center).z();
+    f.labels.boxes.push_back(b);
+  }
+  f.labels.instance_mask = std::move(mask);
+  return f;
+}
+
+std::vector<float> CameraSensors::renderTrueDepth(const services::Pose& body) {
+  Channel& ch = *channels_[2];
+  renderer().render(cameraPose(body, ch.params), ch.canvas, ch.buffers);
+  const std::size_t n = static_cast<std::size_t>(ch.params.intrinsics.width * ch.params.intrinsics.height);
+  std::vector<float> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = ch.buffers.depth[ch.nearest(i)];
+  return out;
+}
+
+}  // namespace dronebee::sim

@@ -1,0 +1,41 @@
+#pragma once
+// The rendering sensors: the stereo pair (grey, global shutter, distortion from calibration,
+// optional capture skew) and the RGB-D camera (colour, registered depth with the D435i-like error
+// model, and ground-truth apple boxes/masks). Each camera renders an undistorted pinhole canvas
+// large enough to cover its distorted field of view, then resamples it through the lens model.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "services/camera_frames.hpp"
+#include "services/geometry.hpp"
+#include "sim/random.hpp"
+#include "sim/renderer.hpp"
+#include "sim/sensor_params.hpp"
+#include "sim/world.hpp"
+
+namespace dronebee::sim {
+
+class CameraSensors {
+ public:
+  CameraSensors(const SensorParams& params, const World& world, std::uint64_t seed);
+  ~CameraSensors();
+
+  /// One grey image from `mount` at the body pose (stereo cameras).
+  services::Image renderGrey(int camera_index, const services::Pose& body, bt::Nanoseconds stamp);
+  /// Colour + depth (+ labels) from the RGB-D camera at the body pose.
+  services::RgbdFrame renderRgbd(const services::Pose& body, bt::Nanoseconds stamp, bool labels);
+  /// Noise-free optical-axis depth (m) of the RGB-D camera, for tests (same geometry as frames).
+  std::vector<float> renderTrueDepth(const services::Pose& body);
+
+ private:
+  struct Channel;
+  const Renderer& renderer() const { return *renderer_; }
+  std::unique_ptr<Renderer> renderer_;
+  std::vector<std::unique_ptr<Channel>> channels_;  // 0 = cam0, 1 = cam1, 2 = RGB-D colour
+  SensorParams params_;
+  const World& world_;
+  Rng depth_rng_;
+};
+
+}  // namespace dronebee::sim
