@@ -34,6 +34,9 @@ NodeStatus MockNode::tick() {
     activation_start_ = now();
   }
   ++ticks_in_activation_;
+  if (first_tick_ < 0) first_tick_ = now();
+  if (behaviour_.switch_after >= 0 && now() - first_tick_ >= behaviour_.switch_after)
+    return complete(behaviour_.then);
   if (!behaviour_.sequence.empty()) {
     const std::size_t i = std::min(sequence_index_, behaviour_.sequence.size() - 1);
     ++sequence_index_;

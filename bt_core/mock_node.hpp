@@ -21,6 +21,7 @@ class MockNode final : public ActionNodeBase {
   std::size_t sequence_index_ = 0;
   int ticks_in_activation_ = 0;
   Nanoseconds activation_start_ = 0;
+  Nanoseconds first_tick_ = -1;
 };
 
 class UnimplementedNode final : public ActionNodeBase {

@@ -80,6 +80,10 @@ MockSet MockSet::fromJson(const std::string& text, const std::string& origin) {
           rule.behaviour.outputs[port] = v.is_string() ? v.get<std::string>() : v.dump();
       } else if (key == "script" && value.is_string()) {
         rule.behaviour.script = value.get<std::string>();
+      } else if (key == "after_ms" && value.is_number() && value.get<double>() >= 0) {
+        rule.behaviour.switch_after = fromMillis(value.get<double>());
+      } else if (key == "then") {
+        rule.behaviour.then = parseStatus(value, where);
       } else if (key == "comment") {
       } else {
         throw BuildError(where, 0, "unknown or ill-typed field \"" + key + "\"");

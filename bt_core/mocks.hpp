@@ -17,7 +17,9 @@
 //   "running_ticks" RUNNING for N ticks of an activation before "status",
 //   "running_ms"    RUNNING until T ms of clock have passed since the activation started,
 //   "outputs"       output ports to write (as text) when the activation completes,
-//   "script"        script to run when the activation completes.
+//   "script"        script to run when the activation completes,
+//   "after_ms", "then"  return "status" until T ms of clock after the node's first tick, then
+//                   "then" (a kill switch pressed 20 s into the mission, say).
 // The first rule that matches a node wins.
 #include <map>
 #include <memory>
@@ -37,6 +39,8 @@ struct MockBehaviour {
   Nanoseconds running_time = 0;
   std::map<std::string, std::string> outputs;
   std::string script;
+  Nanoseconds switch_after = -1;  // < 0: never
+  NodeStatus then = NodeStatus::FAILURE;
 };
 
 struct MockRule {

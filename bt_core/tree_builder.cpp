@@ -77,6 +77,8 @@ void TreeBuilder::build(const std::string& tree_id, const Blackboard::Ptr& root_
   ctx.blackboard_context = root_blackboard->context();
   ctx.blackboard_context->enums = &ctx.enums;
 
+  if (const auto& model = it->second.model)
+    for (const auto& p : model->ports) tree_inputs_.insert(p.name);  // provided by the instance
   subtree_stack_.push_back(tree_id);
   tree_.root_ = buildElement(it->second.element->FirstChildElement(), tree_id, root_blackboard, it->second.file);
   subtree_stack_.pop_back();
@@ -369,6 +371,7 @@ TreeNode* TreeBuilder::buildSubTree(const XMLElement* element, const std::string
 void TreeBuilder::collectWarnings() {
   for (const auto& [entry, use] : key_uses_) {
     if (use.written || use.first_reader.empty() || entry->hasValue()) continue;
+    if (&entry->owner() == tree_.blackboard_.get() && tree_inputs_.count(entry->key())) continue;
     tree_.warnings_.push_back(use.first_reader + " reads {" + entry->key() +
                               "}, which nothing in the tree writes: set it before ticking");
   }

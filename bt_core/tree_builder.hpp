@@ -1,6 +1,7 @@
 #pragma once
 // Internal: turns a <BehaviorTree> into nodes, binding ports and checking the tree as it goes.
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,7 @@ class TreeBuilder {
   };
   std::map<const Entry*, KeyUse> key_uses_;
   std::map<std::string, std::shared_ptr<const NodeManifest>> subtree_manifests_;
+  std::set<std::string> tree_inputs_;  // ports of the tree being built, when it is a subtree model
 };
 
 }  // namespace dronebee::bt

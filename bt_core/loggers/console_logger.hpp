@@ -1,6 +1,8 @@
 #pragma once
-// Prints transitions as they happen: "[  12.340 s] #37 Harvest/Approach/VisualServo RUNNING -> SUCCESS".
+// Prints transitions as they happen: "[  12.340 s] tick 617  Harvest/.../VisualServo  RUNNING -> SUCCESS".
+// Guards that a reactive parent re-checks every tick are printed only when their result changes.
 #include <ostream>
+#include <unordered_map>
 
 #include "bt_core/observer.hpp"
 
@@ -14,6 +16,7 @@ class ConsoleLogger final : public TreeObserver {
  private:
   std::ostream& out_;
   bool show_idle_;
+  std::unordered_map<std::uint16_t, NodeStatus> last_result_;
 };
 
 }  // namespace dronebee::bt

@@ -6,5 +6,6 @@ dronebee_gtest(test_bt_core
     test_ports_and_blackboard.cpp
     test_subtrees_and_xml.cpp
     test_observers_and_mocks.cpp
+    test_harvest_tree.cpp
   LIBS dronebee_bt
   LABELS bt_core conformance)
