@@ -9,6 +9,7 @@ dronebee_library(dronebee_sim
     camera_model.cpp
     camera_sensors.cpp
     config_loader.cpp
+    dataset_writer.cpp
     depth_model.cpp
     disturbances.cpp
     dryden.cpp
@@ -22,6 +23,7 @@ dronebee_library(dronebee_sim
     rotors.cpp
     simulator.cpp
     textures.cpp
+    waypoint_pilot.cpp
     world.cpp
     yaml_reader.cpp
   PUBLIC_LIBS dronebee_services Eigen3::Eigen

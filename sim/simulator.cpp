@@ -437,6 +437,8 @@ double Simulator::totalThrust() const {
 }
 
 double Simulator::hoverThrustPercent() const { return impl_->hoverPercent(); }
+Eigen::Vector3d Simulator::imuAccelBias() const { return impl_->imu.accelBias(); }
+Eigen::Vector3d Simulator::imuGyroBias() const { return impl_->imu.gyroBias(); }
 Eigen::Vector3d Simulator::windAtVehicle() const { return impl_->wind; }
 const SimulatorConfig& Simulator::config() const { return impl_->config; }
 

@@ -132,6 +132,9 @@ class Simulator {
   double totalThrust() const;
   /// The thrust command (%) that holds the current mass in hover at the current battery voltage.
   double hoverThrustPercent() const;
+  /// True IMU biases now (accelerometer m/s^2, gyro rad/s), for datasets' ground truth.
+  Eigen::Vector3d imuAccelBias() const;
+  Eigen::Vector3d imuGyroBias() const;
   /// Wind (mean + turbulence) at the vehicle, world, m/s.
   Eigen::Vector3d windAtVehicle() const;
   const SimulatorConfig& config() const;
