@@ -26,7 +26,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DronebeeTargets)
 
 # ---- One folder, one library (see ARCHITECTURE.md); order follows the dependency arrows ------
-foreach(component bt_core services control estimation sim perception actions conditions ros runtime apps)
+foreach(component bt_core services control estimation sim perception experiments actions conditions ros runtime apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

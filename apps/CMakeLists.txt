@@ -5,7 +5,7 @@ add_executable(dronebee main.cpp cli_args.cpp command_registry.cpp ${DRONEBEE_CO
 target_include_directories(dronebee PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(dronebee PRIVATE dronebee_warnings)
 foreach(lib dronebee_bt dronebee_sim dronebee_control dronebee_estimation dronebee_perception
-            dronebee_actions dronebee_conditions dronebee_ros dronebee_runtime)
+            dronebee_actions dronebee_conditions dronebee_ros dronebee_runtime dronebee_experiments)
   if(TARGET ${lib})
     target_link_libraries(dronebee PRIVATE ${lib})
   endif()

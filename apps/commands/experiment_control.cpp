@@ -8,8 +8,8 @@
 #include "apps/command_registry.hpp"
 
 #ifdef DRONEBEE_HAVE_CONTROL_EXPERIMENTS
-#include "bench/control/control_experiments.hpp"
-#include "bench/control/experiment_report.hpp"
+#include "experiments/control_experiments.hpp"
+#include "experiments/experiment_report.hpp"
 #endif
 
 namespace dronebee::apps {
@@ -23,7 +23,7 @@ int runExperimentControl(const CliArgs& args) {
     throw CliError("unexpected argument '" + args.positionals().front() + "'");
   }
 #ifdef DRONEBEE_HAVE_CONTROL_EXPERIMENTS
-  bench::ExperimentOptions o;
+  experiments::ExperimentOptions o;
   o.seed = static_cast<std::uint64_t>(args.integer("seed", 1));
   o.hover_seconds = args.number("hover-seconds", o.hover_seconds);
   o.pulse_seconds = args.number("pulse-seconds", o.pulse_seconds);
@@ -47,15 +47,15 @@ int runExperimentControl(const CliArgs& args) {
     throw CliError("--hover-seconds must be > 0 and --pulse-seconds >= 100 (six pulses, 15 s apart)");
   }
   const std::string out_dir = args.valueOr("out", "out/control");
-  const std::vector<bench::CaseResult> results = bench::runControlExperiments(o);
-  bench::printResultTable(results, std::cout);
-  bench::writeResultFiles(results, out_dir);
-  if (const auto json = args.value("json")) bench::writeResultJson(results, o, *json);
+  const std::vector<experiments::CaseResult> results = experiments::runControlExperiments(o);
+  experiments::printResultTable(results, std::cout);
+  experiments::writeResultFiles(results, out_dir);
+  if (const auto json = args.value("json")) experiments::writeResultJson(results, o, *json);
   std::cout << "traces, summary.csv and plots in " << out_dir << "\n";
   return 0;
 #else
   std::cerr << args.commandName()
-            << ": this build has no simulator or benchmarks (DRONEBEE_BUILD_BENCH off?)\n";
+            << ": this build has no simulator (dronebee_experiments not built)\n";
   return 2;
 #endif
 }

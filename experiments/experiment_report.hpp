@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "bench/control/control_experiments.hpp"
+#include "experiments/control_experiments.hpp"
 
-namespace dronebee::bench {
+namespace dronebee::experiments {
 
 void printResultTable(const std::vector<CaseResult>& results, std::ostream& out);
 /// summary.csv, <experiment>_<law>_<condition>.csv traces and <experiment>.svg plots in `dir`.
@@ -15,4 +15,4 @@ void writeResultFiles(const std::vector<CaseResult>& results, const std::string&
 void writeResultJson(const std::vector<CaseResult>& results, const ExperimentOptions& options,
                      const std::string& path);
 
-}  // namespace dronebee::bench
+}  // namespace dronebee::experiments

@@ -11,7 +11,7 @@
 #include "estimation/error_state_ekf.hpp"
 #include "sim/simulator.hpp"
 
-namespace dronebee::bench {
+namespace dronebee::experiments {
 
 struct LoopConfig {
   sim::SimulatorConfig sim;
@@ -68,4 +68,4 @@ class ClosedLoop {
   std::vector<LoopSample> samples_;
 };
 
-}  // namespace dronebee::bench
+}  // namespace dronebee::experiments

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "bench/control/closed_loop.hpp"
+#include "experiments/closed_loop.hpp"
 
-namespace dronebee::bench {
+namespace dronebee::experiments {
 
 struct ExperimentOptions {
   std::string vehicle_yaml = "configs/vehicle/drone_bee.yaml";
@@ -48,4 +48,4 @@ struct CaseResult {
 /// Runs the chosen experiments for both laws; throws std::runtime_error on bad configuration.
 std::vector<CaseResult> runControlExperiments(const ExperimentOptions& options);
 
-}  // namespace dronebee::bench
+}  // namespace dronebee::experiments

@@ -1,4 +1,4 @@
-#include "bench/control/control_experiments.hpp"
+#include "experiments/control_experiments.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "services/so3.hpp"
 
-namespace dronebee::bench {
+namespace dronebee::experiments {
 namespace {
 
 using control::ThrustLawKind;
@@ -337,4 +337,4 @@ std::vector<CaseResult> runControlExperiments(const ExperimentOptions& options) 
   return out;
 }
 
-}  // namespace dronebee::bench
+}  // namespace dronebee::experiments

@@ -1,4 +1,4 @@
-#include "bench/control/svg_plot.hpp"
+#include "experiments/svg_plot.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace dronebee::bench {
+namespace dronebee::experiments {
 namespace {
 
 constexpr double kWidth = 900, kPanelHeight = 220, kLeft = 70, kRight = 160, kTop = 40,
@@ -72,4 +72,4 @@ void writeSvgPlot(const std::string& path, const std::string& title, const std::
       << "' text-anchor='middle'>" << x_label << "</text>\n</svg>\n";
 }
 
-}  // namespace dronebee::bench
+}  // namespace dronebee::experiments

@@ -1,4 +1,4 @@
-#include "bench/control/experiment_report.hpp"
+#include "experiments/experiment_report.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,9 +6,9 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "bench/control/svg_plot.hpp"
+#include "experiments/svg_plot.hpp"
 
-namespace dronebee::bench {
+namespace dronebee::experiments {
 namespace {
 
 /// The paper's figures (Kumar & Behera, RA-L 2024) for the rows that have one.
@@ -169,4 +169,4 @@ void writeResultJson(const std::vector<CaseResult>& results, const ExperimentOpt
   out << "  ]\n}\n";
 }
 
-}  // namespace dronebee::bench
+}  // namespace dronebee::experiments

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace dronebee::bench {
+namespace dronebee::experiments {
 
 struct Series {
   std::string label;
@@ -22,4 +22,4 @@ struct Panel {
 void writeSvgPlot(const std::string& path, const std::string& title, const std::string& x_label,
                   const std::vector<Panel>& panels);
 
-}  // namespace dronebee::bench
+}  // namespace dronebee::experiments

@@ -1,10 +1,10 @@
-#include "bench/control/closed_loop.hpp"
+#include "experiments/closed_loop.hpp"
 
 #include <cmath>
 
 #include "control/lee_attitude.hpp"
 
-namespace dronebee::bench {
+namespace dronebee::experiments {
 
 ClosedLoop::ClosedLoop(const LoopConfig& config)
     : config_(config),
@@ -48,4 +48,4 @@ void ClosedLoop::step() {
   samples_.push_back(s);
 }
 
-}  // namespace dronebee::bench
+}  // namespace dronebee::experiments
