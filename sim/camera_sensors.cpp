@@ -22,8 +22,19 @@ Eigen::Vector2d undistortNormalised(const services::CameraIntrinsics& k, const E
   return x;
 }
 
+/// Display gamma (1/2.2) as a table: linear 0..1 in 4096 steps -> 0..255.
+const std::vector<float>& gammaTable() {
+  static const std::vector<float> table = [] {
+    std::vector<float> t(4097);
+    for (int i = 0; i <= 4096; ++i) t[static_cast<std::size_t>(i)] = static_cast<float>(255.0 * std::pow(i / 4096.0, 1.0 / 2.2));
+    return t;
+  }();
+  return table;
+}
+
 std::uint8_t toByte(double linear, double noise) {
-  const double g = 255.0 * std::pow(std::clamp(linear, 0.0, 1.0), 1.0 / 2.2) + noise;
+  const int i = static_cast<int>(std::clamp(linear, 0.0, 1.0) * 4096.0 + 0.5);
+  const double g = gammaTable()[static_cast<std::size_t>(i)] + noise;
   return static_cast<std::uint8_t>(std::clamp(std::lround(g), 0L, 255L));
 }
 
@@ -35,7 +46,7 @@ struct CameraSensors::Channel {
   bool distorted = false;
   std::vector<float> map_x, map_y;  // output pixel -> canvas pixel
   RenderBuffers buffers;
-  Rng noise;
+  PixelNoise noise;
 
   Channel(const CameraParams& p, std::uint64_t seed, const char* stream)
       : params(p), noise(seed, stream) {
@@ -98,7 +109,7 @@ CameraSensors::CameraSensors(const SensorParams& params, const World& world, std
     : renderer_(std::make_unique<Renderer>(world, seed)),
       params_(params),
       world_(world),
-      depth_rng_(seed, "rgbd.depth") {
+      depth_noise_(seed, "rgbd.depth") {
   channels_.push_back(std::make_unique<Channel>(params.stereo.cam0, seed, "cam0"));
   channels_.push_back(std::make_unique<Channel>(params.stereo.cam1, seed, "cam1"));
   channels_.push_back(std::make_unique<Channel>(params.rgbd.color, seed, "rgbd.color"));
@@ -146,7 +157,7 @@ services::RgbdFrame CameraSensors::renderRgbd(const services::Pose& body, bt::Na
     truth[i] = ch.buffers.depth[j];
     mask[i] = ch.buffers.label[j];
   }
-  f.depth.data = applyDepthNoise(truth, w, h, params_.rgbd.depth, depth_rng_);
+  f.depth.data = applyDepthNoise(truth, w, h, params_.rgbd.depth, depth_noise_);
   if (!labels) return f;
   f.labels.width = w;
   f.labels.height = h;

@@ -35,7 +35,7 @@ class CameraSensors {
   std::vector<std::unique_ptr<Channel>> channels_;  // 0 = cam0, 1 = cam1, 2 = RGB-D colour
   SensorParams params_;
   const World& world_;
-  Rng depth_rng_;
+  PixelNoise depth_noise_;
 };
 
 }  // namespace dronebee::sim

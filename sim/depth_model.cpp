@@ -5,7 +5,7 @@
 namespace dronebee::sim {
 
 std::vector<float> applyDepthNoise(const std::vector<float>& truth, int width, int height,
-                                   const DepthNoiseParams& p, Rng& rng) {
+                                   const DepthNoiseParams& p, PixelNoise& rng) {
   std::vector<float> out(truth.size(), 0.0f);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
@@ -27,10 +27,10 @@ std::vector<float> applyDepthNoise(const std::vector<float>& truth, int width, i
       }
       double value = z;
       if (jump > p.edge_threshold) {
-        const double r = rng.uniform(0.0, 1.0);
+        const double r = rng.uniform();
         if (r < p.edge_invalid_prob) continue;
-        if (r < p.edge_invalid_prob + p.edge_flying_prob) value = z + rng.uniform(0.0, 1.0) * (other - z);
-      } else if (rng.chance(p.dropout_prob)) {
+        if (r < p.edge_invalid_prob + p.edge_flying_prob) value = z + rng.uniform() * (other - z);
+      } else if (p.dropout_prob > 0 && rng.uniform() < p.dropout_prob) {
         continue;
       }
       out[i] = static_cast<float>(value + depthSigma(p, value) * rng.gaussian());

@@ -15,6 +15,6 @@ inline double depthSigma(const DepthNoiseParams& p, double z) { return p.coeff *
 
 /// `truth`: row-major optical-axis depth (m), +inf or <= 0 where nothing was hit.
 std::vector<float> applyDepthNoise(const std::vector<float>& truth, int width, int height,
-                                   const DepthNoiseParams& params, Rng& rng);
+                                   const DepthNoiseParams& params, PixelNoise& noise);
 
 }  // namespace dronebee::sim

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <random>
 #include <string_view>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -39,6 +40,30 @@ class Rng {
  private:
   std::mt19937_64 engine_;
   std::normal_distribution<double> normal_;
+};
+
+/// Cheap per-pixel noise for the image sensors: a xorshift64* stream indexing a table of 64 Ki
+/// seeded standard normals (exact N(0,1) marginals; successive draws are independent while the
+/// stream does not revisit a state, i.e. for 2^64 draws). Also uniform draws. Deterministic.
+class PixelNoise {
+ public:
+  PixelNoise(std::uint64_t seed, std::string_view stream) : state_(streamSeed(seed, stream) | 1ull) {
+    Rng rng(seed, stream);
+    table_.resize(1u << 16);
+    for (float& v : table_) v = static_cast<float>(rng.gaussian());
+  }
+  std::uint64_t bits() {
+    state_ ^= state_ >> 12;
+    state_ ^= state_ << 25;
+    state_ ^= state_ >> 27;
+    return state_ * 0x2545F4914F6CDD1Dull;
+  }
+  float gaussian() { return table_[bits() >> 48]; }
+  double uniform() { return static_cast<double>(bits() >> 11) * (1.0 / 9007199254740992.0); }
+
+ private:
+  std::uint64_t state_;
+  std::vector<float> table_;
 };
 
 }  // namespace dronebee::sim

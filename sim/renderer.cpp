@@ -138,10 +138,26 @@ void Renderer::drawTriangle(const Triangle& t, const CameraPose& pose, const Pin
     const double a0 = (sy[1] - sy[2]) * inv_area;
     const double a1 = (sy[2] - sy[0]) * inv_area;
     for (int y = y0; y <= y1; ++y) {
-      double w0 = ((sx[1] - x0) * (sy[2] - y) - (sx[2] - x0) * (sy[1] - y)) * inv_area;
-      double w1 = ((sx[2] - x0) * (sy[0] - y) - (sx[0] - x0) * (sy[2] - y)) * inv_area;
+      // Scanline span of the triangle on this row (+-1 px; the edge tests below stay exact), so
+      // long thin laths do not cost their whole bounding box.
+      double lo = 1e18, hi = -1e18;
+      for (int e = 0; e < 3; ++e) {
+        const int f = (e + 1) % 3;
+        if ((sy[e] <= y && sy[f] >= y) || (sy[f] <= y && sy[e] >= y)) {
+          const double dy = sy[f] - sy[e];
+          const double xe = std::abs(dy) < 1e-12 ? std::min(sx[e], sx[f]) : sx[e] + (y - sy[e]) * (sx[f] - sx[e]) / dy;
+          const double xf = std::abs(dy) < 1e-12 ? std::max(sx[e], sx[f]) : xe;
+          lo = std::min(lo, xe);
+          hi = std::max(hi, xf);
+        }
+      }
+      const int xs = std::max(x0, static_cast<int>(std::floor(lo)) - 1);
+      const int xe = std::min(x1, static_cast<int>(std::ceil(hi)) + 1);
+      if (xs > xe) continue;
+      double w0 = ((sx[1] - xs) * (sy[2] - y) - (sx[2] - xs) * (sy[1] - y)) * inv_area;
+      double w1 = ((sx[2] - xs) * (sy[0] - y) - (sx[0] - xs) * (sy[2] - y)) * inv_area;
       const std::size_t row = static_cast<std::size_t>(y * view.width);
-      for (int x = x0; x <= x1; ++x, w0 += a0, w1 += a1) {
+      for (int x = xs; x <= xe; ++x, w0 += a0, w1 += a1) {
         const double w2 = 1.0 - w0 - w1;
         if (w0 < 0 || w1 < 0 || w2 < 0) continue;
         const double izp = w0 * iz[0] + w1 * iz[1] + w2 * iz[2];
@@ -151,8 +167,8 @@ void Renderer::drawTriangle(const Triangle& t, const CameraPose& pose, const Pin
         const double u = (w0 * uz[0] + w1 * uz[1] + w2 * uz[2]) / izp;
         const double vv = (w0 * vz[0] + w1 * vz[1] + w2 * vz[2]) / izp;
         if (t.leaf) {
-          // Pointed leaf outline: |v - 1/2| < 1/2 sin(pi u)^0.8.
-          const double half = 0.5 * std::pow(std::max(0.0, std::sin(M_PI * u)), 0.8);
+          // Pointed leaf outline: |v - 1/2| < 1/2 sqrt(4 u (1 - u)) (1.15 - 0.3 u), tip at u = 1.
+          const double half = 0.5 * std::sqrt(std::max(0.0, 4 * u * (1 - u))) * (1.15 - 0.3 * u);
           if (std::abs(vv - 0.5) > half) continue;
         }
         out.depth[idx] = z;

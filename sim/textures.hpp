@@ -9,17 +9,17 @@
 
 namespace dronebee::sim {
 
-/// Square RGB texture, linear 0..1 floats, sampled with wrap-around (nearest texel).
+/// Square RGB texture (size a power of two), linear 0..1 floats, sampled with wrap-around
+/// (nearest texel; the wrap is a bit mask).
 struct Texture {
   int size = 0;
   std::vector<Eigen::Vector3f> texels;
   const Eigen::Vector3f& at(double u, double v) const {
-    const int n = size;
-    int x = static_cast<int>(u * n) % n;
-    int y = static_cast<int>(v * n) % n;
-    if (x < 0) x += n;
-    if (y < 0) y += n;
-    return texels[static_cast<std::size_t>(y * n + x)];
+    const int mask = size - 1;
+    // The offset keeps the truncation a floor for |u|, |v| < 2^20 repeats.
+    const int x = static_cast<int>(u * size + 1048576.0 * size) & mask;
+    const int y = static_cast<int>(v * size + 1048576.0 * size) & mask;
+    return texels[static_cast<std::size_t>(y * size + x)];
   }
 };
 

@@ -21,7 +21,8 @@ std::string resolveConfig(const std::string& given, const std::string& kind) {
   if (fs::exists(given)) return given;
   const std::string by_name = "configs/" + kind + "/" + given + ".yaml";
   if (fs::exists(by_name)) return by_name;
-  throw CliError(kind + " '" + given + "': no such file (tried " + given + " and " + by_name + ")");
+  const std::string what = kind == "worlds" ? "world" : kind;
+  throw CliError(what + " '" + given + "': no such file (tried " + given + " and " + by_name + ")");
 }
 
 sim::SimulatorConfig loadConfig(const CliArgs& args) {

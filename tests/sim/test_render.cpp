@@ -127,7 +127,7 @@ TEST(SimCamera, DepthNoiseGrowsWithTheSquareOfDepthAsModelled) {
 
 TEST(SimCamera, DepthTooNearOrTooFarIsInvalid) {
   DepthNoiseParams p = defaultConfig().sensors.rgbd.depth;
-  Rng rng(1, "t");
+  PixelNoise rng(1, "t");
   const std::vector<float> truth = {0.1f, 0.2f, 5.0f, 9.0f};
   for (float d : applyDepthNoise(truth, 4, 1, p, rng)) EXPECT_EQ(d, 0.0f);
 }
