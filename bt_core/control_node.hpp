@@ -15,6 +15,7 @@ class ControlNode : public TreeNode {
   void addChild(TreeNode* child) { children_.push_back(child); }
   std::size_t childrenCount() const { return children_.size(); }
   std::vector<TreeNode*> children() const override { return children_; }
+  ControlNode* asControl() final { return this; }
 
  protected:
   void halt() override { resetChildren(); }
@@ -35,6 +36,7 @@ class DecoratorNode : public TreeNode {
   void setChild(TreeNode* child) { child_ = child; }
   TreeNode* child() const { return child_; }
   std::vector<TreeNode*> children() const override { return {child_}; }
+  DecoratorNode* asDecorator() final { return this; }
 
  protected:
   void halt() override { resetChild(); }

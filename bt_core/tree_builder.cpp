@@ -17,7 +17,7 @@ namespace {
 constexpr const char* kPreAttributes[] = {"_failureIf", "_successIf", "_skipIf", "_while"};
 constexpr const char* kPostAttributes[] = {"_onHalted", "_onFailure", "_onSuccess", "_post"};
 
-bool isExplicitTag(const std::string& tag) {
+bool isExplicitTag(std::string_view tag) {
   return tag == "Action" || tag == "Condition" || tag == "Control" || tag == "Decorator";
 }
 
@@ -101,6 +101,9 @@ Entry& TreeBuilder::declareKey(const Blackboard::Ptr& bb, const std::string& key
 }
 
 void TreeBuilder::compileConditions(const XMLElement* element, NodeConfig& config, const Location& where) {
+  bool any = false;
+  for (const XMLAttribute* a = element->FirstAttribute(); a && !any; a = a->Next()) any = a->Name()[0] == '_';
+  if (!any) return;
   auto compile = [&](const char* attr) -> std::shared_ptr<const Script> {
     const char* code = element->Attribute(attr);
     if (!code) return nullptr;
@@ -115,8 +118,10 @@ void TreeBuilder::compileConditions(const XMLElement* element, NodeConfig& confi
       throw BuildError(where.file, where.line, std::string(attr) + ": " + e.what());
     }
   };
-  for (std::size_t i = 0; i < config.pre.size(); ++i) config.pre[i] = compile(kPreAttributes[i]);
-  for (std::size_t i = 0; i < config.post.size(); ++i) config.post[i] = compile(kPostAttributes[i]);
+  auto conditions = std::make_shared<NodeConditions>();
+  for (std::size_t i = 0; i < conditions->pre.size(); ++i) conditions->pre[i] = compile(kPreAttributes[i]);
+  for (std::size_t i = 0; i < conditions->post.size(); ++i) conditions->post[i] = compile(kPostAttributes[i]);
+  config.conditions = std::move(conditions);
 }
 
 void TreeBuilder::checkChildren(const XMLElement* element, const NodeManifest& m, const Location& where) {
@@ -201,12 +206,13 @@ std::vector<PortBinding> TreeBuilder::bindPorts(const XMLElement* element, const
 TreeNode* TreeBuilder::buildElement(const XMLElement* element, const std::string& parent_path,
                                     const Blackboard::Ptr& bb, const std::string& file) {
   const Location where{file, element->GetLineNum()};
-  const std::string tag = element->Name();
+  const std::string_view tag = element->Name();
   if (tag == "SubTree") return buildSubTree(element, parent_path, bb, file);
-  std::string id = tag;
+  std::string id(tag);
   if (isExplicitTag(tag)) {
     const char* explicit_id = element->Attribute("ID");
-    if (!explicit_id || !*explicit_id) throw BuildError(file, where.line, "<" + tag + "> needs an ID attribute");
+    if (!explicit_id || !*explicit_id)
+      throw BuildError(file, where.line, "<" + std::string(tag) + "> needs an ID attribute");
     id = explicit_id;
   }
   const char* name_attr = element->Attribute("name");
@@ -229,7 +235,8 @@ TreeNode* TreeBuilder::buildElement(const XMLElement* element, const std::string
     throw BuildError(file, where.line, "unknown node '" + id + "'" + suggestion(closestNames(id, names)));
   }
   if (isExplicitTag(tag) && tag != toString(manifest->kind))
-    throw BuildError(file, where.line, "'" + id + "' is a " + std::string(toString(manifest->kind)) + ", not a " + tag);
+    throw BuildError(file, where.line,
+                     "'" + id + "' is a " + std::string(toString(manifest->kind)) + ", not a " + std::string(tag));
   const MockRule* mock = factory_.mocks ? factory_.mocks->match(id, path) : nullptr;
   if (!mock && !builder && !factory_.allow_unimplemented)
     throw BuildError(file, where.line,
@@ -261,10 +268,10 @@ TreeNode* TreeBuilder::buildElement(const XMLElement* element, const std::string
   }
   if (mock) return node;  // a mock replaces the whole subtree below it
 
-  if (auto* control = dynamic_cast<ControlNode*>(node)) {
+  if (auto* control = node->asControl()) {
     for (const XMLElement* c = element->FirstChildElement(); c; c = c->NextSiblingElement())
       control->addChild(buildElement(c, path, bb, file));
-  } else if (auto* decorator = dynamic_cast<DecoratorNode*>(node)) {
+  } else if (auto* decorator = node->asDecorator()) {
     decorator->setChild(buildElement(element->FirstChildElement(), path, bb, file));
   } else if (childCount(element) > 0) {
     throw BuildError(file, where.line, id + " is a leaf and cannot have children");

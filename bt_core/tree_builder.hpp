@@ -17,7 +17,7 @@ class TreeBuilder {
 
  private:
   struct Location {
-    std::string file;
+    const std::string& file;  // outlives the build
     int line = 0;
   };
   TreeNode* buildElement(const tinyxml2::XMLElement* element, const std::string& parent_path,

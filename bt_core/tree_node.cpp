@@ -12,8 +12,10 @@ const PortInfo* NodeManifest::findPort(std::string_view port) const {
 
 TreeNode::TreeNode(std::string name, NodeConfig config)
     : name_(std::move(name)), config_(std::move(config)) {
-  for (const auto& s : config_.pre) has_pre_ |= static_cast<bool>(s);
-  for (const auto& s : config_.post) has_post_ |= static_cast<bool>(s);
+  if (const auto& c = config_.conditions) {
+    for (const auto& s : c->pre) has_pre_ |= static_cast<bool>(s);
+    for (const auto& s : c->post) has_post_ |= static_cast<bool>(s);
+  }
 }
 
 TreeNode::~TreeNode() = default;
@@ -28,7 +30,7 @@ void TreeNode::runScript(const Script& script) { script.evaluate(); }
 
 bool TreeNode::checkPreConditions(NodeStatus& out) {
   auto script = [this](PreCondition c) -> const Script* {
-    return config_.pre[static_cast<std::size_t>(c)].get();
+    return config_.conditions->pre[static_cast<std::size_t>(c)].get();
   };
   if (status_ == NodeStatus::IDLE) {
     if (auto* s = script(PreCondition::FailureIf); s && s->evaluateBool()) {
@@ -59,7 +61,7 @@ bool TreeNode::checkPreConditions(NodeStatus& out) {
 
 void TreeNode::runPostConditions(NodeStatus s) {
   auto run = [this](PostCondition c) {
-    if (const auto& script = config_.post[static_cast<std::size_t>(c)]) runScript(*script);
+    if (const auto& script = config_.conditions->post[static_cast<std::size_t>(c)]) runScript(*script);
   };
   if (s == NodeStatus::SUCCESS) run(PostCondition::OnSuccess);
   else if (s == NodeStatus::FAILURE) run(PostCondition::OnFailure);
@@ -91,8 +93,9 @@ void TreeNode::haltNode() {
   if (status_ == NodeStatus::RUNNING) {
     try {
       halt();
-      if (const auto& s = config_.post[static_cast<std::size_t>(PostCondition::OnHalted)])
-        runScript(*s);
+      if (has_post_)
+        if (const auto& s = config_.conditions->post[static_cast<std::size_t>(PostCondition::OnHalted)])
+          runScript(*s);
     } catch (const NodeError&) {
       throw;
     } catch (...) {

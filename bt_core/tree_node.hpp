@@ -58,6 +58,11 @@ struct NodeManifest {
 enum class PreCondition { FailureIf = 0, SuccessIf, SkipIf, While, Count };
 enum class PostCondition { OnHalted = 0, OnFailure, OnSuccess, Post, Count };
 
+struct NodeConditions {
+  std::array<std::shared_ptr<const Script>, static_cast<std::size_t>(PreCondition::Count)> pre;
+  std::array<std::shared_ptr<const Script>, static_cast<std::size_t>(PostCondition::Count)> post;
+};
+
 struct NodeConfig {
   Blackboard::Ptr blackboard;
   std::vector<PortBinding> ports;
@@ -68,8 +73,8 @@ struct NodeConfig {
   std::string file;
   int line = 0;
   std::string description;
-  std::array<std::shared_ptr<const Script>, static_cast<std::size_t>(PreCondition::Count)> pre;
-  std::array<std::shared_ptr<const Script>, static_cast<std::size_t>(PostCondition::Count)> post;
+  /// The _skipIf ... _post scripts; null when the node has none (most nodes).
+  std::shared_ptr<const NodeConditions> conditions;
 };
 
 class TreeNode {
@@ -116,6 +121,9 @@ class TreeNode {
 
   /// Children, for visitors (empty for leaves).
   virtual std::vector<TreeNode*> children() const { return {}; }
+  /// Cheap downcasts for the builder (dynamic_cast showed up in build-time profiles).
+  virtual class ControlNode* asControl() { return nullptr; }
+  virtual class DecoratorNode* asDecorator() { return nullptr; }
 
  protected:
   virtual NodeStatus tick() = 0;

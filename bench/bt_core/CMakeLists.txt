@@ -1,0 +1,2 @@
+add_executable(bench_bt_core bench_tick.cpp)
+target_link_libraries(bench_bt_core PRIVATE dronebee_bt benchmark::benchmark dronebee_warnings)
