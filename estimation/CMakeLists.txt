@@ -8,8 +8,20 @@ set(DRONEBEE_ESTIMATION_EKF_SOURCES
   error_state_ekf.cpp
   ekf_config.cpp)
 
+# The fruit instance map (issue 5): instances, OctoMap occupancy of the rig, target policies.
+find_package(octomap REQUIRED)
+set(DRONEBEE_ESTIMATION_FRUIT_MAP_SOURCES
+  fruit_instance_map.cpp
+  fruit_map_io.cpp
+  fruit_map_service.cpp
+  rig_occupancy.cpp
+  target_selection.cpp)
+
 dronebee_library(dronebee_estimation
   SOURCES
     ${DRONEBEE_ESTIMATION_EKF_SOURCES}
+    ${DRONEBEE_ESTIMATION_FRUIT_MAP_SOURCES}
   PUBLIC_LIBS dronebee_services Eigen3::Eigen
-  PRIVATE_LIBS yaml-cpp)
+  PRIVATE_LIBS yaml-cpp ${OCTOMAP_LIBRARIES})
+# OctoMap's headers stay private: only rig_occupancy.cpp includes them.
+target_include_directories(dronebee_estimation SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

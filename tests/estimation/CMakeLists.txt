@@ -6,3 +6,11 @@ dronebee_gtest(test_estimation
     test_ekf_config.cpp
   LIBS dronebee_estimation
   LABELS unit)
+
+# The fruit instance map, its occupancy and target selection (issue 5).
+dronebee_gtest(test_fruit_map
+  SOURCES
+    test_fruit_map.cpp
+    test_target_selection.cpp
+  LIBS dronebee_estimation
+  LABELS unit)
