@@ -21,12 +21,16 @@ set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Debian python3 (catkin)")
 
 option(DRONEBEE_BUILD_TESTS "Build the unit, conformance and integration tests" ON)
 option(DRONEBEE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(DRONEBEE_WITH_ROS "Build the ROS 1 layer (ros/) and its tests" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DronebeeTargets)
 
 # ---- One folder, one library (see ARCHITECTURE.md); order follows the dependency arrows ------
 foreach(component bt_core services control estimation sim perception experiments actions conditions ros runtime apps)
+  if(component STREQUAL "ros" AND NOT DRONEBEE_WITH_ROS)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

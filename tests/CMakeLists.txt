@@ -1,6 +1,9 @@
 find_package(GTest REQUIRED)
 # Tests mirror the source folders: tests/<component>/ holds the tests of <component>/.
-foreach(component bt_core services control estimation sim perception actions conditions ros runtime apps integration)
+foreach(component bt_core services control estimation sim perception actions conditions ros runtime apps fuzz integration)
+  if(component STREQUAL "ros" AND NOT DRONEBEE_WITH_ROS)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

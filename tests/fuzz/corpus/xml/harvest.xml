@@ -1,0 +1,46 @@
+<?xml version="1.0"?>
+<!-- The harvesting mission (Kumar & Behera, RA-L 2024, state machine of Fig. 2): arm, take off,
+     hover at 1 m, then detect, select, pick and deliver apples until none is left; land and
+     disarm. Reactive guards (kill switch, battery, localization health) are checked on every
+     tick and land the drone safely when one fails. -->
+<root BTCPP_format="4" main_tree_to_execute="Harvest">
+  <include path="harvest_nodes.xml"/>
+  <include path="subtrees/pick_fruit.xml"/>
+  <include path="subtrees/safe_landing.xml"/>
+
+  <BehaviorTree ID="Harvest">
+    <Sequence name="mission">
+      <Script code="harvested := 0; failed_attempts := 0; aborted := false; airborne := false"/>
+      <ReactiveFallback name="guarded_or_land">
+        <ReactiveSequence name="guarded" _skipIf="aborted">
+          <KillSwitchReleased/>
+          <BatteryAbove percent="25"/>
+          <LocalizationHealthy _skipIf="!airborne"/>
+          <Sequence name="flight">
+            <ArmMotors/>
+            <TakeOff altitude="1.0" _onSuccess="airborne := true"/>
+            <Hover altitude="1.0" tolerance="0.05" stable_time="2.0"/>
+            <SubTree ID="HarvestLoop" _autoremap="true"/>
+            <Land/>
+            <Disarm _onSuccess="airborne := false"/>
+          </Sequence>
+        </ReactiveSequence>
+        <SubTree ID="SafeLanding" _autoremap="true"/>
+      </ReactiveFallback>
+    </Sequence>
+  </BehaviorTree>
+
+  <!-- Detect and pick until SelectTarget finds no apple left: KeepRunningUntilFailure loops on
+       success, and the Inverter turns "no target left" into this subtree's SUCCESS. -->
+  <BehaviorTree ID="HarvestLoop">
+    <Inverter>
+      <KeepRunningUntilFailure>
+        <Sequence name="next_fruit">
+          <DetectFruit min_confidence="0.5" count="{apples_left}"/>
+          <SelectTarget policy="nearest" target="{target}"/>
+          <SubTree ID="PickFruit" name="pick" target="{target}" _autoremap="true"/>
+        </Sequence>
+      </KeepRunningUntilFailure>
+    </Inverter>
+  </BehaviorTree>
+</root>
