@@ -1,0 +1,21 @@
+#pragma once
+// Where the jaw is: the off-centre gripper sits at the end of an arm along the body x (roll) axis.
+// Visual servoing aligns the jaw centre, not the airframe, with the apple.
+#include <Eigen/Geometry>
+
+namespace dronebee::services {
+
+struct VehicleGeometry {
+  Eigen::Vector3d jaw_center_body = Eigen::Vector3d(0.84, 0.0, -0.05);  // m, body FLU
+  Eigen::Vector3d camera_body = Eigen::Vector3d(0.20, 0.0, 0.05);      // m, RGB-D camera, body
+
+  Eigen::Vector3d jawInWorld(const Eigen::Vector3d& position, const Eigen::Quaterniond& q) const {
+    return position + q * jaw_center_body;
+  }
+  /// Airframe position that puts the jaw at `jaw_world` with heading `yaw` (level flight).
+  Eigen::Vector3d airframeForJaw(const Eigen::Vector3d& jaw_world, double yaw) const {
+    return jaw_world - Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * jaw_center_body;
+  }
+};
+
+}  // namespace dronebee::services
