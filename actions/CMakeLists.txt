@@ -1,0 +1,24 @@
+# Harvesting actions and the registration of every harvesting leaf (actions and conditions).
+# Depends on bt_core, services and dronebee_conditions only (ARCHITECTURE.md).
+dronebee_library(dronebee_actions
+  SOURCES
+    timed_action.cpp
+    fly_to_action.cpp
+    gripper_action.cpp
+    arm_motors.cpp
+    take_off.cpp
+    hover.cpp
+    detect_fruit.cpp
+    select_target.cpp
+    open_gripper.cpp
+    visual_servo.cpp
+    grasp.cpp
+    retreat.cpp
+    deliver.cpp
+    release.cpp
+    return_to_hover.cpp
+    land.cpp
+    disarm.cpp
+    mark_target.cpp
+    register_harvest_nodes.cpp
+  PUBLIC_LIBS dronebee_bt dronebee_services dronebee_conditions)

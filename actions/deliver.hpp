@@ -1,0 +1,19 @@
+#pragma once
+#include "actions/fly_to_action.hpp"
+
+namespace dronebee::actions {
+
+/// Flies the airframe to the delivery `spot` (x;y;z, world) keeping the current heading.
+/// FAILURE when the spot is not three numbers. Halt or timeout holds position.
+class Deliver final : public LeafAction<Deliver, FlyToAction> {
+ public:
+  static constexpr const char* kDescription = "fly to the delivery spot";
+  static constexpr conditions::ServiceSet kServices = conditions::kNeedFlight | conditions::kNeedLocalization;
+  using LeafAction::LeafAction;
+  static bt::PortsList providedPorts();
+
+ protected:
+  std::optional<Goal> goal(std::string& why) override;
+};
+
+}  // namespace dronebee::actions

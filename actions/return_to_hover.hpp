@@ -1,0 +1,21 @@
+#pragma once
+#include "actions/fly_to_action.hpp"
+
+namespace dronebee::actions {
+
+/// Flies back to the observation pose: x, y, z and yaw from `observation` (by default
+/// {observation_pose}, which Hover writes where it settled), with z replaced by `altitude` when
+/// that port is set. FAILURE when no observation pose is known (no Hover ran and none was given).
+/// Halt or timeout holds position.
+class ReturnToHover final : public LeafAction<ReturnToHover, FlyToAction> {
+ public:
+  static constexpr const char* kDescription = "go back to the observation pose (where Hover settled)";
+  static constexpr conditions::ServiceSet kServices = conditions::kNeedFlight;
+  using LeafAction::LeafAction;
+  static bt::PortsList providedPorts();
+
+ protected:
+  std::optional<Goal> goal(std::string& why) override;
+};
+
+}  // namespace dronebee::actions

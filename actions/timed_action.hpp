@@ -1,0 +1,65 @@
+#pragma once
+// Base of the asynchronous harvesting leaves. A TimedAction never blocks: start() issues the
+// commands on the first tick, update() watches the services on the following ones. Every timed
+// action has a `timeout` port (s, measured with the tick clock, now()): when update() is still
+// RUNNING at or after the deadline the action makes the vehicle safe and fails. A halt makes the
+// vehicle safe too. What "safe" means is each leaf's makeSafe() (holdPosition() for motion,
+// freezing the jaw for the gripper, carrying on descending for Land).
+//
+// Derived leaves inherit the constructor through LeafAction, which checks the services they
+// declare in `static constexpr conditions::ServiceSet kServices` when the tree is built:
+//   class TakeOff final : public LeafAction<TakeOff> { public: using LeafAction::LeafAction; ... };
+#include <string>
+
+#include "bt_core/leaf_nodes.hpp"
+#include "conditions/leaf_services.hpp"
+
+namespace dronebee::actions {
+
+class TimedAction : public bt::StatefulActionNode {
+ public:
+  TimedAction(const std::string& name, bt::NodeConfig config, const services::MissionServices& services,
+              conditions::ServiceSet needs);
+
+  /// Why the last activation failed (empty after a success or while running).
+  const std::string& failureReason() const { return failure_; }
+
+  /// The `timeout` port every timed action declares.
+  static bt::PortInfo timeoutPort(double default_seconds);
+
+ protected:
+  /// First tick: read the ports, issue the commands. May finish at once.
+  virtual bt::NodeStatus start() = 0;
+  /// Every later tick while RUNNING.
+  virtual bt::NodeStatus update() = 0;
+  /// Leave the vehicle safe: on halt, on timeout, and from failSafe().
+  virtual void makeSafe() = 0;
+
+  /// Records `why` and returns FAILURE.
+  bt::NodeStatus fail(std::string why);
+  /// makeSafe(), then fail(why).
+  bt::NodeStatus failSafe(std::string why);
+  conditions::LeafServices& srv() { return services_; }
+  /// Seconds since this activation started (tick clock).
+  double elapsed() const;
+
+ private:
+  bt::NodeStatus onStart() final;
+  bt::NodeStatus onRunning() final;
+  void onHalted() final;
+
+  conditions::LeafServices services_;
+  bt::Nanoseconds started_ = 0;
+  double timeout_ = 0.0;
+  std::string failure_;
+};
+
+/// Passes Derived::kServices to Base (TimedAction or one of its refinements).
+template <class Derived, class Base = TimedAction>
+class LeafAction : public Base {
+ public:
+  LeafAction(const std::string& name, bt::NodeConfig config, const services::MissionServices& services)
+      : Base(name, std::move(config), services, Derived::kServices) {}
+};
+
+}  // namespace dronebee::actions

@@ -1,0 +1,38 @@
+#pragma once
+#include "actions/timed_action.hpp"
+
+namespace dronebee::actions {
+
+/// Approaches apple `target` so that the JAW centre (0.84 m ahead of the airframe) comes to the
+/// apple centre, `standoff` short of it along the heading. Every tick it reads the target from
+/// perception (the colour track, or the instance map's fused estimate while the track is lost)
+/// and flies a per-axis setpoint: x in velocity mode toward the goal (speed proportional to the
+/// jaw's x error, at most `approach_speed`), y and z in position mode where they align the jaw,
+/// yaw held at the heading it started with. SUCCESS when the jaw has been within `tolerance` on
+/// every axis for `stable_time` (then it holds position). FAILURE when perception cannot track the
+/// id or loses the target altogether (no track and no map estimate): it holds position. Every
+/// exit, halt and timeout included, stops tracking; halt and timeout hold position.
+class VisualServo final : public LeafAction<VisualServo> {
+ public:
+  static constexpr const char* kDescription =
+      "bring the jaw to the target apple: velocity in x, position in y and z";
+  static constexpr conditions::ServiceSet kServices =
+      conditions::kNeedFlight | conditions::kNeedLocalization | conditions::kNeedPerception;
+  /// Slow-down gain of the x velocity near the goal [1/s].
+  static constexpr double kApproachGain = 1.0;
+  using LeafAction::LeafAction;
+  static bt::PortsList providedPorts();
+
+ protected:
+  bt::NodeStatus start() override;
+  bt::NodeStatus update() override;
+  void makeSafe() override;
+
+ private:
+  int target_ = 0;
+  double standoff_ = 0.0, speed_ = 0.0, tolerance_ = 0.0, stable_time_ = 0.0;
+  double yaw_ = 0.0;
+  bt::Nanoseconds within_since_ = -1;
+};
+
+}  // namespace dronebee::actions

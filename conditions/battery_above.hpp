@@ -1,0 +1,18 @@
+#pragma once
+#include "conditions/service_leaf.hpp"
+
+namespace dronebee::conditions {
+
+/// SUCCESS while the battery's state of charge is above `percent`.
+class BatteryAbove final : public ServiceCondition<BatteryAbove> {
+ public:
+  static constexpr const char* kDescription = "battery state of charge above a threshold";
+  static constexpr ServiceSet kServices = kNeedBattery;
+  using ServiceLeaf::ServiceLeaf;
+  static bt::PortsList providedPorts();
+
+ protected:
+  bt::NodeStatus tick() override;
+};
+
+}  // namespace dronebee::conditions

@@ -1,0 +1,18 @@
+#pragma once
+#include "conditions/service_leaf.hpp"
+
+namespace dronebee::conditions {
+
+/// SUCCESS while the gripper's stroke has settled short of closed (GripState::kHolding).
+class IsGrasped final : public ServiceCondition<IsGrasped> {
+ public:
+  static constexpr const char* kDescription = "the jaw holds an apple (stroke stopped short)";
+  static constexpr ServiceSet kServices = kNeedGripper;
+  using ServiceLeaf::ServiceLeaf;
+  static bt::PortsList providedPorts() { return {}; }
+
+ protected:
+  bt::NodeStatus tick() override;
+};
+
+}  // namespace dronebee::conditions

@@ -1,0 +1,20 @@
+#include "conditions/is_hover_stable.hpp"
+
+namespace dronebee::conditions {
+
+bt::PortsList IsHoverStable::providedPorts() {
+  return {bt::InputPort<double>("tolerance", 0.05, "position tolerance [m]"),
+          bt::InputPort<double>("stable_time", 1.0, "time within tolerance [s]")};
+}
+
+bt::NodeStatus IsHoverStable::tick() {
+  const auto tolerance = getInput<double>("tolerance");
+  const auto stable_time = getInput<double>("stable_time");
+  if (!tolerance || !stable_time) return bt::NodeStatus::FAILURE;
+  services::SetpointTolerance t;
+  t.position = *tolerance;
+  t.hold_time = *stable_time;
+  return result(srv().setpointReached(t));
+}
+
+}  // namespace dronebee::conditions

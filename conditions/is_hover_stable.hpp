@@ -1,0 +1,20 @@
+#pragma once
+#include "conditions/service_leaf.hpp"
+
+namespace dronebee::conditions {
+
+/// SUCCESS while the flight controller reports its current setpoint reached and held: every
+/// position axis within `tolerance`, every velocity within 0.10 m/s, for `stable_time`.
+class IsHoverStable final : public ServiceCondition<IsHoverStable> {
+ public:
+  static constexpr const char* kDescription =
+      "the vehicle holds its setpoint within tolerance for the stable time";
+  static constexpr ServiceSet kServices = kNeedFlight;
+  using ServiceLeaf::ServiceLeaf;
+  static bt::PortsList providedPorts();
+
+ protected:
+  bt::NodeStatus tick() override;
+};
+
+}  // namespace dronebee::conditions
