@@ -4,6 +4,12 @@
 // after Hamandi et al. (ICRA 2020) as the paper cites it. Marked "DA-style" everywhere because
 // the paper's exact DA law was not available to check. Unlike TMAF it needs a mass and a thrust
 // efficiency (N per %) model; with a wrong model only the integral can close the gap.
+//
+// Which model is the faithful one: m_hat is the vehicle as flown without payload (3.4 kg with
+// the gripper), the thrust per percent comes from one hover calibration at full battery. That
+// is what a practitioner of DA would know; the grasped apple and the battery's sag are what it
+// does not. Note that with a calibrated thrust model m_hat cancels out of the feed-forward
+// (F/eta = hover% (a_r - g)/g): what DA really needs is the hover thrust, and a stale one.
 #include "control/force_limits.hpp"
 #include "control/thrust_law.hpp"
 
@@ -12,7 +18,7 @@ namespace dronebee::control {
 struct DaStyleParams {
   double mass_estimate = 3.4;        // kg, m_hat
   double newtons_per_percent = 0.7;  // N/%, the thrust model at full battery
-  double k_a = 2.0;                  // kg/s: N per (m/s^2 s) of integrated acceleration error
+  double k_a = 20.0;                 // kg/s: N per (m/s^2 s) of integrated acceleration error
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);  // m/s^2, world
   ForceLimits limits;
 };

@@ -19,8 +19,11 @@ struct TmafParams {
   double alpha = 0.5;   // %/(m/s^2) per step, vertical
   double beta = 0.002;  // % s/(m/s^2), vertical
   // Horizontal force acts through the autopilot's attitude loop (~0.2 s), far slower than the
-  // rotors act on thrust (~35 ms), so the horizontal components need gentler gains than the
-  // vertical one or the tilt limit-cycles. Negative: same as vertical.
+  // rotors act on thrust (~35 ms), so the horizontal components need their own gains. Summed
+  // over steps, beta's term is a proportional feedback of e_a with gain beta/dt: the law is PI
+  // on the acceleration error with its zero at alpha/beta (rad/s), which, placed near the
+  // attitude loop's bandwidth, gives the phase lead that the lag takes away. Negative: same as
+  // vertical.
   double alpha_horizontal = -1.0;
   double beta_horizontal = -1.0;
   ForceLimits limits;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "services/so3.hpp"
@@ -119,9 +120,16 @@ CaseResult hover(const Setup& setup, ThrustLawKind law, double soc, double secon
   return r;
 }
 
-/// Six 15 N half-sine pulses of 1 s, every 15 s, horizontal at 0, 90, 180, 270, 45, 225 deg.
-CaseResult pulses(const Setup& setup, ThrustLawKind law, double seconds) {
-  CaseResult r{"pulses", control::toString(law), "6 x 15 N half-sine 1 s", {}, {}, {}};
+std::string pulseCondition(double duration) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "6 x 15 N half-sine %g s", duration);
+  return buf;
+}
+
+/// Six 15 N (peak) half-sine pulses of `duration` s, every 15 s, horizontal at 0, 90, 180, 270,
+/// 45, 225 deg. The paper's push is "sudden"; see kDefaultPulseDuration for the shape we score.
+CaseResult pulses(const Setup& setup, ThrustLawKind law, double seconds, double duration) {
+  CaseResult r{"pulses", control::toString(law), pulseCondition(duration), {}, {}, {}};
   ClosedLoop loop(setup.config(law, 1.0));
   r.note = takeOffAndSettle(loop, 5.0);
   const double t0 = loop.time();
@@ -130,7 +138,7 @@ CaseResult pulses(const Setup& setup, ThrustLawKind law, double seconds) {
   for (int k = 0; k < 6; ++k) {
     sim::ForcePulse p;
     p.start = bt::fromSeconds(t0 + 15.0 * (k + 1));
-    p.duration = 1.0;
+    p.duration = duration;
     p.magnitude = 15.0;
     const double a = services::degToRad(angles_deg[k]);
     p.direction = Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
@@ -143,21 +151,34 @@ CaseResult pulses(const Setup& setup, ThrustLawKind law, double seconds) {
   r.trace = since(loop, first);
   for (LoopSample& s : r.trace) s.t -= t0;
 
-  std::vector<double> quiet;
-  for (const LoopSample& s : r.trace) {
-    if (s.t < onsets.front()) quiet.push_back((s.position - s.setpoint).norm());
+  // Recovery is judged on |p - p_sp| smoothed by a trailing 0.5 s mean, so that single noisy
+  // samples of the quiet hover (its max is ~1.7 x its RMSE) do not count as "not recovered".
+  std::vector<double> err, smooth;
+  for (const LoopSample& s : r.trace) err.push_back((s.position - s.setpoint).norm());
+  const std::size_t window = 50;  // control periods = 0.5 s
+  double run_sum = 0;
+  for (std::size_t i = 0; i < err.size(); ++i) {
+    run_sum += err[i];
+    if (i >= window) run_sum -= err[i - window];
+    smooth.push_back(run_sum / static_cast<double>(std::min(i + 1, window)));
   }
+  std::vector<double> quiet;
+  double quiet_mean = 0;
+  for (std::size_t i = 0; i < r.trace.size(); ++i) {
+    if (r.trace[i].t < onsets.front()) quiet.push_back(err[i]), quiet_mean += err[i];
+  }
+  if (!quiet.empty()) quiet_mean /= static_cast<double>(quiet.size());
   const double baseline = rms(quiet);
-  const double band = std::max(0.01, 2.0 * baseline);
+  const double band = std::max(0.01, 2.0 * quiet_mean);
   double peak_sum = 0, peak_max = 0, rec_sum = 0, rec_max = 0;
   int recovered = 0;
   for (double onset : onsets) {
     double peak = 0, last_out = onset;
-    for (const LoopSample& s : r.trace) {
-      if (s.t < onset || s.t >= onset + 15.0) continue;
-      const double e = (s.position - s.setpoint).norm();
-      peak = std::max(peak, e);
-      if (e > band) last_out = s.t;
+    for (std::size_t i = 0; i < r.trace.size(); ++i) {
+      const double t = r.trace[i].t;
+      if (t < onset || t >= onset + 15.0) continue;
+      peak = std::max(peak, err[i]);
+      if (smooth[i] > band) last_out = t;
     }
     peak_sum += peak / onsets.size();
     peak_max = std::max(peak_max, peak);
@@ -168,7 +189,8 @@ CaseResult pulses(const Setup& setup, ThrustLawKind law, double seconds) {
       rec_max = std::max(rec_max, last_out - onset);
     }
   }
-  r.metrics = {{"baseline_rmse", baseline, "m"},
+  r.metrics = {{"impulse", 15.0 * duration * 2.0 / services::kPi, "N s"},
+               {"baseline_rmse", baseline, "m"},
                {"peak_offset_mean", peak_sum, "m"},
                {"peak_offset_max", peak_max, "m"},
                {"recovery_band", band, "m"},
@@ -181,8 +203,15 @@ CaseResult pulses(const Setup& setup, ThrustLawKind law, double seconds) {
 
 /// Picks the apple nearest the middle of the harvesting region, flies the jaw around it, closes
 /// the gripper, then backs off at 0.15 m/s (x velocity mode, y and z held) until the stem lets go.
+/// The simulator has no call to attach a mass at a body point, so the issue's "300 g apple
+/// attaches at the gripper tip" happens the physical way: the gripped apple is rigid with the
+/// vehicle, its stem carries its weight and pulls back like a spring (200 N/m) until the stem
+/// force passes the world's detach force (8 N in configs/worlds/nominal.yaml). At that instant the
+/// apple's weight (~3 N, 0.84 m ahead of the rotor centroid) and the release of the stem's pull
+/// (~7.5 N backward, which the controller had built up to pull) hit the vehicle together, a
+/// harsher step than a bare attach.
 CaseResult grasp(const Setup& setup, ThrustLawKind law) {
-  CaseResult r{"grasp", control::toString(law), "apple gripped and pulled off", {}, {}, {}};
+  CaseResult r{"grasp", control::toString(law), "apple gripped and pulled off its stem", {}, {}, {}};
   ClosedLoop loop(setup.config(law, 1.0));
   r.note = takeOffAndSettle(loop, 3.0);
   const std::vector<services::AppleTruth> apples = loop.sim().apples();
@@ -232,12 +261,16 @@ CaseResult grasp(const Setup& setup, ThrustLawKind law) {
   for (std::size_t i = 0; i < std::min<std::size_t>(50, r.trace.size()); ++i) {
     pitch0 += r.trace[i].rpy.y() / std::min<std::size_t>(50, r.trace.size());
   }
-  double peak_pitch = 0, peak_yz = 0, peak_z = 0, peak_hold = 0;
+  double peak_pitch = 0, peak_yz = 0, peak_z = 0, peak_hold = 0, throw_vx = 0;
   for (const LoopSample& s : r.trace) {
     peak_pitch = std::max(peak_pitch, std::abs(s.rpy.y() - pitch0));
     const Eigen::Vector3d d = s.position - s.setpoint;
     peak_yz = std::max(peak_yz, d.tail<2>().norm());
     peak_z = std::max(peak_z, std::abs(d.z()));
+    // The throw: how far x's velocity leaves the commanded back-off in the second after detach.
+    if (detached && s.t >= t_detach && s.t < t_detach + 1.0) {
+      throw_vx = std::max(throw_vx, std::abs(s.velocity.x() - back.x.velocity));
+    }
     if (s.t > t_detach + 1.0) peak_hold = std::max(peak_hold, d.norm());
   }
   r.metrics = {{"apple_mass", apple.mass, "kg"},
@@ -247,7 +280,9 @@ CaseResult grasp(const Setup& setup, ThrustLawKind law) {
                {"peak_pitch", services::radToDeg(peak_pitch), "deg"},
                {"peak_excursion_yz", peak_yz, "m"},
                {"peak_excursion_z", peak_z, "m"},
-               {"peak_excursion_hold", peak_hold, "m"}};
+               {"peak_excursion_hold", peak_hold, "m"},
+               {"detach_vx_error", throw_vx, "m/s"},
+               {"stem_detach_force", loop.sim().config().world.apples.detach_force, "N"}};
   if (kind == services::GraspKind::kNone) r.note += " gripper closed on nothing;";
   if (kind == services::GraspKind::kTrellis) r.note += " gripper closed on the trellis;";
   if (!detached) r.note += " apple did not come off its stem in 5 s;";
@@ -330,7 +365,9 @@ std::vector<CaseResult> runControlExperiments(const ExperimentOptions& options) 
       out.push_back(hover(setup, law, 1.0, options.hover_seconds));
       out.push_back(hover(setup, law, 0.5, options.hover_seconds));
     }
-    if (wants(options, "pulses")) out.push_back(pulses(setup, law, options.pulse_seconds));
+    if (wants(options, "pulses")) {
+      for (double d : options.pulse_durations) out.push_back(pulses(setup, law, options.pulse_seconds, d));
+    }
     if (wants(options, "grasp")) out.push_back(grasp(setup, law));
     if (wants(options, "servo")) out.push_back(servo(setup, law));
   }

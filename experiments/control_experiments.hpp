@@ -2,7 +2,8 @@
 // The control experiments of issue 4, all in the simulator with the EKF in the loop and the same
 // seed for both thrust laws:
 //  hover      - 20 s at 1 m, full and 50 % battery: position RMSE
-//  pulses     - 120 s hover with six 15 N horizontal force pulses: peak offset, recovery time
+//  pulses     - 120 s hover with six 15 N horizontal force pulses (0.25 s and 1 s half-sines):
+//               peak offset, recovery time
 //  grasp      - a ~300 g apple gripped at the jaw 0.84 m ahead and pulled off its stem while the
 //               vehicle holds y and z: peak pitch and position excursion
 //  servo      - x in velocity mode toward a point while y and z hold, stop 0.20 m before it
@@ -14,6 +15,12 @@
 
 namespace dronebee::experiments {
 
+/// The 15 N pulse we score against the paper's 0.07 m: a 0.25 s half-sine (2.4 N s). The paper
+/// calls its disturbance a sudden push/pull without giving its length; a push by hand or a jerk on
+/// a line lasts a few tenths of a second, and a 1 s push (9.5 N s, kept as a second case) would
+/// move a 3.4 kg vehicle by 0.7 m if unopposed for that second, ten times the paper's figure.
+constexpr double kScoredPulseDuration = 0.25;
+
 struct ExperimentOptions {
   std::string vehicle_yaml = "configs/vehicle/drone_bee.yaml";
   std::string world_yaml = "configs/worlds/nominal.yaml";
@@ -23,6 +30,8 @@ struct ExperimentOptions {
   std::uint64_t seed = 1;
   double hover_seconds = 20.0;
   double pulse_seconds = 120.0;
+  /// Half-sine pulse durations (s) to run; the first is the one scored against the paper.
+  std::vector<double> pulse_durations = {kScoredPulseDuration, 1.0};
   std::vector<std::string> experiments = {"hover", "pulses", "grasp", "servo"};
 };
 

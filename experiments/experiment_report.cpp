@@ -22,7 +22,8 @@ struct PaperFigure {
 constexpr PaperFigure kPaper[] = {
     {"hover", "battery 100 %", "rmse", 0.03, 0.16},
     {"hover", "battery 50 %", "rmse", 0.02, 0.15},
-    {"pulses", "6 x 15 N half-sine 1 s", "peak_offset_max", 0.07, 0.25},
+    // The paper's push length is not given; its figure stands beside our scored 0.25 s pulse.
+    {"pulses", "6 x 15 N half-sine 0.25 s", "peak_offset_max", 0.07, 0.25},
 };
 
 const PaperFigure* paperFor(const CaseResult& r, const std::string& metric) {

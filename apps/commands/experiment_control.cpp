@@ -1,5 +1,6 @@
 // `dronebee experiment control`: the control experiments of issue 4 (hover, force pulses, grasp,
 // per-axis servoing) for TMAF and the DA-style baseline, in the simulator with the EKF in the loop.
+#include <exception>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -16,7 +17,8 @@ namespace dronebee::apps {
 namespace {
 
 int runExperimentControl(const CliArgs& args) {
-  args.declare({"seed", "out", "json", "experiments", "hover-seconds", "pulse-seconds", "vehicle",
+  args.declare({"seed", "out", "json", "experiments", "hover-seconds", "pulse-seconds",
+                "pulse-durations", "vehicle",
                 "world", "sensors", "controller", "ekf"},
                {});
   if (!args.positionals().empty()) {
@@ -43,6 +45,23 @@ int runExperimentControl(const CliArgs& args) {
       o.experiments.push_back(name);
     }
   }
+  if (const auto list = args.value("pulse-durations")) {
+    o.pulse_durations.clear();
+    std::stringstream ss(*list);
+    for (std::string item; std::getline(ss, item, ',');) {
+      std::size_t used = 0;
+      double d = 0.0;
+      try {
+        d = std::stod(item, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != item.size() || !(d > 0.0 && d <= 10.0)) {
+        throw CliError("--pulse-durations: '" + item + "' is not a duration in (0, 10] s");
+      }
+      o.pulse_durations.push_back(d);
+    }
+  }
   if (o.hover_seconds <= 0 || o.pulse_seconds < 100) {
     throw CliError("--hover-seconds must be > 0 and --pulse-seconds >= 100 (six pulses, 15 s apart)");
   }
@@ -65,7 +84,7 @@ int runExperimentControl(const CliArgs& args) {
 DRONEBEE_REGISTER_COMMAND(Command{
     {"experiment", "control"},
     "[--experiments hover,pulses,grasp,servo] [--seed N] [--out DIR] [--json FILE] "
-    "[--hover-seconds S] [--pulse-seconds S] [--vehicle|--world|--sensors|--controller|--ekf YAML]",
+    "[--hover-seconds S] [--pulse-seconds S] [--pulse-durations 0.25,1] [--vehicle|--world|--sensors|--controller|--ekf YAML]",
     "TMAF vs DA-style in the simulator with the EKF in the loop: hover (full and 50 % battery), "
     "15 N pulses, apple grasp, per-axis servoing",
     &runExperimentControl});

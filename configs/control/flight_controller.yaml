@@ -17,17 +17,28 @@ limits:
 tmaf:
   alpha: 0.6
   beta: 0.005
-  # Horizontal force goes through the autopilot's attitude loop (~0.2 s lag): gentler gains.
+  # Horizontal force goes through the autopilot's attitude loop (~0.2 s lag, slower still with
+  # an apple 0.84 m ahead), far slower than thrust acts on z. The loop then needs phase lead:
+  # summed over steps the beta term is a proportional feedback of e_a with gain beta/dt, so the
+  # law is PI on the acceleration error with its zero at alpha/beta = 7 rad/s, just above the
+  # attitude loop's ~5 rad/s. Without it (beta_h 0) the loop rings with the apple held and
+  # diverged after the stem let go (pitch to the 35 deg limit); see docs/control/README.md for
+  # the sweep (alpha_h 0.2-0.5 x beta_h 0.035-0.07 all hold the grasp).
   alpha_horizontal: 0.35
-  beta_horizontal: 0.0
+  beta_horizontal: 0.05
   ground_headroom_percent: 30.0
 
 # DA-style baseline: F = m_hat (a_r - g) + K_a integral(a_r - a). Its model: the nominal vehicle
-# (3.4 kg with the gripper) and the thrust per percent at full battery.
+# as flown without payload (3.4 kg, airframe 2.5 kg + gripper 0.9 kg) and the thrust per percent
+# at full battery (the experiments calibrate it once in hover). A grasped apple and battery sag
+# are what the model does not know. K_a is tuned for this vehicle as TMAF's gains are: 20 kg/s
+# (integral rate K_a/m ~ 6 /s) gave the lowest hover RMSE and 15 N peak that still holds the
+# grasp; 40 rings with the apple, 80 is unstable; the old 2 kg/s was too weak to pull an apple
+# off its stem (docs/control/README.md has the sweep).
 da_style:
   mass_estimate: 3.4
   newtons_per_percent: 0.667
-  k_a: 2.0
+  k_a: 20.0
 
 outer_loop:
   horizontal: {kp: 1.2, kv: 2.5, max_velocity: 1.0, bumpless_tau: 0.5}

@@ -151,3 +151,40 @@ TEST(Tmaf, StartsFromTheHoverEstimateAndHoldsOnAZeroStep) {
 
 }  // namespace
 }  // namespace dronebee::control
+
+namespace dronebee::control {
+namespace {
+
+TEST(Tmaf, BetaIsAProportionalTermThatTelescopesAwayPerAxis) {
+  // Summed over steps, beta (e(k) - e(k-1)) / dt telescopes to beta (e(k) - e(first)) / dt: a
+  // proportional feedback of e_a, measured from the first error (which has no predecessor).
+  // Each axis uses its own gains.
+  TmafParams params;
+  params.alpha = 0.6;
+  params.beta = 0.005;
+  params.alpha_horizontal = 0.35;
+  params.beta_horizontal = 0.05;
+  params.limits = unbounded();
+  TmafThrust tmaf(params);
+  tmaf.reset(Eigen::Vector3d(0.0, 0.0, 30.0));
+  const double dt = 0.01;
+  const Eigen::Vector3d e(0.2, -0.1, 0.3);
+  // No previous error on the first step: alpha only.
+  tmaf.update({e, Eigen::Vector3d::Zero(), dt, false});
+  EXPECT_NEAR(tmaf.force().x(), 0.35 * 0.2, 1e-12);
+  EXPECT_NEAR(tmaf.force().z(), 30.0 + 0.6 * 0.3, 1e-12);
+  // The error drops to zero: beta's term is -beta e / dt.
+  tmaf.update({e, e, dt, false});
+  EXPECT_NEAR(tmaf.force().x(), 0.35 * 0.2 - 0.05 * 0.2 / dt, 1e-12);
+  EXPECT_NEAR(tmaf.force().y(), 0.35 * -0.1 - 0.05 * -0.1 / dt, 1e-12);
+  EXPECT_NEAR(tmaf.force().z(), 30.0 + 0.6 * 0.3 - 0.005 * 0.3 / dt, 1e-12);
+  // Back to the error for 5 steps, then zero again: the two jumps' beta terms cancel and only
+  // alpha's sum over the 6 steps with an error remains (less the first drop).
+  for (int k = 0; k < 5; ++k) tmaf.update({e, Eigen::Vector3d::Zero(), dt, false});
+  tmaf.update({e, e, dt, false});
+  EXPECT_NEAR(tmaf.force().x(), 0.35 * 0.2 * 6 - 0.05 * 0.2 / dt, 1e-9);
+}
+
+}  // namespace
+}  // namespace dronebee::control
+

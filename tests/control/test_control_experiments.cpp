@@ -1,0 +1,78 @@
+// The control experiments (experiments/control_experiments.*) on short runs: same seed, same
+// figures (lockstep simulator, seeded noise); both laws run on identical set-ups; the pulse
+// case names its shape and impulse; the shipped gains keep the short hover within the target.
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "experiments/control_experiments.hpp"
+#include "services/so3.hpp"
+
+namespace dronebee::experiments {
+namespace {
+
+ExperimentOptions shortOptions(std::vector<std::string> which) {
+  ExperimentOptions o;
+  const std::string root = DRONEBEE_SOURCE_DIR;
+  o.vehicle_yaml = root + "/" + o.vehicle_yaml;
+  o.world_yaml = root + "/" + o.world_yaml;
+  o.sensors_yaml = root + "/" + o.sensors_yaml;
+  o.controller_yaml = root + "/" + o.controller_yaml;
+  o.ekf_yaml = root + "/" + o.ekf_yaml;
+  o.hover_seconds = 4.0;
+  o.experiments = std::move(which);
+  return o;
+}
+
+const CaseResult* find(const std::vector<CaseResult>& results, const std::string& experiment,
+                       const std::string& law, const std::string& condition) {
+  for (const CaseResult& r : results) {
+    if (r.experiment == experiment && r.law == law && r.condition == condition) return &r;
+  }
+  return nullptr;
+}
+
+TEST(ControlExperiments, HoverIsDeterministicAndRunsBothLawsOnTheSameSetUp) {
+  const ExperimentOptions o = shortOptions({"hover"});
+  const std::vector<CaseResult> a = runControlExperiments(o);
+  const std::vector<CaseResult> b = runControlExperiments(o);
+  ASSERT_EQ(a.size(), 4u);  // 2 laws x 2 batteries
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].metrics.size(), b[i].metrics.size());
+    for (std::size_t j = 0; j < a[i].metrics.size(); ++j) {
+      EXPECT_EQ(a[i].metrics[j].value, b[i].metrics[j].value) << a[i].metrics[j].name;
+    }
+  }
+  for (const char* law : {"TMAF", "DA-style"}) {
+    for (const char* battery : {"battery 100 %", "battery 50 %"}) {
+      const CaseResult* r = find(a, "hover", law, battery);
+      ASSERT_NE(r, nullptr) << law << " " << battery;
+      EXPECT_FALSE(r->trace.empty());
+      EXPECT_EQ(r->metric("thrust_saturated_steps"), 0.0);
+      EXPECT_EQ(r->metric("tilt_saturated_steps"), 0.0);
+    }
+  }
+  // TMAF meets its hover target on the short run too.
+  EXPECT_LT(find(a, "hover", "TMAF", "battery 100 %")->metric("rmse"), 0.03);
+  EXPECT_LT(find(a, "hover", "TMAF", "battery 50 %")->metric("rmse"), 0.03);
+}
+
+TEST(ControlExperiments, PulseCaseNamesItsShapeAndImpulse) {
+  ExperimentOptions o = shortOptions({"pulses"});
+  o.pulse_seconds = 20.0;  // the first pulse (at 15 s) only
+  o.pulse_durations = {kScoredPulseDuration};
+  const std::vector<CaseResult> results = runControlExperiments(o);
+  ASSERT_EQ(results.size(), 2u);
+  const CaseResult* tmaf = find(results, "pulses", "TMAF", "6 x 15 N half-sine 0.25 s");
+  const CaseResult* da = find(results, "pulses", "DA-style", "6 x 15 N half-sine 0.25 s");
+  ASSERT_NE(tmaf, nullptr);
+  ASSERT_NE(da, nullptr);
+  EXPECT_NEAR(tmaf->metric("impulse"), 15.0 * 0.25 * 2.0 / services::kPi, 1e-9);
+  EXPECT_GT(tmaf->metric("peak_offset_max"), 0.02);  // the push did move the vehicle
+  EXPECT_LT(tmaf->metric("peak_offset_max"), da->metric("peak_offset_max"));
+}
+
+}  // namespace
+}  // namespace dronebee::experiments
