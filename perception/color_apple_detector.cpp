@@ -72,6 +72,10 @@ bool shouldJoin(const Blob& a, const Blob& b, double max_gap) {
   const int gap_x = std::max(0, std::max(a.x0, b.x0) - std::min(a.x1, b.x1) - 1);
   const int gap_y = std::max(0, std::max(a.y0, b.y0) - std::min(a.y1, b.y1) - 1);
   if (std::max(gap_x, gap_y) > max_gap * size) return false;
+  // A piece cut off by a leaf still spans the apple's diameter in at least one direction, so the
+  // bigger piece's longer side bounds the union; two apples side by side fail this.
+  const int piece = std::max({a.w(), a.h(), b.w(), b.h()});
+  if (size > 1.15 * piece + 1) return false;
   // The union must still look like one apple: near square and reasonably filled by its disc.
   const double aspect = static_cast<double>(std::min(u.w(), u.h())) / size;
   const double r = 0.5 * size;

@@ -1,0 +1,170 @@
+// The colour-and-shape detector on rendered frames with known apples: none, one, many, partly
+// occluded, cut by the image border, under other lighting; and bad input.
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include "perception/color_apple_detector.hpp"
+#include "perception/experiment/detection_metrics.hpp"
+#include "perception_test_util.hpp"
+
+namespace dronebee::perception {
+namespace {
+
+using testing::RigScene;
+
+double bestIou(const std::vector<services::FruitDetection>& dets, const services::AppleBox& g) {
+  double best = 0;
+  for (const auto& d : dets) best = std::max(best, iou(d, g));
+  return best;
+}
+
+std::vector<services::FruitDetection> confident(std::vector<services::FruitDetection> d, double c = 0.3) {
+  d.erase(std::remove_if(d.begin(), d.end(), [&](const auto& x) { return x.confidence < c; }), d.end());
+  return d;
+}
+
+TEST(ColorDetector, NoApplesNoConfidentDetections) {
+  RigScene scene;
+  scene.hideApples();
+  const auto f = scene.render();
+  ASSERT_TRUE(f.labels.boxes.empty());
+  ColorAppleDetector det;
+  EXPECT_TRUE(confident(det.detect(f.color)).empty());
+}
+
+TEST(ColorDetector, OneAppleGivesOneTightBox) {
+  RigScene scene;
+  scene.hideApples();
+  scene.placeInView(0, {0.0, 0.0, 0.5});  // in front of the leaves, 0.5 m ahead
+  const auto f = scene.render();
+  ASSERT_EQ(f.labels.boxes.size(), 1u);
+  ColorAppleDetector det;
+  const auto d = confident(det.detect(f.color));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_GT(iou(d[0], f.labels.boxes[0]), 0.8);
+  EXPECT_GT(d[0].confidence, 0.5);
+  EXPECT_NEAR(d[0].radius_px, 0.5 * d[0].width(), 1.5);
+}
+
+TEST(ColorDetector, ManyApplesAllFound) {
+  RigScene scene;
+  scene.hideApples();
+  std::size_t k = 0;
+  for (double x : {-0.25, 0.0, 0.25}) {
+    for (double y : {-0.12, 0.1}) scene.placeInView(k++, {x, y, 0.6});
+  }
+  const auto f = scene.render();
+  ASSERT_EQ(f.labels.boxes.size(), k);
+  ColorAppleDetector det;
+  const auto d = confident(det.detect(f.color));
+  EXPECT_EQ(d.size(), k);
+  for (const auto& g : f.labels.boxes) EXPECT_GT(bestIou(d, g), 0.7) << "apple " << g.id;
+}
+
+TEST(ColorDetector, PartlyOccludedApplesAreFound) {
+  // Leaves painted over rendered apples: a band across the middle (splits the blob in two) and a
+  // cover over the top 40 %. The box to find is the visible part, as the ground truth defines it.
+  RigScene scene;
+  scene.hideApples();
+  scene.placeInView(0, {-0.15, 0.0, 0.6});
+  scene.placeInView(1, {0.15, 0.0, 0.6});
+  auto f = scene.render();
+  ASSERT_EQ(f.labels.boxes.size(), 2u);
+  auto paintLeaf = [&](int x0, int y0, int x1, int y1) {
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        std::uint8_t* p = &f.color.data[static_cast<std::size_t>(3 * (y * 320 + x))];
+        p[0] = 55, p[1] = 120, p[2] = 40;
+      }
+    }
+  };
+  services::AppleBox band = f.labels.boxes[0], cover = f.labels.boxes[1];
+  if (band.x_min > cover.x_min) std::swap(band, cover);
+  const int bh = band.y_max - band.y_min + 1, ch = cover.y_max - cover.y_min + 1;
+  paintLeaf(band.x_min - 2, band.y_min + 2 * bh / 5, band.x_max + 2, band.y_min + bh / 2);
+  paintLeaf(cover.x_min - 2, cover.y_min - 2, cover.x_max + 2, cover.y_min + 2 * ch / 5);
+  cover.y_min += 2 * ch / 5 + 1;
+  ColorAppleDetector det;
+  const auto d = confident(det.detect(f.color), 0.2);
+  EXPECT_EQ(d.size(), 2u);
+  EXPECT_GT(bestIou(d, band), 0.7);   // the two halves were joined again
+  EXPECT_GT(bestIou(d, cover), 0.7);
+}
+
+TEST(ColorDetector, AppleCutByTheImageBorder) {
+  RigScene scene;
+  scene.hideApples();
+  const auto& k = scene.config.sensors.rgbd.color.intrinsics;
+  const double z = 0.6;
+  // Centre 8 px inside the left border: about a third of the disc is out of the image.
+  scene.placeInView(0, {(8.0 - k.cx) / k.fx * z, 0.0, z});
+  const auto f = scene.render();
+  ASSERT_EQ(f.labels.boxes.size(), 1u);
+  ColorAppleDetector det;
+  const auto d = confident(det.detect(f.color), 0.2);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].x_min, 0);
+  EXPECT_GT(iou(d[0], f.labels.boxes[0]), 0.7);
+  // The fitted disc reaches beyond the border, centred near the true centre.
+  EXPECT_NEAR(d[0].center_x, 8.0, 3.0);
+}
+
+TEST(ColorDetector, SameAnswerUnderDimmerAndBrighterLight) {
+  RigScene scene;
+  scene.hideApples();
+  scene.placeInView(0, {-0.1, 0.0, 0.6});
+  scene.placeInView(1, {0.15, 0.05, 0.8});
+  const auto f = scene.render();
+  ColorAppleDetector det;
+  const auto base = confident(det.detect(f.color));
+  ASSERT_EQ(base.size(), 2u);
+  for (double gain : {0.45, 1.3}) {
+    services::Image img = f.color;
+    for (auto& v : img.data) v = static_cast<std::uint8_t>(std::min(255.0, v * gain));
+    const auto d = confident(det.detect(img));
+    ASSERT_EQ(d.size(), 2u) << "gain " << gain;
+    for (const auto& g : f.labels.boxes) EXPECT_GT(bestIou(d, g), 0.7) << "gain " << gain;
+  }
+}
+
+TEST(ColorDetector, RejectsImagesItCannotRead) {
+  ColorAppleDetector det;
+  services::Image grey;
+  grey.width = 4;
+  grey.height = 4;
+  grey.channels = 1;
+  grey.data.assign(16, 0);
+  EXPECT_THROW(det.detect(grey), std::invalid_argument);
+  services::Image truncated = grey;
+  truncated.channels = 3;
+  EXPECT_THROW(det.detect(truncated), std::invalid_argument);
+  EXPECT_EQ(det.name(), "color");
+}
+
+TEST(DetectionMetrics, PerfectAndEmptyDetectorsScoreOneAndZero) {
+  services::AppleBox g;
+  g.id = 1;
+  g.x_min = 10, g.y_min = 10, g.x_max = 29, g.y_max = 29;
+  g.visible_pixels = 300;
+  services::FruitDetection d;
+  d.x_min = 10, d.y_min = 10, d.x_max = 29, d.y_max = 29;
+  d.confidence = 0.9;
+  DetectionEvaluator perfect, empty;
+  perfect.addFrame({d}, {g});
+  empty.addFrame({}, {g});
+  const auto all = defaultSizeRanges().front();
+  EXPECT_NEAR(perfect.score(all).ap50, 1.0, 1e-9);
+  EXPECT_NEAR(perfect.score(all).ap50_95, 1.0, 1e-9);
+  EXPECT_EQ(empty.score(all).ap50, 0.0);
+  // Shifted by 5 px of 20: IoU 0.6, a hit at 0.5 but not at 0.75.
+  d.x_min += 5, d.x_max += 5;
+  DetectionEvaluator shifted;
+  shifted.addFrame({d}, {g});
+  EXPECT_NEAR(iou(d, g), 0.6, 1e-9);
+  EXPECT_NEAR(shifted.score(all).ap50, 1.0, 1e-9);
+  EXPECT_NEAR(shifted.score(all).ap50_95, 0.3, 1e-9);  // hits at 0.50, 0.55, 0.60
+}
+
+}  // namespace
+}  // namespace dronebee::perception
