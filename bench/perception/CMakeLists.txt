@@ -1,0 +1,7 @@
+# Speed of the perception chain (issue 5): detector, depth-to-3-D, both; run from the repo root.
+if(TARGET dronebee_sim)
+  add_executable(bench_perception bench_perception.cpp)
+  target_link_libraries(bench_perception PRIVATE dronebee_perception dronebee_sim benchmark::benchmark
+                        dronebee_warnings)
+  target_include_directories(bench_perception PRIVATE ${PROJECT_SOURCE_DIR})
+endif()
