@@ -1,0 +1,11 @@
+find_package(tinyxml2 REQUIRED)
+dronebee_gtest(test_actions
+  SOURCES
+    test_flight_leaves.cpp
+    test_fly_to_leaves.cpp
+    test_gripper_leaves.cpp
+    test_fruit_leaves.cpp
+    test_visual_servo.cpp
+    test_registration.cpp
+  LIBS dronebee_actions tinyxml2::tinyxml2
+  LABELS actions)

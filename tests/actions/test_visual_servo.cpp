@@ -1,0 +1,138 @@
+// VisualServo: the per-axis setpoint that brings the JAW (0.84 m ahead) to the apple, success when
+// within tolerance and stable, the map fallback, target gone, timeout and halt.
+#include "actions/visual_servo.hpp"
+#include "tests/mocks/leaf_test_fixture.hpp"
+
+namespace dronebee::testing {
+namespace {
+
+using services::AxisMode;
+using services::FlightCommandResult;
+using services::TargetSource;
+using ::testing::HasSubstr;
+using ::testing::SaveArg;
+
+services::TargetEstimate appleAt(const Eigen::Vector3d& p, TargetSource source = TargetSource::kTrack) {
+  services::TargetEstimate t;
+  t.source = source;
+  t.position = p;
+  t.radius = 0.04;
+  return t;
+}
+
+class VisualServoTest : public LeafTest {
+ protected:
+  VisualServoTest() {
+    ON_CALL(perception, track(4)).WillByDefault(Return(true));
+    ON_CALL(flight, setSetpoint(_)).WillByDefault(::testing::DoAll(SaveArg<0>(&last), Return(FlightCommandResult::ok())));
+  }
+  services::FlightSetpoint last;
+  const services::VehicleGeometry geometry;
+};
+
+TEST_F(VisualServoTest, FliesVelocityInXAndPositionInYZThatAlignTheJaw) {
+  // Vehicle at the origin facing +x; the jaw is at (0.84, 0, 0.95); the apple 0.5 m further on,
+  // 0.1 m to the left and 0.05 m up.
+  const Eigen::Vector3d apple(1.34, 0.10, 1.00);
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt(apple)));
+  build("<VisualServo target=\"4\" approach_speed=\"0.2\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(last.x.mode, AxisMode::kVelocity);
+  EXPECT_DOUBLE_EQ(last.x.velocity, 0.2);  // far: capped at approach_speed
+  EXPECT_EQ(last.y.mode, AxisMode::kPosition);
+  EXPECT_NEAR(last.y.position, 0.10, 1e-12);
+  EXPECT_EQ(last.z.mode, AxisMode::kPosition);
+  EXPECT_NEAR(last.z.position, 1.00 - geometry.jaw_center_body.z(), 1e-12);
+  EXPECT_EQ(last.yaw.mode, AxisMode::kPosition);
+  EXPECT_NEAR(last.yaw.position, 0.0, 1e-12);
+}
+
+TEST_F(VisualServoTest, SlowsDownNearTheGoalAndHonoursTheStandoff) {
+  const Eigen::Vector3d jaw = geometry.jawInWorld({0.0, 0.0, 1.0}, Eigen::Quaterniond::Identity());
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt(jaw + Eigen::Vector3d(0.15, 0, 0))));
+  build("<VisualServo target=\"4\" standoff=\"0.10\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_NEAR(last.x.velocity, 0.05 * actions::VisualServo::kApproachGain, 1e-12);
+}
+
+TEST_F(VisualServoTest, SucceedsWhenTheJawStaysWithinToleranceForTheStableTimeThenHolds) {
+  const Eigen::Vector3d jaw = geometry.jawInWorld({0.0, 0.0, 1.0}, Eigen::Quaterniond::Identity());
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt(jaw + Eigen::Vector3d(0.01, -0.01, 0.015))));
+  build("<VisualServo target=\"4\" tolerance=\"0.02\" stable_time=\"0.3\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.2), NodeStatus::RUNNING);
+  EXPECT_CALL(flight, holdPosition()).Times(1);
+  EXPECT_CALL(perception, stopTracking()).Times(1);
+  EXPECT_EQ(tickAfter(0.1), NodeStatus::SUCCESS);
+}
+
+TEST_F(VisualServoTest, LeavingTheToleranceRestartsTheStableTime) {
+  const Eigen::Vector3d jaw = geometry.jawInWorld({0.0, 0.0, 1.0}, Eigen::Quaterniond::Identity());
+  EXPECT_CALL(perception, target())
+      .WillOnce(Return(appleAt(jaw)))
+      .WillOnce(Return(appleAt(jaw + Eigen::Vector3d(0, 0.05, 0))))  // a gust
+      .WillRepeatedly(Return(appleAt(jaw)));
+  build("<VisualServo target=\"4\" stable_time=\"0.3\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.2), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.2), NodeStatus::RUNNING);  // within again from here
+  EXPECT_EQ(tickAfter(0.2), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.1), NodeStatus::SUCCESS);
+}
+
+TEST_F(VisualServoTest, KeepsServoingOnTheMapEstimateWhileTheTrackIsLost) {
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.5, 0.0, 1.0}, TargetSource::kMap)));
+  build("<VisualServo target=\"4\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
+  EXPECT_GT(last.x.velocity, 0.0);
+}
+
+TEST_F(VisualServoTest, FailsAndHoldsWhenTheTargetIsGone) {
+  EXPECT_CALL(perception, target())
+      .WillOnce(Return(appleAt({1.5, 0.0, 1.0})))
+      .WillOnce(Return(services::TargetEstimate{}));
+  build("<VisualServo target=\"4\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_CALL(flight, holdPosition()).Times(1);
+  EXPECT_CALL(perception, stopTracking()).Times(1);
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::FAILURE);
+  EXPECT_THAT(failureReason("VisualServo"), HasSubstr("lost"));
+}
+
+TEST_F(VisualServoTest, FailsWhenPerceptionCannotTrackTheId) {
+  EXPECT_CALL(perception, track(5)).WillOnce(Return(false));
+  EXPECT_CALL(flight, setSetpoint(_)).Times(0);
+  build("<VisualServo target=\"5\"/>");
+  EXPECT_EQ(tick(), NodeStatus::FAILURE);
+}
+
+TEST_F(VisualServoTest, TimesOutAndHolds) {
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.5, 0.0, 1.0})));
+  build("<VisualServo target=\"4\" timeout=\"4\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(3.9), NodeStatus::RUNNING);
+  EXPECT_CALL(flight, holdPosition()).Times(1);
+  EXPECT_CALL(perception, stopTracking()).Times(1);
+  EXPECT_EQ(tickAfter(0.1), NodeStatus::FAILURE);
+}
+
+TEST_F(VisualServoTest, HaltedHoldsAndStopsTracking) {
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.5, 0.0, 1.0})));
+  build("<VisualServo target=\"4\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_CALL(flight, holdPosition()).Times(1);
+  EXPECT_CALL(perception, stopTracking()).Times(1);
+  tree.haltTree();
+}
+
+TEST_F(VisualServoTest, FailsAndHoldsWhenTheSetpointIsRefused) {
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.5, 0.0, 1.0})));
+  EXPECT_CALL(flight, setSetpoint(_)).WillOnce(Return(FlightCommandResult::refused("not flying")));
+  EXPECT_CALL(flight, holdPosition()).Times(1);
+  build("<VisualServo target=\"4\"/>");
+  EXPECT_EQ(tick(), NodeStatus::FAILURE);
+}
+
+}  // namespace
+}  // namespace dronebee::testing
