@@ -1,0 +1,95 @@
+#pragma once
+// Records a mission without disturbing it. A MissionRecorder watches a tree (status changes, tick
+// ends, blackboard writes) and takes service calls and numeric samples; each event becomes a
+// dronebee_msgs message on the caller's thread and goes into a bounded queue; the recorder's own
+// thread writes the queue to a rosbag (rosbag C++ API, no master needed) and/or publishes it on
+// topics. A full queue drops and counts; a slow disk or a missing master never slows a tick.
+// Stamps are the tree's clock (sim time in simulation). This header includes no ROS header.
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bt_core/observer.hpp"
+#include "bt_core/tree.hpp"
+#include "services/service_call_logger.hpp"
+
+namespace dronebee::ros {
+
+struct RecorderOptions {
+  /// Write a bag here (empty: no bag). Opened on the writer thread; failures show in stats().error.
+  std::string bag_path;
+  enum class Compression { None, LZ4, BZ2 } compression = Compression::LZ4;
+  /// Bag chunk size: what a crash can lose at most (the chunk being filled); `rosbag reindex`
+  /// recovers the rest.
+  std::uint32_t bag_chunk_bytes = 128 * 1024;
+  /// Publish on topics as well. The process must have called ros::init(); advertising and
+  /// publishing happen on the writer thread only.
+  bool publish = false;
+  std::string topic_prefix = "/dronebee";
+  /// roscpp's outgoing queue per topic: a burst larger than this drops the oldest messages.
+  std::uint32_t publisher_queue = 10000;
+  std::size_t queue_capacity = 1u << 16;
+  bool log_blackboard = true;
+  bool log_tick_summaries = true;
+  /// Before publishing, the writer thread waits (at most subscriber_wait_s of wall time) for this
+  /// many subscribers on each of `subscriber_topics` (relative to the prefix); records queue up
+  /// meanwhile. The standard topics are all advertised before that wait.
+  unsigned wait_for_subscribers = 0;
+  std::vector<std::string> subscriber_topics{"/status_change"};
+  double subscriber_wait_s = 5.0;
+  /// Called on the writer thread after each record was written (tests: a deliberately slow sink).
+  std::function<void(const std::string& topic, bt::Nanoseconds stamp)> after_write;
+};
+
+struct RecorderStats {
+  std::uint64_t enqueued = 0;   // accepted by the queue
+  std::uint64_t written = 0;    // handed to bag/topics
+  std::uint64_t dropped = 0;    // refused: queue full (or recorder closed)
+  std::uint64_t capacity = 0;
+  std::uint64_t high_water = 0;
+  std::string error;            // first bag/ROS error, empty when none
+};
+
+class MissionRecorder final : public bt::TreeObserver, public services::ServiceCallLogger {
+ public:
+  /// Attaches to `tree` (observer + blackboard hook) and queues the tree message. The tree must
+  /// outlive the recorder, or close() must be called first.
+  MissionRecorder(bt::Tree& tree, RecorderOptions options);
+  ~MissionRecorder() override;
+  MissionRecorder(const MissionRecorder&) = delete;
+  MissionRecorder& operator=(const MissionRecorder&) = delete;
+
+  void onTickStart(std::uint64_t tick, bt::Nanoseconds stamp) override;
+  void onStatusChange(const bt::StatusChange& change) override;
+  void onTickEnd(std::uint64_t tick, bt::Nanoseconds stamp, bt::NodeStatus root) override;
+
+  /// services::ServiceCallLogger: from any thread, never blocks.
+  void logServiceCall(services::ServiceCallRecord record) override;
+  /// A numeric series (battery, thrust, position error...): std_msgs/Float64 on
+  /// <prefix>/series/<name>, bag time = stamp. From any thread, never blocks.
+  void logSample(const std::string& name, bt::Nanoseconds stamp, double value);
+
+  RecorderStats stats() const;
+  /// Waits at most `timeout` (wall time) until every accepted record is written. Never call it
+  /// from the tick thread of a flight; for tools and tests.
+  bool drain(std::chrono::milliseconds timeout) const;
+  /// Detaches from the tree, writes what is queued plus a LoggerStatus, closes the bag, joins the
+  /// thread. Idempotent; the destructor calls it. Topics stay advertised until destruction (so
+  /// subscribers still get what roscpp has queued).
+  void close();
+
+  struct Impl;
+
+ private:
+  std::shared_ptr<Impl> impl_;
+  bt::Tree* tree_;
+};
+
+/// What `dronebee tree run --bag FILE` / `dronebee run --bag FILE` call: a recorder writing FILE.
+std::unique_ptr<MissionRecorder> makeBagRecorder(bt::Tree& tree, const std::string& bag_path,
+                                                 RecorderOptions options = {});
+
+}  // namespace dronebee::ros
