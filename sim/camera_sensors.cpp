@@ -32,10 +32,12 @@ const std::vector<float>& gammaTable() {
   return table;
 }
 
-std::uint8_t toByte(double linear, double noise) {
-  const int i = static_cast<int>(std::clamp(linear, 0.0, 1.0) * 4096.0 + 0.5);
-  const double g = gammaTable()[static_cast<std::size_t>(i)] + noise;
-  return static_cast<std::uint8_t>(std::clamp(std::lround(g), 0L, 255L));
+/// Linear 0..1 -> display byte (gamma table) plus additive noise in DN, rounded to nearest.
+inline std::uint8_t toByte(const float* gamma, float linear, float noise) {
+  // min/max (not branches): NaN-free inputs, rounds half up like the table index.
+  const float l = std::min(std::max(linear, 0.0f), 1.0f);
+  const float g = std::min(std::max(gamma[static_cast<int>(l * 4096.0f + 0.5f)] + noise, 0.0f), 255.0f);
+  return static_cast<std::uint8_t>(static_cast<int>(g + 0.5f));
 }
 
 }  // namespace
@@ -79,29 +81,57 @@ struct CameraSensors::Channel {
     canvas.height = static_cast<int>(std::ceil(v1) - oy) + 2;
     for (float& m : map_x) m -= static_cast<float>(ox);
     for (float& m : map_y) m -= static_cast<float>(oy);
+    makeTaps();
   }
 
+  /// Bilinear taps through the lens map, made once the canvas size is known: top-left canvas
+  /// index (x clamped to [0, w - 2], y to [0, h - 2]) and the weights of the right/lower texels.
+  struct Tap {
+    std::int32_t index;
+    float ax, ay;
+  };
+  std::vector<Tap> taps;
+  std::vector<float> noise_buffer;  // per-frame pixel noise, DN
+  std::vector<std::int32_t> nearest_index;
+  void makeTaps() {
+    const std::size_t n = map_x.size();
+    taps.resize(n);
+    nearest_index.resize(n);
+    const int w = canvas.width, h = canvas.height;
+    for (std::size_t i = 0; i < n; ++i) {
+      const float fx = map_x[i], fy = map_y[i];
+      int x = static_cast<int>(std::floor(fx)), y = static_cast<int>(std::floor(fy));
+      float ax = fx - static_cast<float>(x), ay = fy - static_cast<float>(y);
+      // Same as clamping each of the four texels to the canvas.
+      if (x < 0) { x = 0; ax = 0; }
+      if (x > w - 2) { ax = x >= w - 1 ? 1.0f : ax; x = w - 2; }
+      if (y < 0) { y = 0; ay = 0; }
+      if (y > h - 2) { ay = y >= h - 1 ? 1.0f : ay; y = h - 2; }
+      taps[i] = Tap{y * w + x, ax, ay};
+      const int nx = std::clamp(static_cast<int>(std::lround(fx)), 0, w - 1);
+      const int ny = std::clamp(static_cast<int>(std::lround(fy)), 0, h - 1);
+      nearest_index[i] = ny * w + nx;
+    }
+  }
   /// Colour at output pixel i (bilinear through the lens map).
   Eigen::Vector3f color(std::size_t i) const {
     if (!distorted) return buffers.color[i];
-    const float fx = map_x[i], fy = map_y[i];
-    const int x = static_cast<int>(std::floor(fx)), y = static_cast<int>(std::floor(fy));
-    const float ax = fx - x, ay = fy - y;
+    const Tap& t = taps[i];
+    const Eigen::Vector3f* c = buffers.color.data() + t.index;
     const int w = buffers.width;
-    auto at = [&](int xx, int yy) {
-      xx = std::clamp(xx, 0, buffers.width - 1);
-      yy = std::clamp(yy, 0, buffers.height - 1);
-      return buffers.color[static_cast<std::size_t>(yy * w + xx)];
-    };
-    return (at(x, y) * (1 - ax) + at(x + 1, y) * ax) * (1 - ay) +
-           (at(x, y + 1) * (1 - ax) + at(x + 1, y + 1) * ax) * ay;
+    return (c[0] * (1 - t.ax) + c[1] * t.ax) * (1 - t.ay) + (c[w] * (1 - t.ax) + c[w + 1] * t.ax) * t.ay;
+  }
+  /// Luma at output pixel i (grey rendering).
+  float luma(std::size_t i) const {
+    if (!distorted) return buffers.luma[i];
+    const Tap& t = taps[i];
+    const float* c = buffers.luma.data() + t.index;
+    const int w = buffers.width;
+    return (c[0] * (1 - t.ax) + c[1] * t.ax) * (1 - t.ay) + (c[w] * (1 - t.ax) + c[w + 1] * t.ax) * t.ay;
   }
   /// Canvas index nearest to output pixel i (depth and labels are not blended).
   std::size_t nearest(std::size_t i) const {
-    if (!distorted) return i;
-    const int x = std::clamp(static_cast<int>(std::lround(map_x[i])), 0, buffers.width - 1);
-    const int y = std::clamp(static_cast<int>(std::lround(map_y[i])), 0, buffers.height - 1);
-    return static_cast<std::size_t>(y * buffers.width + x);
+    return distorted ? static_cast<std::size_t>(nearest_index[i]) : i;
   }
 };
 
@@ -120,17 +150,32 @@ CameraSensors::~CameraSensors() = default;
 services::Image CameraSensors::renderGrey(int camera_index, const services::Pose& body,
                                           bt::Nanoseconds stamp) {
   Channel& ch = *channels_.at(static_cast<std::size_t>(camera_index));
-  renderer().render(cameraPose(body, ch.params), ch.canvas, ch.buffers);
+  renderer().render(cameraPose(body, ch.params), ch.canvas, ch.buffers, RenderMode::kGrey);
   services::Image img;
   img.stamp = stamp;
   img.width = ch.params.intrinsics.width;
   img.height = ch.params.intrinsics.height;
   img.channels = 1;
   img.data.resize(static_cast<std::size_t>(img.width * img.height));
-  for (std::size_t i = 0; i < img.data.size(); ++i) {
-    const Eigen::Vector3f c = ch.color(i);
-    const double luma = 0.299 * c.x() + 0.587 * c.y() + 0.114 * c.z();
-    img.data[i] = toByte(luma, ch.params.read_noise * ch.noise.gaussian());
+  const std::size_t n = img.data.size();
+  ch.noise_buffer.resize(n);
+  ch.noise.gaussians(ch.noise_buffer.data(), n, static_cast<float>(ch.params.read_noise));
+  // Local pointers only: the byte stores below may alias anything else.
+  const float* noise = ch.noise_buffer.data();
+  const float* gamma = gammaTable().data();
+  const float* luma = ch.buffers.luma.data();
+  std::uint8_t* out = img.data.data();
+  if (!ch.distorted) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = toByte(gamma, luma[i], noise[i]);
+  } else {
+    const Channel::Tap* taps = ch.taps.data();
+    const std::size_t w = static_cast<std::size_t>(ch.buffers.width);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Channel::Tap t = taps[i];
+      const float* c = luma + t.index;
+      const float v = (c[0] * (1 - t.ax) + c[1] * t.ax) * (1 - t.ay) + (c[w] * (1 - t.ax) + c[w + 1] * t.ax) * t.ay;
+      out[i] = toByte(gamma, v, noise[i]);
+    }
   }
   return img;
 }
@@ -150,12 +195,30 @@ services::RgbdFrame CameraSensors::renderRgbd(const services::Pose& body, bt::Na
   f.color.data.resize(3 * n);
   std::vector<float> truth(n);
   std::vector<std::uint16_t> mask(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3f c = ch.color(i);
-    for (int k = 0; k < 3; ++k) f.color.data[3 * i + static_cast<std::size_t>(k)] = toByte(c(k), ch.params.read_noise * ch.noise.gaussian());
-    const std::size_t j = ch.nearest(i);
-    truth[i] = ch.buffers.depth[j];
-    mask[i] = ch.buffers.label[j];
+  ch.noise_buffer.resize(3 * n);
+  ch.noise.gaussians(ch.noise_buffer.data(), 3 * n, static_cast<float>(ch.params.read_noise));
+  {
+    const float* noise = ch.noise_buffer.data();
+    const float* gamma = gammaTable().data();
+    std::uint8_t* out = f.color.data.data();
+    auto write = [&](std::size_t i, const Eigen::Vector3f& c) {
+      out[3 * i] = toByte(gamma, c.x(), noise[3 * i]);
+      out[3 * i + 1] = toByte(gamma, c.y(), noise[3 * i + 1]);
+      out[3 * i + 2] = toByte(gamma, c.z(), noise[3 * i + 2]);
+    };
+    if (!ch.distorted) {
+      const Eigen::Vector3f* color = ch.buffers.color.data();
+      for (std::size_t i = 0; i < n; ++i) write(i, color[i]);
+    } else {
+      for (std::size_t i = 0; i < n; ++i) write(i, ch.color(i));
+    }
+    const float* depth = ch.buffers.depth.data();
+    const std::uint16_t* label = ch.buffers.label.data();
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t j = ch.nearest(i);
+      truth[i] = depth[j];
+      mask[i] = label[j];
+    }
   }
   f.depth.data = applyDepthNoise(truth, w, h, params_.rgbd.depth, depth_noise_);
   if (!labels) return f;

@@ -1,28 +1,37 @@
 #include "sim/depth_model.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace dronebee::sim {
 
 std::vector<float> applyDepthNoise(const std::vector<float>& truth, int width, int height,
                                    const DepthNoiseParams& p, PixelNoise& rng) {
   std::vector<float> out(truth.size(), 0.0f);
+  const float* t = truth.data();
+  float* o = out.data();
+  const double kNoNeighbour = std::numeric_limits<double>::quiet_NaN();
   for (int y = 0; y < height; ++y) {
+    const std::size_t row = static_cast<std::size_t>(y * width);
     for (int x = 0; x < width; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y * width + x);
-      const double z = truth[i];
-      if (!std::isfinite(z) || z < p.min_depth || z > p.max_depth) continue;
-      // Largest jump to a 4-neighbour, and the far side of it.
+      const std::size_t i = row + static_cast<std::size_t>(x);
+      const double z = t[i];
+      // Also rejects +inf and NaN (nothing hit).
+      if (!(z >= p.min_depth && z <= p.max_depth)) continue;
+      // Largest jump to a 4-neighbour (left, right, up, down: ties go to the first), and the
+      // far side of it; a neighbour that saw nothing counts as a 1e9 m jump to our own depth.
+      const double zn[4] = {x > 0 ? t[i - 1] : kNoNeighbour,
+                            x + 1 < width ? t[i + 1] : kNoNeighbour,
+                            y > 0 ? t[i - static_cast<std::size_t>(width)] : kNoNeighbour,
+                            y + 1 < height ? t[i + static_cast<std::size_t>(width)] : kNoNeighbour};
       double jump = 0, other = z;
-      const int nx[4] = {x - 1, x + 1, x, x};
-      const int ny[4] = {y, y, y - 1, y + 1};
       for (int k = 0; k < 4; ++k) {
-        if (nx[k] < 0 || ny[k] < 0 || nx[k] >= width || ny[k] >= height) continue;
-        const double zn = truth[static_cast<std::size_t>(ny[k] * width + nx[k])];
-        const double d = std::isfinite(zn) ? std::abs(zn - z) : 1e9;
+        if (std::isnan(zn[k])) continue;  // outside the image
+        const bool finite = zn[k] < std::numeric_limits<double>::infinity();
+        const double d = finite ? std::abs(zn[k] - z) : 1e9;
         if (d > jump) {
           jump = d;
-          other = std::isfinite(zn) ? zn : z;
+          other = finite ? zn[k] : z;
         }
       }
       double value = z;
@@ -33,7 +42,7 @@ std::vector<float> applyDepthNoise(const std::vector<float>& truth, int width, i
       } else if (p.dropout_prob > 0 && rng.uniform() < p.dropout_prob) {
         continue;
       }
-      out[i] = static_cast<float>(value + depthSigma(p, value) * rng.gaussian());
+      o[i] = static_cast<float>(value + depthSigma(p, value) * rng.gaussian());
     }
   }
   return out;

@@ -59,6 +59,18 @@ class PixelNoise {
     return state_ * 0x2545F4914F6CDD1Dull;
   }
   float gaussian() { return table_[bits() >> 48]; }
+  /// out[i] = scale * gaussian(), i = 0..n-1: the same draws as n calls, in a tight loop.
+  void gaussians(float* out, std::size_t n, float scale) {
+    std::uint64_t s = state_;
+    const float* table = table_.data();
+    for (std::size_t i = 0; i < n; ++i) {
+      s ^= s >> 12;
+      s ^= s << 25;
+      s ^= s >> 27;
+      out[i] = scale * table[(s * 0x2545F4914F6CDD1Dull) >> 48];
+    }
+    state_ = s;
+  }
   double uniform() { return static_cast<double>(bits() >> 11) * (1.0 / 9007199254740992.0); }
 
  private:

@@ -29,7 +29,7 @@ double latticeNoise(double x, double y, int period, std::uint64_t seed) {
 
 Texture blank(int n) {
   Texture t;
-  t.size = n;
+  t.setSize(n);
   t.texels.assign(static_cast<std::size_t>(n * n), Eigen::Vector3f::Zero());
   return t;
 }
@@ -132,6 +132,10 @@ std::vector<Texture> makeTextures(std::uint64_t seed) {
     (void)u;
     (void)v;
     return Eigen::Vector3f(0.35f, 0.28f, 0.12f);
+  });
+  // Plain white (flat-coloured parts: the tint is the colour).
+  t[static_cast<std::size_t>(TextureId::kPlain)] = paint(1, [](double, double) {
+    return Eigen::Vector3f(1.0f, 1.0f, 1.0f);
   });
   return t;
 }
