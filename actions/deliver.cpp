@@ -10,13 +10,11 @@ bt::PortsList Deliver::providedPorts() {
   return ports;
 }
 
-std::optional<FlyToAction::Goal> Deliver::goal(std::string& why) {
-  const auto spot = getInput<std::vector<double>>("spot");
-  if (!spot || spot->size() != 3) {
-    why = !spot ? spot.error() : "spot must be x;y;z, got " + std::to_string(spot->size()) + " numbers";
-    return std::nullopt;
-  }
-  const auto pose = vehiclePose(why);
+std::optional<FlyToAction::Goal> Deliver::goal() {
+  const auto spot = input<std::vector<double>>("spot");
+  if (spot && spot->size() != 3)
+    reject("spot must be x;y;z, got " + std::to_string(spot->size()) + " numbers");
+  const auto pose = spot && spot->size() == 3 ? vehiclePose() : std::nullopt;
   if (!pose) return std::nullopt;
   return Goal{{(*spot)[0], (*spot)[1], (*spot)[2]}, services::yawOf(pose->orientation)};
 }

@@ -13,7 +13,7 @@ class Deliver final : public LeafAction<Deliver, FlyToAction> {
   static bt::PortsList providedPorts();
 
  protected:
-  std::optional<Goal> goal(std::string& why) override;
+  std::optional<Goal> goal() override;
 };
 
 }  // namespace dronebee::actions

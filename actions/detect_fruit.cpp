@@ -13,12 +13,10 @@ bt::PortsList DetectFruit::providedPorts() {
 }
 
 bt::NodeStatus DetectFruit::start() {
-  const auto confidence = getInput<double>("min_confidence");
-  const auto observe = getInput<double>("observe_time");
-  const auto frames = getInput<int>("min_frames");
-  if (!confidence) return fail(confidence.error());
-  if (!observe) return fail(observe.error());
-  if (!frames) return fail(frames.error());
+  const auto confidence = input<double>("min_confidence");
+  const auto observe = input<double>("observe_time");
+  const auto frames = input<int>("min_frames");
+  if (!confidence || !observe || !frames) return bt::NodeStatus::FAILURE;
   observe_time_ = *observe;
   min_frames_ = *frames;
   srv().setMinConfidence(*confidence);

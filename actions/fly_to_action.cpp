@@ -7,33 +7,26 @@ bt::PortsList FlyToAction::flyToPorts(double tolerance, double timeout) {
           timeoutPort(timeout)};
 }
 
-std::optional<services::SetpointTolerance> FlyToAction::arrival(std::string& why) {
-  const auto tolerance = getInput<double>("tolerance");
-  if (!tolerance) {
-    why = tolerance.error();
-    return std::nullopt;
-  }
+std::optional<services::SetpointTolerance> FlyToAction::arrival() {
+  const auto tolerance = input<double>("tolerance");
+  if (!tolerance) return std::nullopt;
   services::SetpointTolerance t;
   t.position = *tolerance;
   t.hold_time = 0.0;
   return t;
 }
 
-std::optional<services::Pose> FlyToAction::vehiclePose(std::string& why) {
+std::optional<services::Pose> FlyToAction::vehiclePose() {
   const services::LocalizationEstimate e = srv().estimate();
-  if (e.health != services::LocalizationHealth::kOk) {
-    why = std::string("localization is ") + toString(e.health);
-    return std::nullopt;
-  }
-  return e.state.pose;
+  if (e.health == services::LocalizationHealth::kOk) return e.state.pose;
+  reject(std::string("localization is ") + toString(e.health));
+  return std::nullopt;
 }
 
 bt::NodeStatus FlyToAction::start() {
-  std::string why;
-  const auto tolerance = arrival(why);
-  if (!tolerance) return fail(why);
-  const auto g = goal(why);
-  if (!g) return fail(why);
+  const auto tolerance = arrival();
+  const auto g = tolerance ? goal() : std::nullopt;
+  if (!g) return bt::NodeStatus::FAILURE;  // the reason is recorded
   goal_ = *g;
   tolerance_ = *tolerance;
   const services::FlightCommandResult r = srv().goTo(goal_.position, goal_.yaw);

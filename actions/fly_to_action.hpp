@@ -25,15 +25,15 @@ class FlyToAction : public TimedAction {
   static bt::PortsList flyToPorts(double tolerance, double timeout);
 
  protected:
-  /// Where to go; nullopt with `why` set to fail.
-  virtual std::optional<Goal> goal(std::string& why) = 0;
+  /// Where to go; nullopt (reason recorded with input() or reject()) to fail.
+  virtual std::optional<Goal> goal() = 0;
   /// Reached means within the `tolerance` port, at once (hold_time 0) unless overridden.
-  virtual std::optional<services::SetpointTolerance> arrival(std::string& why);
+  virtual std::optional<services::SetpointTolerance> arrival();
   /// Called once on success.
   virtual void arrived(const Goal&) {}
 
-  /// The current estimate's pose; nullopt (with `why`) unless localization is kOk.
-  std::optional<services::Pose> vehiclePose(std::string& why);
+  /// The current estimate's pose; nullopt (reason recorded) unless localization is kOk.
+  std::optional<services::Pose> vehiclePose();
 
   bt::NodeStatus start() override;
   bt::NodeStatus update() override;

@@ -13,27 +13,18 @@ bt::PortsList Hover::providedPorts() {
           timeoutPort(20.0)};
 }
 
-std::optional<FlyToAction::Goal> Hover::goal(std::string& why) {
-  const auto altitude = getInput<double>("altitude");
-  if (!altitude) {
-    why = altitude.error();
-    return std::nullopt;
-  }
-  const auto pose = vehiclePose(why);
+std::optional<FlyToAction::Goal> Hover::goal() {
+  const auto altitude = input<double>("altitude");
+  const auto pose = altitude ? vehiclePose() : std::nullopt;
   if (!pose) return std::nullopt;
   return Goal{{pose->position.x(), pose->position.y(), *altitude}, services::yawOf(pose->orientation)};
 }
 
-std::optional<services::SetpointTolerance> Hover::arrival(std::string& why) {
-  const auto tolerance = getInput<double>("tolerance");
-  const auto stable_time = getInput<double>("stable_time");
-  if (!tolerance || !stable_time) {
-    why = !tolerance ? tolerance.error() : stable_time.error();
-    return std::nullopt;
-  }
-  services::SetpointTolerance t;
-  t.position = *tolerance;
-  t.hold_time = *stable_time;
+std::optional<services::SetpointTolerance> Hover::arrival() {
+  auto t = FlyToAction::arrival();
+  const auto stable_time = t ? input<double>("stable_time") : std::nullopt;
+  if (!stable_time) return std::nullopt;
+  t->hold_time = *stable_time;
   return t;
 }
 

@@ -15,8 +15,8 @@ class Hover final : public LeafAction<Hover, FlyToAction> {
   static bt::PortsList providedPorts();
 
  protected:
-  std::optional<Goal> goal(std::string& why) override;
-  std::optional<services::SetpointTolerance> arrival(std::string& why) override;
+  std::optional<Goal> goal() override;
+  std::optional<services::SetpointTolerance> arrival() override;
   void arrived(const Goal& goal) override;
 };
 

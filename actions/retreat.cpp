@@ -10,13 +10,9 @@ bt::PortsList Retreat::providedPorts() {
   return ports;
 }
 
-std::optional<FlyToAction::Goal> Retreat::goal(std::string& why) {
-  const auto distance = getInput<double>("distance");
-  if (!distance) {
-    why = distance.error();
-    return std::nullopt;
-  }
-  const auto pose = vehiclePose(why);
+std::optional<FlyToAction::Goal> Retreat::goal() {
+  const auto distance = input<double>("distance");
+  const auto pose = distance ? vehiclePose() : std::nullopt;
   if (!pose) return std::nullopt;
   const double yaw = services::yawOf(pose->orientation);
   return Goal{pose->position - *distance * Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0.0), yaw};

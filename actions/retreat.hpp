@@ -13,7 +13,7 @@ class Retreat final : public LeafAction<Retreat, FlyToAction> {
   static bt::PortsList providedPorts();
 
  protected:
-  std::optional<Goal> goal(std::string& why) override;
+  std::optional<Goal> goal() override;
 };
 
 }  // namespace dronebee::actions

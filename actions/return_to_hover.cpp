@@ -13,20 +13,17 @@ bt::PortsList ReturnToHover::providedPorts() {
   return ports;
 }
 
-std::optional<FlyToAction::Goal> ReturnToHover::goal(std::string& why) {
-  const auto obs = getInput<std::vector<double>>("observation");
+std::optional<FlyToAction::Goal> ReturnToHover::goal() {
+  const auto obs = input<std::vector<double>>("observation");
   if (!obs || obs->size() != 4) {
-    why = !obs ? "no observation pose (run Hover first, or set observation): " + obs.error()
-               : "observation must be x;y;z;yaw, got " + std::to_string(obs->size()) + " numbers";
+    reject(!obs ? "no observation pose (run Hover first, or set observation): " + failureReason()
+                : "observation must be x;y;z;yaw, got " + std::to_string(obs->size()) + " numbers");
     return std::nullopt;
   }
   Goal g{{(*obs)[0], (*obs)[1], (*obs)[2]}, (*obs)[3]};
   if (const bt::PortBinding* b = binding("altitude"); b && (b->entry || !b->text.empty())) {
-    const auto altitude = getInput<double>("altitude");
-    if (!altitude) {
-      why = altitude.error();
-      return std::nullopt;
-    }
+    const auto altitude = input<double>("altitude");
+    if (!altitude) return std::nullopt;
     g.position.z() = *altitude;
   }
   return g;

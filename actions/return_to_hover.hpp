@@ -15,7 +15,7 @@ class ReturnToHover final : public LeafAction<ReturnToHover, FlyToAction> {
   static bt::PortsList providedPorts();
 
  protected:
-  std::optional<Goal> goal(std::string& why) override;
+  std::optional<Goal> goal() override;
 };
 
 }  // namespace dronebee::actions

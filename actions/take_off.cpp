@@ -8,8 +8,8 @@ bt::PortsList TakeOff::providedPorts() {
 }
 
 bt::NodeStatus TakeOff::start() {
-  const auto altitude = getInput<double>("altitude");
-  if (!altitude) return fail(altitude.error());
+  const auto altitude = input<double>("altitude");
+  if (!altitude) return bt::NodeStatus::FAILURE;
   const services::FlightCommandResult r = srv().takeOff(*altitude);
   if (!r) return fail("take-off refused: " + r.reason);
   return bt::NodeStatus::RUNNING;

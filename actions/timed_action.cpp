@@ -28,8 +28,8 @@ double TimedAction::elapsed() const { return bt::toSeconds(now() - started_); }
 bt::NodeStatus TimedAction::onStart() {
   failure_.clear();
   started_ = now();
-  const auto timeout = getInput<double>("timeout");
-  if (!timeout) return fail(timeout.error());
+  const auto timeout = input<double>("timeout");
+  if (!timeout) return bt::NodeStatus::FAILURE;
   timeout_ = *timeout;
   return start();
 }

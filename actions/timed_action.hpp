@@ -9,7 +9,10 @@
 // Derived leaves inherit the constructor through LeafAction, which checks the services they
 // declare in `static constexpr conditions::ServiceSet kServices` when the tree is built:
 //   class TakeOff final : public LeafAction<TakeOff> { public: using LeafAction::LeafAction; ... };
+#include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include "bt_core/leaf_nodes.hpp"
 #include "conditions/leaf_services.hpp"
@@ -35,6 +38,16 @@ class TimedAction : public bt::StatefulActionNode {
   /// Leave the vehicle safe: on halt, on timeout, and from failSafe().
   virtual void makeSafe() = 0;
 
+  /// The port's value, or nullopt with the reason recorded (failureReason()).
+  template <class T>
+  std::optional<T> input(std::string_view port) {
+    auto v = getInput<T>(port);
+    if (v) return *v;
+    failure_ = v.error();
+    return std::nullopt;
+  }
+  /// Records `why` (for a step that returns nullopt rather than a status).
+  void reject(std::string why) { failure_ = std::move(why); }
   /// Records `why` and returns FAILURE.
   bt::NodeStatus fail(std::string why);
   /// makeSafe(), then fail(why).

@@ -16,14 +16,12 @@ bt::PortsList VisualServo::providedPorts() {
 }
 
 bt::NodeStatus VisualServo::start() {
-  const auto target = getInput<int>("target");
-  const auto standoff = getInput<double>("standoff");
-  const auto speed = getInput<double>("approach_speed");
-  const auto tolerance = getInput<double>("tolerance");
-  const auto stable_time = getInput<double>("stable_time");
-  for (const std::string* error : {&target.error(), &standoff.error(), &speed.error(),
-                                   &tolerance.error(), &stable_time.error()})
-    if (!error->empty()) return fail(*error);
+  const auto target = input<int>("target");
+  const auto standoff = input<double>("standoff");
+  const auto speed = input<double>("approach_speed");
+  const auto tolerance = input<double>("tolerance");
+  const auto stable_time = input<double>("stable_time");
+  if (!target || !standoff || !speed || !tolerance || !stable_time) return bt::NodeStatus::FAILURE;
   target_ = *target;
   standoff_ = *standoff;
   speed_ = *speed;
