@@ -73,6 +73,16 @@ TEST_F(Registration, ALeafWhoseServiceIsMissingFailsTheBuildNamingTheLeafTheServ
 
 TEST_F(Registration, TheMissionTreeBuildsOnTheRegisteredLeavesAndNotWithoutAService) {
   EXPECT_NO_THROW(factory.createTreeFromFile(kSource + "/trees/harvest.xml"));
+  {
+    // ReturnToHover (in PickFruit, two autoremapped subtrees down) reads the very entry Hover writes.
+    bt::Tree t = factory.createTreeFromFile(kSource + "/trees/harvest.xml");
+    const auto hover = t.findNodesById("Hover");
+    const auto back = t.findNodesById("ReturnToHover");
+    ASSERT_EQ(hover.size(), 1u);
+    ASSERT_EQ(back.size(), 1u);
+    ASSERT_NE(hover[0]->binding("observation")->entry, nullptr);
+    EXPECT_EQ(hover[0]->binding("observation")->entry, back[0]->binding("observation")->entry);
+  }
   services::MissionServices partial = services;
   partial.kill_switch = nullptr;
   bt::BehaviorTreeFactory f;
