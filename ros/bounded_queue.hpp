@@ -17,6 +17,7 @@ class BoundedQueue {
 
   /// Never blocks on the consumer. False (and dropped() + 1) when full or closed.
   bool tryPush(T&& item) {
+    bool wake = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (closed_ || items_.size() >= capacity_) {
@@ -26,8 +27,10 @@ class BoundedQueue {
       items_.push_back(std::move(item));
       ++accepted_;
       high_water_ = std::max<std::uint64_t>(high_water_, items_.size());
+      wake = consumer_waiting_;  // wake the consumer only when it sleeps: one wake-up per batch
+      consumer_waiting_ = false;
     }
-    ready_.notify_one();
+    if (wake) ready_.notify_one();
     return true;
   }
 
@@ -35,7 +38,11 @@ class BoundedQueue {
   /// False once the queue is closed and empty.
   bool popAll(std::deque<T>& out) {
     std::unique_lock<std::mutex> lock(mutex_);
-    ready_.wait(lock, [&] { return closed_ || !items_.empty(); });
+    while (!closed_ && items_.empty()) {
+      consumer_waiting_ = true;
+      ready_.wait(lock);
+    }
+    consumer_waiting_ = false;
     if (items_.empty()) return false;
     out.swap(items_);
     return true;
@@ -64,6 +71,7 @@ class BoundedQueue {
   std::condition_variable ready_;
   std::deque<T> items_;
   bool closed_ = false;
+  bool consumer_waiting_ = false;
   std::uint64_t accepted_ = 0;
   std::uint64_t dropped_ = 0;
   std::uint64_t high_water_ = 0;

@@ -11,6 +11,7 @@ PACKAGES=(
   ros-std-msgs ros-geometry-msgs ros-sensor-msgs ros-nav-msgs ros-visualization-msgs
   python3-gencpp python3-genpy python3-roslaunch python3-rostopic python3-rosbag
   python3-rosnode python3-rostest rosbash
+  chromium
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
