@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <optional>
 #include <cmath>
 #include <stdexcept>
 
@@ -124,6 +125,12 @@ struct Simulator::Impl {
     return interpolatePose(history.back(), history.back(), t);
   }
 
+  /// Accelerations (and so ground truth / the next IMU interpolation) with the current mass.
+  void refreshSnapshot() {
+    cur = snapshotNow();
+    if (!history.empty()) history.back() = cur;
+  }
+
   // ---- physics -------------------------------------------------------------------------------
   Wrench wrenchAt(const BodyState& s, const Eigen::Vector3d& f_ext_world) const {
     Wrench w = rotors.wrench(s, wind);
@@ -146,6 +153,7 @@ struct Simulator::Impl {
       const Apple& a = world.apples()[static_cast<std::size_t>(gripper.appleId())];
       parts.push_back(solidSphere(a.mass, a.radius, gripper.appleOffset()));
     }
+    if (payload) parts.push_back(*payload);
     body.setMassProperties(combine(parts));
   }
 
@@ -255,11 +263,18 @@ struct Simulator::Impl {
         pose_clock.advance();
       }
     }
+    // The own arm and jaw, with the jaw's opening now (only when a frame is due).
+    auto refreshParts = [&] {
+      if (config.sensors.stereo.draw_vehicle || config.sensors.rgbd.draw_vehicle) {
+        cameras->setVehicleParts(vehicleParts(config.vehicle.jaw, gripper.jawRadius()));
+      }
+    };
     if (stereo_on) {
       // A pair is complete once the later camera has captured (skew may be either sign).
       const bt::Nanoseconds skew = bt::fromSeconds(config.sensors.stereo.skew);
       while (stereo_clock.next() + std::max<bt::Nanoseconds>(skew, 0) <= cur.t) {
         const bt::Nanoseconds t0 = stereo_clock.next();
+        refreshParts();
         services::StereoFrame f;
         f.left = cameras->renderGrey(0, poseAt(t0), t0);
         f.right = cameras->renderGrey(1, poseAt(t0 + skew), t0 + skew);
@@ -270,6 +285,7 @@ struct Simulator::Impl {
     if (rgbd_on) {
       while (rgbd_clock.next() <= cur.t) {
         const bt::Nanoseconds t = rgbd_clock.next();
+        refreshParts();
         rgbd_queue.push_back(cameras->renderRgbd(poseAt(t), t, config.enable_labels));
         rgbd_clock.advance();
       }
@@ -308,6 +324,7 @@ struct Simulator::Impl {
   SensorClock imu_clock, pose_clock, gripper_clock, stereo_clock, rgbd_clock;
   bool stereo_on = false, rgbd_on = false;
   std::unique_ptr<CameraSensors> cameras;
+  std::optional<RigidPart> payload;  // attachPayload()
   std::deque<Snapshot> history;
   std::vector<services::ImuSample> imu_queue;
   std::vector<services::PoseStamped> pose_queue;
@@ -334,6 +351,25 @@ void Simulator::setGripperTarget(double stroke) { impl_->gripper.setTarget(strok
 void Simulator::openGripper() { impl_->gripper.setTarget(0.0); }
 void Simulator::closeGripper() { impl_->gripper.setTarget(impl_->config.vehicle.jaw.stroke_max); }
 void Simulator::addForcePulse(const ForcePulse& pulse) { impl_->pulses.add(pulse); }
+
+void Simulator::attachPayload(double mass, const Eigen::Vector3d& body_position, double radius) {
+  if (!(mass > 0) || !(radius >= 0) || !body_position.allFinite()) {
+    throw std::invalid_argument("Simulator::attachPayload: mass must be > 0, radius >= 0, position finite");
+  }
+  impl_->payload = solidSphere(mass, radius, body_position);
+  impl_->payload->name = "payload";
+  impl_->updateMass();
+  impl_->refreshSnapshot();
+}
+
+void Simulator::detachPayload() {
+  if (!impl_->payload) return;
+  impl_->payload.reset();
+  impl_->updateMass();
+  impl_->refreshSnapshot();
+}
+
+bool Simulator::hasPayload() const { return impl_->payload.has_value(); }
 
 void Simulator::setVehicleState(const services::VehicleState& state) {
   BodyState& s = impl_->body.state();

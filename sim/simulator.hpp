@@ -103,6 +103,17 @@ class Simulator {
   void closeGripper();
   /// External force pulse (world frame, at the CoM); adds to the world's scheduled pulses.
   void addForcePulse(const ForcePulse& pulse);
+  /// Attaches a payload rigidly to the vehicle, as a grasp does, without any apple or contact:
+  /// a solid sphere of `mass` kg and `radius` m (0 = point mass) centred at `body_position` (m,
+  /// body FLU about the airframe origin), e.g. 0.3 kg at the jaw, config().vehicle.jaw.jaw_center.
+  /// The composite mass, CoM and inertia (massProperties()) change at once, exactly as when the
+  /// jaw grips an apple (both payloads add if an apple is held too); the emulated flight
+  /// controller is not told, like the real one. Replaces an earlier attachPayload(). For control
+  /// experiments: step changes in payload without flying a grasp.
+  void attachPayload(double mass, const Eigen::Vector3d& body_position, double radius = 0.0);
+  /// Removes the attachPayload() payload (no-op if none).
+  void detachPayload();
+  bool hasPayload() const;
   /// Teleports the vehicle (tests, experiment set-up). Rotors keep their speeds.
   void setVehicleState(const services::VehicleState& state);
 

@@ -1,6 +1,7 @@
 // Vehicle physics: hover equilibrium, free fall, the off-centre apple's pitch torque, payload CoM
 // shift, and battery sag.
 #include <cmath>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -80,6 +81,51 @@ TEST(SimPhysics, AppleAtTheJawPitchesWithTwoPointFourSevenNewtonMetres) {
   const BodyAcceleration acc = body.accelerations(BodyState{}, w);
   EXPECT_NEAR(acc.linear_world.norm(), 0.0, 1e-9);
   EXPECT_NEAR(acc.angular_body.norm(), 0.0, 1e-9);
+}
+
+TEST(SimPhysics, AttachPayloadUpdatesTheCompositeLikeAGraspAndPitchesWithTwoPointFourSevenNewtonMetres) {
+  SimulatorConfig c = defaultConfig();
+  c.start_height = 1.2;
+  c.enable_pose_sensor = false;
+  Simulator sim(c, 3);
+  const MassTruth empty = sim.massProperties();
+  EXPECT_FALSE(sim.hasPayload());
+  const double hover_empty = sim.hoverThrustPercent();
+  // A 300 g apple (4 cm radius) at the gripper tip: 0.84 m along the roll axis.
+  const Eigen::Vector3d tip(0.84, 0.0, 0.0);
+  sim.attachPayload(0.300, tip, 0.04);
+  EXPECT_TRUE(sim.hasPayload());
+  const MassTruth loaded = sim.massProperties();
+  // Exactly what the grasp path computes for an apple held at that offset.
+  const MassProperties grasp =
+      combine({c.vehicle.airframe, c.vehicle.gripper, solidSphere(0.300, 0.04, tip)});
+  EXPECT_NEAR(loaded.mass, grasp.mass, 1e-12);
+  EXPECT_NEAR(loaded.mass, empty.mass + 0.3, 1e-12);
+  EXPECT_NEAR((loaded.com - grasp.com).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((loaded.inertia - grasp.inertia_origin).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(loaded.com.x(), 0.3 * 0.84 / 3.7, 1e-9);
+  // Gravity torque about the origin: 0.3 kg x g x 0.84 m = 2.47 N m, nose down (+y in FLU).
+  const Eigen::Vector3d g(0, 0, -kG);
+  const Eigen::Vector3d tau = (loaded.mass * loaded.com - empty.mass * empty.com).cross(g);
+  EXPECT_NEAR(tau.y(), 0.300 * kG * 0.84, 1e-9);
+  EXPECT_NEAR(tau.y(), 2.47, 0.005);
+  EXPECT_NEAR(tau.x(), 0.0, 1e-12);
+  EXPECT_NEAR(tau.z(), 0.0, 1e-12);
+  // The hover command grows with the weight, and the untold flight controller gets kicked nose down.
+  EXPECT_GT(sim.hoverThrustPercent(), hover_empty);
+  services::AttitudeCommand level;
+  level.thrust_percent = hover_empty;
+  sim.setCommand(level);
+  run(sim, 0.05);
+  EXPECT_GT(sim.groundTruth().angular_velocity.y(), 0.05);
+  // Detaching restores the empty vehicle exactly.
+  sim.detachPayload();
+  EXPECT_FALSE(sim.hasPayload());
+  const MassTruth again = sim.massProperties();
+  EXPECT_NEAR(again.mass, empty.mass, 1e-12);
+  EXPECT_NEAR((again.com - empty.com).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((again.inertia - empty.inertia).norm(), 0.0, 1e-12);
+  EXPECT_THROW(sim.attachPayload(-1.0, tip), std::invalid_argument);
 }
 
 TEST(SimPhysics, EmptyVehicleIsBalancedAndPayloadShiftsTheCentreOfMass) {
