@@ -150,7 +150,8 @@ CameraSensors::~CameraSensors() = default;
 services::Image CameraSensors::renderGrey(int camera_index, const services::Pose& body,
                                           bt::Nanoseconds stamp) {
   Channel& ch = *channels_.at(static_cast<std::size_t>(camera_index));
-  renderer().render(cameraPose(body, ch.params), ch.canvas, ch.buffers, RenderMode::kGrey);
+  renderer().render(cameraPose(body, ch.params), ch.canvas, ch.buffers, RenderMode::kGrey,
+                    partsAt(body, params_.stereo.draw_vehicle));
   services::Image img;
   img.stamp = stamp;
   img.width = ch.params.intrinsics.width;
@@ -184,7 +185,8 @@ services::RgbdFrame CameraSensors::renderRgbd(const services::Pose& body, bt::Na
                                               bool labels) {
   Channel& ch = *channels_[2];
   const CameraPose pose = cameraPose(body, ch.params);
-  renderer().render(pose, ch.canvas, ch.buffers);
+  renderer().render(pose, ch.canvas, ch.buffers, RenderMode::kColor,
+                    partsAt(body, params_.rgbd.draw_vehicle));
   const int w = ch.params.intrinsics.width, h = ch.params.intrinsics.height;
   const std::size_t n = static_cast<std::size_t>(w * h);
   services::RgbdFrame f;
@@ -258,11 +260,58 @@ services::RgbdFrame CameraSensors::renderRgbd(const services::Pose& body, bt::Na
 
 std::vector<float> CameraSensors::renderTrueDepth(const services::Pose& body) {
   Channel& ch = *channels_[2];
-  renderer().render(cameraPose(body, ch.params), ch.canvas, ch.buffers);
+  renderer().render(cameraPose(body, ch.params), ch.canvas, ch.buffers, RenderMode::kColor,
+                    partsAt(body, params_.rgbd.draw_vehicle));
   const std::size_t n = static_cast<std::size_t>(ch.params.intrinsics.width * ch.params.intrinsics.height);
   std::vector<float> out(n);
   for (std::size_t i = 0; i < n; ++i) out[i] = ch.buffers.depth[ch.nearest(i)];
   return out;
+}
+
+void CameraSensors::setVehicleParts(std::vector<PaintedBox> body_frame_parts) {
+  vehicle_parts_ = std::move(body_frame_parts);
+}
+
+const std::vector<PaintedBox>& CameraSensors::partsAt(const services::Pose& body, bool draw) {
+  parts_world_.clear();
+  if (!draw) return parts_world_;
+  const Eigen::Matrix3d r = body.orientation.toRotationMatrix();
+  for (const PaintedBox& b : vehicle_parts_) {
+    PaintedBox w = b;
+    w.box.center = body.position + r * b.box.center;
+    w.box.axes = r * b.box.axes;
+    parts_world_.push_back(w);
+  }
+  return parts_world_;
+}
+
+std::vector<PaintedBox> vehicleParts(const GripperParams& jaw, double jaw_radius) {
+  std::vector<PaintedBox> parts;
+  const Eigen::Vector3d c = jaw.jaw_center;
+  const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();
+  const double half_finger = 0.5 * jaw.finger_length;
+  const double hub_len = 0.03, hub_size = 0.05, tube = 0.025, finger = 0.010;
+  const double hub_x1 = c.x() - half_finger - 0.01, hub_x0 = hub_x1 - hub_len;
+  const Eigen::Vector3f carbon(0.05f, 0.05f, 0.055f), hub(0.25f, 0.25f, 0.27f), tip(0.55f, 0.55f, 0.5f);
+  auto add = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, double w, double d,
+                 const Eigen::Vector3d& dir, const Eigen::Vector3f& color) {
+    parts.push_back(PaintedBox{boxAlong(a, b, w, d, dir, BoxMaterial::kAluminium), color});
+  };
+  // Arm tube from the central frame (0.10 m ahead of the rotor centroid) to the hub.
+  add(Eigen::Vector3d(0.10, c.y(), c.z()), Eigen::Vector3d(hub_x0, c.y(), c.z()), tube, tube,
+      Eigen::Vector3d::UnitZ(), carbon);
+  add(Eigen::Vector3d(hub_x0, c.y(), c.z()), Eigen::Vector3d(hub_x1, c.y(), c.z()), hub_size, hub_size,
+      Eigen::Vector3d::UnitZ(), hub);
+  for (int k = 0; k < 3; ++k) {
+    const double angle = M_PI / 2 + k * 2 * M_PI / 3;  // one finger on top
+    const Eigen::Vector3d radial(0, std::cos(angle), std::sin(angle));
+    const Eigen::Vector3d off = c + (jaw_radius + 0.5 * finger) * radial;
+    // Finger along the jaw axis over the grasp length, and its spoke from the hub.
+    add(off - half_finger * ex, off + half_finger * ex, finger, finger, radial, tip);
+    add(Eigen::Vector3d(hub_x1, c.y(), c.z()) + 0.5 * hub_size * 0.5 * radial, off - half_finger * ex,
+        finger, finger, radial, hub);
+  }
+  return parts;
 }
 
 }  // namespace dronebee::sim

@@ -12,6 +12,7 @@
 #include "sim/random.hpp"
 #include "sim/renderer.hpp"
 #include "sim/sensor_params.hpp"
+#include "sim/vehicle_params.hpp"
 #include "sim/world.hpp"
 
 namespace dronebee::sim {
@@ -27,6 +28,9 @@ class CameraSensors {
   services::RgbdFrame renderRgbd(const services::Pose& body, bt::Nanoseconds stamp, bool labels);
   /// Noise-free optical-axis depth (m) of the RGB-D camera, for tests (same geometry as frames).
   std::vector<float> renderTrueDepth(const services::Pose& body);
+  /// The vehicle's own visible parts (arm, jaw) in the body frame; drawn by the cameras whose
+  /// draw_vehicle is set, at the body pose of each frame. Empty = none.
+  void setVehicleParts(std::vector<PaintedBox> body_frame_parts);
 
  private:
   struct Channel;
@@ -36,6 +40,15 @@ class CameraSensors {
   SensorParams params_;
   const World& world_;
   PixelNoise depth_noise_;
+  std::vector<PaintedBox> vehicle_parts_;  // body frame
+  std::vector<PaintedBox> parts_world_;    // scratch: at the current frame's pose
+  const std::vector<PaintedBox>& partsAt(const services::Pose& body, bool draw);
 };
+
+/// The arm and jaw as boxes in the body frame, from the jaw parameters and the current fingertip
+/// circle radius: a 25 mm square carbon tube along body x from the frame to the jaw hub, the hub,
+/// and three fingers (at 90, 210, 330 deg about the jaw axis) spanning the jaw's grasp length
+/// just outside the fingertip circle, each with a spoke back to the hub.
+std::vector<PaintedBox> vehicleParts(const GripperParams& jaw, double jaw_radius);
 
 }  // namespace dronebee::sim

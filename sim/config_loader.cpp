@@ -281,6 +281,7 @@ SensorParams loadSensorParams(const std::string& path) {
 
   const Section st = root.section("stereo");
   p.stereo.enabled = st.boolean("enabled", true);
+  p.stereo.draw_vehicle = st.boolean("draw_vehicle", false);
   p.stereo.rate_hz = st.number("rate_hz", 0.1, 1000.0);
   p.stereo.skew = st.number("skew", -1.0, 1.0);
   const double stereo_noise = st.number("read_noise", 0.0, 100.0);
@@ -289,6 +290,7 @@ SensorParams loadSensorParams(const std::string& path) {
 
   const Section rg = root.section("rgbd");
   p.rgbd.enabled = rg.boolean("enabled", true);
+  p.rgbd.draw_vehicle = rg.boolean("draw_vehicle", true);
   p.rgbd.rate_hz = rg.number("rate_hz", 0.1, 1000.0);
   p.rgbd.color = readCamera(rg.section("color"), rg.number("read_noise", 0.0, 100.0));
   const Section d = rg.section("depth");

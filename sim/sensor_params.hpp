@@ -48,6 +48,7 @@ struct CameraParams {
 
 struct StereoParams {
   bool enabled = true;
+  bool draw_vehicle = false;  // draw the own arm and jaw (in view by geometry; off: SLAM masks it)
   double rate_hz = 30.0;
   double skew = 0.0;   // s, cam1 captures this long after cam0 (unsynchronised rig)
   CameraParams cam0;   // left
@@ -66,6 +67,7 @@ struct DepthNoiseParams {
 
 struct RgbdParams {
   bool enabled = true;
+  bool draw_vehicle = true;  // draw the own arm and jaw, which this camera looks along
   double rate_hz = 30.0;
   CameraParams color;  // depth is registered to this camera
   DepthNoiseParams depth;

@@ -1,7 +1,8 @@
 // Renderer profile and image checksum tool (not a benchmark: deterministic work for callgrind).
 // Renders a fixed set of views (hover at take-off, 1 m and 0.6 m from the rig, a sideways look
 // at the room) from cam0, cam1 and the RGB-D camera, and prints a checksum of every frame.
-//   render_profile [views_repeat] [out_dir]
+//   render_profile [views_repeat] [out_dir|-] [noarm]
+// (noarm: without the vehicle's own arm and jaw in the RGB-D view, as before they were drawn)
 // With out_dir, writes the frames as PGM/PPM (for before/after comparisons by eye or by diff).
 // Profile only the rendering (the world and textures are built outside the collected region):
 //   valgrind --tool=callgrind --collect-atstart=no --toggle-collect='*renderViews*'
@@ -112,13 +113,15 @@ std::uint64_t run(CameraSensors& cams, const std::vector<services::Pose>& poses,
 int main(int argc, char** argv) {
   using namespace dronebee::sim;
   const int repeat = argc > 1 ? std::atoi(argv[1]) : 1;
-  const char* out_dir = argc > 2 ? argv[2] : nullptr;
+  const char* out_dir = argc > 2 && std::string(argv[2]) != "-" ? argv[2] : nullptr;
+  const bool arm = !(argc > 3 && std::string(argv[3]) == "noarm");
   const std::string root = DRONEBEE_SOURCE_DIR;
   SimulatorConfig c = SimulatorConfig::fromFiles(root + "/configs/vehicle/drone_bee.yaml",
                                                  root + "/configs/worlds/nominal.yaml",
                                                  root + "/configs/sensors/default.yaml");
   World world(c.world, 1);
   CameraSensors cams(c.sensors, world, 1);
+  if (arm) cams.setVehicleParts(vehicleParts(c.vehicle.jaw, c.vehicle.jaw.jaw_open_radius));
   const std::uint64_t h = run(cams, views(c), repeat, out_dir);
   std::printf("all %016llx\n", static_cast<unsigned long long>(h));
   return 0;

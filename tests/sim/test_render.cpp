@@ -1,6 +1,7 @@
 // Cameras and renderer: projection of known points, stereo disparity f B / z, the depth noise
 // model, labels, and byte-identical frames for the same seed.
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -157,6 +158,48 @@ TEST(SimCamera, RgbdFramesCarryBoxesForTheApplesInView) {
     EXPECT_GT(b.center_depth, 0.5);
     EXPECT_LT(b.center_depth, 1.5);
   }
+}
+
+TEST(SimCamera, RgbdCameraSeesTheOwnArmAndJawWhenEnabled) {
+  SimulatorConfig cfg = defaultConfig();
+  World world(cfg.world, 6);
+  CameraSensors cams(cfg.sensors, world, 6);
+  // Open space, facing the far wall (x_max) from 2 m: nothing of the world is nearer than ~1.8 m.
+  services::Pose body;
+  body.position = Eigen::Vector3d(cfg.world.room.x_max - 2.2, 0.8, 2.2);
+  auto nearest = [](const std::vector<float>& d) {
+    float m = std::numeric_limits<float>::infinity();
+    for (float z : d) m = std::min(m, z);
+    return m;
+  };
+  EXPECT_GT(nearest(cams.renderTrueDepth(body)), 1.5f);  // no parts set: nothing near
+  const GripperParams& jaw = cfg.vehicle.jaw;
+  cams.setVehicleParts(vehicleParts(jaw, jaw.jaw_open_radius));
+  const std::vector<float> d = cams.renderTrueDepth(body);
+  const int w = cfg.sensors.rgbd.color.intrinsics.width, h = cfg.sensors.rgbd.color.intrinsics.height;
+  // The arm tube runs up the bottom centre of the image, close to the camera.
+  EXPECT_LT(d[static_cast<std::size_t>((h - 1) * w + w / 2)], 0.35f);
+  // The fingers stand where the mount says: project the top finger's middle into the image.
+  const CameraPose cp = cameraPose(body, cfg.sensors.rgbd.color);
+  const Eigen::Vector3d finger = jaw.jaw_center + Eigen::Vector3d(0, 0, jaw.jaw_open_radius + 0.005);
+  const Eigen::Vector3d q = cp.toCamera(body.position + finger);
+  const Eigen::Vector2d px = projectPoint(cfg.sensors.rgbd.color.intrinsics, q);
+  ASSERT_GT(px.x(), 0);
+  ASSERT_LT(px.x(), w - 1);
+  ASSERT_GT(px.y(), 0);
+  ASSERT_LT(px.y(), h - 1);
+  const float at = d[static_cast<std::size_t>(std::lround(px.y()) * w + std::lround(px.x()))];
+  // The finger there, or its spoke just in front of it (hub side).
+  EXPECT_GT(at, q.z() - jaw.finger_length);
+  EXPECT_LT(at, q.z() + 0.02);
+  // Labels never mark the vehicle as fruit, and the colour frame still renders.
+  const services::RgbdFrame f = cams.renderRgbd(body, 0, true);
+  EXPECT_TRUE(f.labels.boxes.empty());
+  // Off in the config: not drawn.
+  cfg.sensors.rgbd.draw_vehicle = false;
+  CameraSensors off(cfg.sensors, world, 6);
+  off.setVehicleParts(vehicleParts(jaw, jaw.jaw_open_radius));
+  EXPECT_GT(nearest(off.renderTrueDepth(body)), 1.5f);
 }
 
 TEST(SimCamera, SameSeedGivesTheSameBytes) {
