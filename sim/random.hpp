@@ -59,11 +59,25 @@ class PixelNoise {
     return state_ * 0x2545F4914F6CDD1Dull;
   }
   float gaussian() { return table_[bits() >> 48]; }
-  /// out[i] = scale * gaussian(), i = 0..n-1: the same draws as n calls, in a tight loop.
+  /// out[i] = scale * N(0,1), i = 0..n-1, for whole images: each 64-bit output feeds four
+  /// table indices (its four 16-bit lanes), so a frame costs a quarter of the generator steps of n
+  /// gaussian() calls. Marginals stay exact; the lanes of one output come from one multiply and
+  /// are only very weakly dependent, which pixel noise does not show. Deterministic.
   void gaussians(float* out, std::size_t n, float scale) {
     std::uint64_t s = state_;
     const float* table = table_.data();
-    for (std::size_t i = 0; i < n; ++i) {
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+      s ^= s >> 12;
+      s ^= s << 25;
+      s ^= s >> 27;
+      const std::uint64_t r = s * 0x2545F4914F6CDD1Dull;
+      out[i] = scale * table[r >> 48];
+      out[i + 1] = scale * table[(r >> 32) & 0xFFFFu];
+      out[i + 2] = scale * table[(r >> 16) & 0xFFFFu];
+      out[i + 3] = scale * table[r & 0xFFFFu];
+    }
+    for (; i < n; ++i) {
       s ^= s >> 12;
       s ^= s << 25;
       s ^= s >> 27;

@@ -1,6 +1,7 @@
 // Simulator speed: simulated seconds per wall second, for physics + emulated flight controller
 // alone (IMU and pose sensor on, cameras off: the control-experiment set-up, target >= 200x) and
-// with every sensor rendering at its default rate (target >= 1x). One core, single thread.
+// with every sensor rendering at its default rate (target >= 1x), and with the RGB-D camera alone
+// (stereo off: the mission on the pose sensor, target >= 5x). One core, single thread.
 // Run: build/bench/sim/bench_sim --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <cmath>
 #include <ctime>
@@ -12,12 +13,13 @@
 namespace dronebee::sim {
 namespace {
 
-SimulatorConfig config(bool cameras) {
+SimulatorConfig config(bool cameras, bool stereo = true) {
   const std::string root = DRONEBEE_SOURCE_DIR;
   SimulatorConfig c = SimulatorConfig::fromFiles(root + "/configs/vehicle/drone_bee.yaml",
                                                  root + "/configs/worlds/nominal.yaml",
                                                  root + "/configs/sensors/default.yaml");
   c.enable_cameras = cameras;
+  c.sensors.stereo.enabled = stereo;
   c.start_height = 1.15;
   return c;
 }
@@ -39,8 +41,8 @@ void fly(Simulator& sim, double seconds) {
   }
 }
 
-void runBench(benchmark::State& state, bool cameras, double seconds) {
-  Simulator sim(config(cameras), 1);  // construction (textures, world) is not timed
+void runBench(benchmark::State& state, bool cameras, double seconds, bool stereo = true) {
+  Simulator sim(config(cameras, stereo), 1);  // construction (textures, world) is not timed
   double simulated = 0;
   const std::clock_t cpu0 = std::clock();
   for (auto _ : state) {
@@ -56,9 +58,13 @@ void runBench(benchmark::State& state, bool cameras, double seconds) {
 
 void BM_PhysicsAndFlightController(benchmark::State& state) { runBench(state, false, 10.0); }
 void BM_AllSensorsRendering(benchmark::State& state) { runBench(state, true, 1.0); }
+// The mission set-up on the SLAM-like pose sensor: no stereo images; RGB-D 30 Hz with labels,
+// IMU, pose sensor, gripper feedback, physics and flight controller (target >= 5x on one core).
+void BM_RgbdOnlyWithLabels(benchmark::State& state) { runBench(state, true, 2.0, false); }
 
 BENCHMARK(BM_PhysicsAndFlightController)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_AllSensorsRendering)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RgbdOnlyWithLabels)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace dronebee::sim

@@ -27,7 +27,9 @@ pose_sensor:                      # SLAM-like pose sensor (stand-in for stereo V
   dropout_max: 1.0                # s
 
 stereo:                           # two global-shutter grey cameras
-  enabled: true
+  enabled: true                   # false: RGB-D only (e.g. missions flown on the SLAM-like pose sensor)
+  draw_vehicle: false             # the arm is in view of these too (8-25 deg below the axis); off so
+                                  # that SLAM work sees the scene alone [assumption: a real rig masks it]
   rate_hz: 30                     # [paper / issue 3]
   skew: 0.0                       # s, cam1 after cam0 (unsynchronised rig: e.g. 0.005)
   read_noise: 1.5                 # DN RMS [assumption]
@@ -50,6 +52,7 @@ stereo:                           # two global-shutter grey cameras
 
 rgbd:                             # Intel RealSense D435i, colour stream with aligned depth
   enabled: true
+  draw_vehicle: true              # the own arm tube, jaw hub and fingers, which this camera looks along
   rate_hz: 30                     # [datasheet D435i: 30 fps]
   read_noise: 2.0                 # DN RMS [assumption]
   color:
