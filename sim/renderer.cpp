@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace dronebee::sim {
 
@@ -192,9 +193,12 @@ void Renderer::drawTriangle(const Triangle& t, const Frame& f, RenderBuffers& ou
       };
       const Eigen::Vector3d view_dir = (t.a.p - f.position).normalized();
       id = static_cast<std::int32_t>(records_.size());
-      records_.push_back(ShadeRecord{plane(iz), plane(uz), plane(vz),
-                                     &textures_[static_cast<std::size_t>(t.texture)],
-                                     t.tint * shade(t.normal, view_dir), t.leaf});
+      const Texture& tex = textures_[static_cast<std::size_t>(t.texture)];
+      const Eigen::Vector3f tint_light = t.tint * shade(t.normal, view_dir);
+      records_.push_back(ShadeRecord{plane(iz), plane(uz), plane(vz), &tex, tint_light, t.leaf,
+                                     tex.texels.data(), tex.scale, tex.offset, tex.size - 1,
+                                     tex.shift,
+                                     tint_light.cwiseProduct(Eigen::Vector3f(0.299f, 0.587f, 0.114f))});
     }
     const ShadeRecord& rec = records_[static_cast<std::size_t>(id)];
     const float dz = static_cast<float>(rec.iz.dx);
@@ -351,54 +355,71 @@ void Renderer::resolve(const Frame& f, RenderMode mode, RenderBuffers& out) cons
   const std::int32_t* prim = out.prim.data();
   float* depth = out.depth.data();
   std::uint16_t* label = out.label.data();
-  Eigen::Vector3f* color = mode == RenderMode::kColor ? out.color.data() : nullptr;
-  float* grey = mode == RenderMode::kGrey ? out.luma.data() : nullptr;
-  for (int y = 0; y < view.height; ++y) {
-    const std::size_t row = static_cast<std::size_t>(y * view.width);
-    std::int32_t run_p = kEmpty;
-    int run_x = -2;
-    double run_iz = 0, run_uz = 0, run_vz = 0;
-    for (int x = 0; x < view.width; ++x) {
-      const std::size_t i = row + static_cast<std::size_t>(x);
-      const std::int32_t p = prim[i];
-      Eigen::Vector3f c;
-      if (p >= 0) {
-        // Consecutive pixels of one triangle step its planes instead of re-evaluating them.
-        if (p != run_p || x != run_x + 1) {
+  auto pass = [&](auto grey_mode) {
+    constexpr bool kGreyMode = decltype(grey_mode)::value;
+    Eigen::Vector3f* color = out.color.data();
+    float* grey = out.luma.data();
+    for (int y = 0; y < view.height; ++y) {
+      const std::size_t row = static_cast<std::size_t>(y * view.width);
+      std::int32_t run_p = kEmpty;
+      int run_x = -2;
+      double run_iz = 0, run_uz = 0, run_vz = 0;
+      for (int x = 0; x < view.width; ++x) {
+        const std::size_t i = row + static_cast<std::size_t>(x);
+        const std::int32_t p = prim[i];
+        if (p >= 0) {
           const ShadeRecord& rec = records[p];
-          run_iz = rec.iz.at(x, y);
-          run_uz = rec.uz.at(x, y);
-          run_vz = rec.vz.at(x, y);
-          run_p = p;
-        } else {
-          const ShadeRecord& rec = records[p];
-          run_iz += rec.iz.dx;
-          run_uz += rec.uz.dx;
-          run_vz += rec.vz.dx;
+          // Consecutive pixels of one triangle step its planes instead of re-evaluating them.
+          if (p == run_p && x == run_x + 1) {
+            run_iz += rec.iz.dx;
+            run_uz += rec.uz.dx;
+            run_vz += rec.vz.dx;
+          } else {
+            run_iz = rec.iz.at(x, y);
+            run_uz = rec.uz.at(x, y);
+            run_vz = rec.vz.at(x, y);
+            run_p = p;
+          }
+          run_x = x;
+          const double inv = 1.0 / run_iz;
+          // = Texture::at(u, v), with the constants from the record.
+          const int tx = static_cast<int>(run_uz * inv * rec.scale + rec.offset) & rec.mask;
+          const int ty = static_cast<int>(run_vz * inv * rec.scale + rec.offset) & rec.mask;
+          const Eigen::Vector3f& texel = rec.texels[(ty << rec.shift) + tx];
+          if constexpr (kGreyMode) {
+            grey[i] = texel.x() * rec.luma_weights.x() + texel.y() * rec.luma_weights.y() +
+                      texel.z() * rec.luma_weights.z();
+          } else {
+            color[i] = texel.cwiseProduct(rec.tint_light);
+          }
+          depth[i] = static_cast<float>(inv);
+          label[i] = 0;
+          continue;
         }
-        run_x = x;
-        const ShadeRecord& rec = records[p];
-        const double inv = 1.0 / run_iz;
-        c = rec.texture->at(run_uz * inv, run_vz * inv).cwiseProduct(rec.tint_light);
-        depth[i] = static_cast<float>(inv);
-        label[i] = 0;
-      } else if (p == kEmpty) {
-        c.setZero();
-        depth[i] = inf;
-        label[i] = 0;
-      } else {
-        const std::size_t k = static_cast<std::size_t>(kAppleBase - p);
-        double t = 0;
-        c = appleColor(k, x, y, t);
-        depth[i] = static_cast<float>(t);
-        label[i] = static_cast<std::uint16_t>(apples[k].id + 1);
-      }
-      if (color) {
-        color[i] = c;
-      } else {
-        grey[i] = luma(c);
+        Eigen::Vector3f c;
+        if (p == kEmpty) {
+          c.setZero();
+          depth[i] = inf;
+          label[i] = 0;
+        } else {
+          const std::size_t k = static_cast<std::size_t>(kAppleBase - p);
+          double t = 0;
+          c = appleColor(k, x, y, t);
+          depth[i] = static_cast<float>(t);
+          label[i] = static_cast<std::uint16_t>(apples[k].id + 1);
+        }
+        if constexpr (kGreyMode) {
+          grey[i] = luma(c);
+        } else {
+          color[i] = c;
+        }
       }
     }
+  };
+  if (mode == RenderMode::kGrey) {
+    pass(std::true_type{});
+  } else {
+    pass(std::false_type{});
   }
 }
 

@@ -89,6 +89,12 @@ class Renderer {
     const Texture* texture;
     Eigen::Vector3f tint_light;  // tint x light
     bool leaf;
+    // The texture's sampling constants, copied here for pass 2, and the luma weights
+    // (0.299, 0.587, 0.114) x tint_light for grey rendering.
+    const Eigen::Vector3f* texels;
+    double scale, offset;
+    int mask, shift;
+    Eigen::Vector3f luma_weights;
   };
   struct Frame;  // per-render camera set-up and culling planes
 
