@@ -392,26 +392,30 @@ void Renderer::resolve(const Frame& f, RenderMode mode, RenderBuffers& out) cons
           } else {
             color[i] = texel.cwiseProduct(rec.tint_light);
           }
-          depth[i] = static_cast<float>(inv);
-          label[i] = 0;
+          if constexpr (!kGreyMode) {
+            depth[i] = static_cast<float>(inv);
+            label[i] = 0;
+          }
           continue;
         }
         Eigen::Vector3f c;
+        float z = inf;
+        std::uint16_t id = 0;
         if (p == kEmpty) {
           c.setZero();
-          depth[i] = inf;
-          label[i] = 0;
         } else {
           const std::size_t k = static_cast<std::size_t>(kAppleBase - p);
           double t = 0;
           c = appleColor(k, x, y, t);
-          depth[i] = static_cast<float>(t);
-          label[i] = static_cast<std::uint16_t>(apples[k].id + 1);
+          z = static_cast<float>(t);
+          id = static_cast<std::uint16_t>(apples[k].id + 1);
         }
         if constexpr (kGreyMode) {
           grey[i] = luma(c);
         } else {
           color[i] = c;
+          depth[i] = z;
+          label[i] = id;
         }
       }
     }
@@ -431,8 +435,10 @@ void Renderer::render(const CameraPose& pose, const PinholeView& view, RenderBuf
   // Pass 1 reads only inv_depth and prim; pass 2 writes every pixel of the rest.
   out.inv_depth.assign(n, 0.0f);
   out.prim.assign(n, kEmpty);
-  out.depth.resize(n);
-  out.label.resize(n);
+  if (mode == RenderMode::kColor) {
+    out.depth.resize(n);
+    out.label.resize(n);
+  }
   out.apple_pixels.assign(world_.apples().size(), 0);
   const Frame f(pose, view);
   records_.clear();

@@ -25,7 +25,8 @@ namespace dronebee::sim {
 
 enum class RenderMode {
   kColor,  // RenderBuffers::color (linear RGB)
-  kGrey,   // RenderBuffers::luma only (0.299 R + 0.587 G + 0.114 B): what the stereo cameras need
+  kGrey,   // RenderBuffers::luma only (0.299 R + 0.587 G + 0.114 B): what the stereo cameras need;
+           // depth and label are left as they were (apple_pixels is still counted)
 };
 
 /// Pinhole render target.
@@ -33,8 +34,8 @@ struct RenderBuffers {
   int width = 0, height = 0;
   std::vector<Eigen::Vector3f> color;  // linear RGB 0..1 (kColor)
   std::vector<float> luma;             // linear luma 0..1 (kGrey)
-  std::vector<float> depth;            // m along the optical axis; +inf where nothing was hit
-  std::vector<std::uint16_t> label;    // 0 or apple id + 1
+  std::vector<float> depth;            // m along the optical axis; +inf where nothing was hit (kColor)
+  std::vector<std::uint16_t> label;    // 0 or apple id + 1 (kColor)
   std::vector<int> apple_pixels;       // per apple id: pixels its sphere covers ignoring occluders
   // Pass-1 scratch: 1/z (0 = nothing) and the winning primitive (see renderer.cpp).
   std::vector<float> inv_depth;
