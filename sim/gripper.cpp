@@ -142,9 +142,11 @@ void Gripper::update(double dt, const BodyState& s, World& world) {
 }
 
 void Gripper::release(const BodyState& s, World& world) {
-  (void)s;
   if (apple_id_ >= 0) {
     Apple& a = world.apples()[static_cast<std::size_t>(apple_id_)];
+    // A held apple is where the jaw holds it now (the world copy is refreshed only after each
+    // physics step, so it can lag a teleport or a release in the same step).
+    if (a.status != AppleStatus::kGripped) a.center = s.position + s.orientation * apple_offset_;
     if (a.status == AppleStatus::kGripped) {
       a.status = AppleStatus::kOnStem;  // still attached: swings back
       a.velocity.setZero();
