@@ -69,7 +69,9 @@ void Gripper::update(double dt, const BodyState& s, World& world) {
     if (stroke_ > contact_stroke_) stroke_ = contact_stroke_;  // stalled on the object
     // Opening frees the object; so does a full-open command when the object was caught at the
     // open end of the stroke (contact at stroke 0: the stroke cannot drop below the contact).
-    if (stroke_ < contact_stroke_ - p_.release_margin || target_ <= 0.0) release(s, world);
+    const bool caught_at_open_end = contact_stroke_ <= p_.release_margin;
+    if (stroke_ < contact_stroke_ - p_.release_margin || (caught_at_open_end && target_ <= 0.0))
+      release(s, world);
   } else if (stroke_ > prev) {
     // Fingers closing: find the first object they touch (largest contact radius) this step.
     const double r_prev = jawRadius(prev), r_now = jawRadius(stroke_);
