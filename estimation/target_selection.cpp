@@ -48,7 +48,8 @@ bool isCandidate(const FruitInstance& inst, const TargetQuery& q, const RigOccup
   if (!occupancy || occupancy->empty()) return true;
   // Sight and approach both end at the apple, whose own voxels (and a voxel of slack for its
   // estimated radius) must not count against it.
-  const double own = inst.radius + occupancy->params().resolution;
+  const double d = (inst.position - q.viewpoint).norm();
+  const double own = inst.radius + occupancy->params().resolution + 2.0 * q.depth_noise_coeff * d * d;
   if (q.require_line_of_sight &&
       !occupancy->isSegmentClear(q.viewpoint, inst.position, 0.0, inst.position, own)) {
     return false;

@@ -51,6 +51,9 @@ struct TargetQuery {
   double max_height = 2.5;
   bool require_line_of_sight = true;   // needs the occupancy map; ignored when it is empty
   double approach_clearance = 0.0;     // m, > 0: also require a clear approach of this radius
+  /// The occupancy map is built from the same noisy depth: voxels within 2 sigma_z = 2 k d^2 of
+  /// the apple (d: viewpoint to apple) may be the apple itself smeared forward, not an obstacle.
+  double depth_noise_coeff = 0.03;     // 1/m, k of sigma_z = k z^2
 };
 
 class FruitMap {

@@ -104,10 +104,26 @@ TEST(TargetSelection, LineOfSightThroughTheOccupancyDropsAHiddenApple) {
   const RigOccupancy occ = leafInFrontOfApple2();
   TargetQuery q = queryAt("nearest");
   q.viewpoint = Eigen::Vector3d(1.0, 0.05, 1.05);
+  q.depth_noise_coeff = 0.0;  // exact geometry: no slack for depth noise
   EXPECT_FALSE(isCandidate(kRow[1], q, &occ));
   EXPECT_EQ(selectTarget(kRow, q, &occ), 3);  // next nearest that can be seen
   q.require_line_of_sight = false;
   EXPECT_EQ(selectTarget(kRow, q, &occ), 2);
+}
+
+TEST(TargetSelection, OccupancyWithinTheDepthNoiseOfTheAppleIsTheAppleItself) {
+  // Depth of sigma 0.03 d^2 = 9.7 cm at 1.8 m (2 sigma: 19 cm) smears the apple's own surface towards the camera:
+  // voxels 18 cm in front of its centre are the apple, not a leaf, unless the noise is ignored.
+  RigOccupancy occ;
+  std::vector<Eigen::Vector3d> smear;
+  for (double y = 0.0; y <= 0.101; y += 0.01)
+    for (double z = 1.0; z <= 1.101; z += 0.01) smear.emplace_back(1.62, y, z);
+  occ.insertPoints(smear, Eigen::Vector3d(0.0, 0.05, 1.05));
+  TargetQuery q = queryAt("nearest");
+  q.viewpoint = Eigen::Vector3d(0.0, 0.05, 1.05);
+  EXPECT_TRUE(isCandidate(kRow[1], q, &occ));
+  q.depth_noise_coeff = 0.0;
+  EXPECT_FALSE(isCandidate(kRow[1], q, &occ));
 }
 
 TEST(FruitMapService, ApproachCheckUsesTheTargetsFusedPosition) {
