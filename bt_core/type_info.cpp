@@ -3,6 +3,7 @@
 #include <cxxabi.h>
 
 #include <cstdlib>
+#include <regex>
 
 namespace dronebee::bt {
 
@@ -15,6 +16,9 @@ std::string demangle(const char* mangled) {
   const std::string long_string = "std::__cxx11::basic_string<char, std::char_traits<char>, std::allocator<char> >";
   for (std::size_t pos; (pos = name.find(long_string)) != std::string::npos;)
     name.replace(pos, long_string.size(), "std::string");
+  // ... and "std::vector<double>", not "std::vector<double, std::allocator<double> >".
+  static const std::regex default_allocator(R"(, std::allocator<((?:[^<>]|<[^<>]*>)*)> >)");
+  name = std::regex_replace(name, default_allocator, ">");
   return name;
 }
 
