@@ -11,7 +11,7 @@ class Grasp final : public LeafAction<Grasp, GripperAction> {
   static constexpr const char* kDescription = "close the jaw and confirm the grip by stroke";
   static constexpr conditions::ServiceSet kServices = conditions::kNeedGripper;
   using LeafAction::LeafAction;
-  static bt::PortsList providedPorts() { return {timeoutPort(3.0)}; }
+  static bt::PortsList providedPorts() { return {timeoutPort(5.0)}; }
 
  protected:
   void command() override;

@@ -10,7 +10,7 @@ class OpenGripper : public LeafAction<OpenGripper, GripperAction> {
   static constexpr const char* kDescription = "open the jaw fully (confirmed by stroke feedback)";
   static constexpr conditions::ServiceSet kServices = conditions::kNeedGripper;
   using LeafAction::LeafAction;
-  static bt::PortsList providedPorts() { return {timeoutPort(3.0)}; }
+  static bt::PortsList providedPorts() { return {timeoutPort(5.0)}; }
 
  protected:
   void command() override;

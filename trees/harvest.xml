@@ -15,8 +15,14 @@
         <ReactiveSequence name="guarded" _skipIf="aborted">
           <KillSwitchReleased/>
           <BatteryAbove percent="25"/>
-          <LocalizationHealthy _skipIf="!airborne"/>
+          <LocalizationHealthy grace="1.5" _skipIf="!airborne"/>
           <Sequence name="flight">
+            <!-- pre-flight: the estimator must have converged before the motors spin -->
+            <Timeout name="wait_for_localization" msec="10000">
+              <RetryUntilSuccessful num_attempts="-1">
+                <LocalizationHealthy name="localization_ready"/>
+              </RetryUntilSuccessful>
+            </Timeout>
             <ArmMotors/>
             <TakeOff altitude="1.0" _onSuccess="airborne := true"/>
             <Hover altitude="1.0" tolerance="0.05" stable_time="2.0"/>

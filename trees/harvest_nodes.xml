@@ -6,95 +6,96 @@
      do not. Every asynchronous action has a `timeout` [s] after which it fails, leaving the
      vehicle safe. -->
 <root BTCPP_format="4">
-  <TreeNodesModel>
-    <Action ID="ArmMotors" description="arm the motors on the ground">
-      <input_port name="timeout" type="double" default="5">give up (vehicle left safe) after this long [s]</input_port>
-    </Action>
-    <Condition ID="BatteryAbove" description="battery state of charge above a threshold">
-      <input_port name="percent" type="double" default="25">threshold [%] of state of charge</input_port>
-    </Condition>
-    <Action ID="Deliver" description="fly to the delivery spot">
-      <input_port name="spot" type="std::vector&lt;double, std::allocator&lt;double&gt; &gt;" default="-0.5;-1.0;1.0">x;y;z [m], world</input_port>
-      <input_port name="tolerance" type="double" default="0.1">arrival position tolerance [m]</input_port>
-      <input_port name="timeout" type="double" default="30">give up (vehicle left safe) after this long [s]</input_port>
-    </Action>
-    <Action ID="DetectFruit" description="run the fruit detector into the instance map; count the apples not harvested yet">
-      <input_port name="min_confidence" type="double" default="0.5">detector score threshold [0..1]</input_port>
-      <input_port name="observe_time" type="double" default="1">time to observe before counting [s]</input_port>
-      <input_port name="min_frames" type="int" default="5">RGB-D frames to process before counting</input_port>
-      <output_port name="count" type="int">confirmed apples in the map that are not harvested yet</output_port>
-      <input_port name="timeout" type="double" default="5">give up (vehicle left safe) after this long [s]</input_port>
-    </Action>
-    <Action ID="Disarm" description="stop the motors on the ground">
-      <input_port name="timeout" type="double" default="3">give up (vehicle left safe) after this long [s]</input_port>
-    </Action>
-    <Action ID="Grasp" description="close the jaw and confirm the grip by stroke">
-      <input_port name="timeout" type="double" default="3">give up (vehicle left safe) after this long [s]</input_port>
-    </Action>
-    <Condition ID="HasTarget" description="a target is chosen and the instance map still has it">
-      <input_port name="target" type="int">instance id of the apple (from SelectTarget)</input_port>
-    </Condition>
-    <Action ID="Hover" description="hold position at an altitude until stable">
-      <input_port name="altitude" type="double" default="1">hover altitude, world z [m]</input_port>
-      <input_port name="tolerance" type="double" default="0.05">position tolerance [m]</input_port>
-      <input_port name="stable_time" type="double" default="2">time within tolerance [s]</input_port>
-      <output_port name="observation" type="std::vector&lt;double, std::allocator&lt;double&gt; &gt;" default="{observation_pose}">where it settled: x;y;z [m] world; yaw [rad]</output_port>
-      <input_port name="timeout" type="double" default="20">give up (vehicle left safe) after this long [s]</input_port>
-    </Action>
-    <Condition ID="IsGrasped" description="the jaw holds an apple (stroke stopped short)"/>
-    <Condition ID="IsHoverStable" description="the vehicle holds its setpoint within tolerance for the stable time">
-      <input_port name="tolerance" type="double" default="0.05">position tolerance [m]</input_port>
-      <input_port name="stable_time" type="double" default="1">time within tolerance [s]</input_port>
-    </Condition>
-    <Condition ID="KillSwitchReleased" description="the ground station&apos;s kill switch is not pressed"/>
-    <Action ID="Land" description="descend and touch down (a halt keeps descending)">
-      <input_port name="timeout" type="double" default="30">give up (vehicle left safe) after this long [s]</input_port>
-    </Action>
-    <Condition ID="LocalizationHealthy" description="the estimator is converged and its pose is fresh">
-      <input_port name="max_sigma" type="double" default="0.5">largest accepted position standard deviation [m]</input_port>
-    </Condition>
-    <Action ID="MarkTarget" description="record the outcome of an attempt in the instance map">
-      <input_port name="target" type="int">instance id of the apple</input_port>
-      <input_port name="state" type="std::string">seen | targeted | grasped | failed | delivered</input_port>
-    </Action>
-    <Action ID="OpenGripper" description="open the jaw fully (confirmed by stroke feedback)">
-      <input_port name="timeout" type="double" default="3">give up (vehicle left safe) after this long [s]</input_port>
-    </Action>
-    <Action ID="Release" description="open the jaw and let the apple go">
-      <input_port name="timeout" type="double" default="3">give up (vehicle left safe) after this long [s]</input_port>
-    </Action>
-    <Action ID="Retreat" description="pull back along -body x to detach the apple">
-      <input_port name="distance" type="double" default="0.3">backward distance along -body x [m]</input_port>
-      <input_port name="tolerance" type="double" default="0.05">arrival position tolerance [m]</input_port>
-      <input_port name="timeout" type="double" default="10">give up (vehicle left safe) after this long [s]</input_port>
-    </Action>
-    <Action ID="ReturnToHover" description="go back to the observation pose (where Hover settled)">
-      <input_port name="observation" type="std::vector&lt;double, std::allocator&lt;double&gt; &gt;" default="{observation_pose}">observation pose x;y;z [m] world; yaw [rad] (Hover writes it)</input_port>
-      <input_port name="altitude" type="double">overrides the observation pose's z [m]</input_port>
-      <input_port name="tolerance" type="double" default="0.05">arrival position tolerance [m]</input_port>
-      <input_port name="timeout" type="double" default="30">give up (vehicle left safe) after this long [s]</input_port>
-    </Action>
-    <Action ID="SelectTarget" description="choose the next apple from the instance map and mark it targeted; FAILURE if none">
-      <input_port name="policy" type="std::string" default="nearest">nearest | lowest_first | left_to_right</input_port>
-      <input_port name="max_range" type="double" default="2.5">largest vehicle-to-apple distance [m]</input_port>
-      <output_port name="target" type="int">instance id of the chosen apple</output_port>
-    </Action>
-    <Action ID="TakeOff" description="climb to an altitude above the take-off point">
-      <input_port name="altitude" type="double" default="1">target altitude above the take-off point [m]</input_port>
-      <input_port name="timeout" type="double" default="20">give up (vehicle left safe) after this long [s]</input_port>
-    </Action>
-    <Condition ID="TargetReached" description="the jaw is at the target apple, within tolerance">
-      <input_port name="target" type="int">instance id of the apple</input_port>
-      <input_port name="standoff" type="double" default="0">jaw this far before the apple centre [m]</input_port>
-      <input_port name="tolerance" type="double" default="0.02">per-axis jaw position tolerance [m]</input_port>
-    </Condition>
-    <Action ID="VisualServo" description="bring the jaw to the target apple: velocity in x, position in y and z">
-      <input_port name="target" type="int">instance id of the apple</input_port>
-      <input_port name="standoff" type="double" default="0">stop the jaw this far before the apple centre [m]</input_port>
-      <input_port name="approach_speed" type="double" default="0.15">largest forward (x) speed [m/s]</input_port>
-      <input_port name="tolerance" type="double" default="0.02">per-axis jaw position tolerance [m]</input_port>
-      <input_port name="stable_time" type="double" default="0.3">time the jaw stays within tolerance [s]</input_port>
-      <input_port name="timeout" type="double" default="20">give up (vehicle left safe) after this long [s]</input_port>
-    </Action>
-  </TreeNodesModel>
+    <TreeNodesModel>
+        <Action ID="ArmMotors" description="arm the motors on the ground">
+            <input_port name="timeout" type="double" default="5">give up (vehicle left safe) after this long [s]</input_port>
+        </Action>
+        <Condition ID="BatteryAbove" description="battery state of charge above a threshold">
+            <input_port name="percent" type="double" default="25">threshold [%] of state of charge</input_port>
+        </Condition>
+        <Action ID="Deliver" description="fly to the delivery spot">
+            <input_port name="spot" type="std::vector&lt;double&gt;" default="-0.5;-1.0;1.0">x;y;z [m], world</input_port>
+            <input_port name="tolerance" type="double" default="0.1">arrival position tolerance [m]</input_port>
+            <input_port name="timeout" type="double" default="30">give up (vehicle left safe) after this long [s]</input_port>
+        </Action>
+        <Action ID="DetectFruit" description="run the fruit detector into the instance map; count the apples not harvested yet">
+            <input_port name="min_confidence" type="double" default="0.5">detector score threshold [0..1]</input_port>
+            <input_port name="observe_time" type="double" default="1">time to observe before counting [s]</input_port>
+            <input_port name="min_frames" type="int" default="5">RGB-D frames to process before counting</input_port>
+            <output_port name="count" type="int">confirmed apples in the map that are not harvested yet</output_port>
+            <input_port name="timeout" type="double" default="5">give up (vehicle left safe) after this long [s]</input_port>
+        </Action>
+        <Action ID="Disarm" description="stop the motors on the ground">
+            <input_port name="timeout" type="double" default="3">give up (vehicle left safe) after this long [s]</input_port>
+        </Action>
+        <Action ID="Grasp" description="close the jaw and confirm the grip by stroke">
+            <input_port name="timeout" type="double" default="5">give up (vehicle left safe) after this long [s]</input_port>
+        </Action>
+        <Condition ID="HasTarget" description="a target is chosen and the instance map still has it">
+            <input_port name="target" type="int">instance id of the apple (from SelectTarget)</input_port>
+        </Condition>
+        <Action ID="Hover" description="hold position at an altitude until stable">
+            <input_port name="altitude" type="double" default="1">hover altitude, world z [m]</input_port>
+            <input_port name="tolerance" type="double" default="0.05">position tolerance [m]</input_port>
+            <input_port name="stable_time" type="double" default="2">time within tolerance [s]</input_port>
+            <output_port name="observation" type="std::vector&lt;double&gt;" default="{observation_pose}">where it settled: x;y;z [m] world; yaw [rad]</output_port>
+            <input_port name="timeout" type="double" default="20">give up (vehicle left safe) after this long [s]</input_port>
+        </Action>
+        <Condition ID="IsGrasped" description="the jaw holds an apple (stroke stopped short)"/>
+        <Condition ID="IsHoverStable" description="the vehicle holds its setpoint within tolerance for the stable time">
+            <input_port name="tolerance" type="double" default="0.05">position tolerance [m]</input_port>
+            <input_port name="stable_time" type="double" default="1">time within tolerance [s]</input_port>
+        </Condition>
+        <Condition ID="KillSwitchReleased" description="the ground station&apos;s kill switch is not pressed"/>
+        <Action ID="Land" description="descend and touch down (a halt keeps descending)">
+            <input_port name="timeout" type="double" default="30">give up (vehicle left safe) after this long [s]</input_port>
+        </Action>
+        <Condition ID="LocalizationHealthy" description="the estimator is converged and its pose is fresh">
+            <input_port name="max_sigma" type="double" default="0.5">largest accepted position standard deviation [m]</input_port>
+            <input_port name="grace" type="double" default="0">how long a loss is tolerated before FAILURE [s]</input_port>
+        </Condition>
+        <Action ID="MarkTarget" description="record the outcome of an attempt in the instance map">
+            <input_port name="target" type="int">instance id of the apple</input_port>
+            <input_port name="state" type="std::string">seen | targeted | grasped | failed | delivered</input_port>
+        </Action>
+        <Action ID="OpenGripper" description="open the jaw fully (confirmed by stroke feedback)">
+            <input_port name="timeout" type="double" default="5">give up (vehicle left safe) after this long [s]</input_port>
+        </Action>
+        <Action ID="Release" description="open the jaw and let the apple go">
+            <input_port name="timeout" type="double" default="5">give up (vehicle left safe) after this long [s]</input_port>
+        </Action>
+        <Action ID="Retreat" description="pull back along -body x to detach the apple">
+            <input_port name="distance" type="double" default="0.3">backward distance along -body x [m]</input_port>
+            <input_port name="tolerance" type="double" default="0.05">arrival position tolerance [m]</input_port>
+            <input_port name="timeout" type="double" default="10">give up (vehicle left safe) after this long [s]</input_port>
+        </Action>
+        <Action ID="ReturnToHover" description="go back to the observation pose (where Hover settled)">
+            <input_port name="observation" type="std::vector&lt;double&gt;" default="{observation_pose}">observation pose x;y;z [m] world; yaw [rad] (Hover writes it)</input_port>
+            <input_port name="altitude" type="double">overrides the observation pose's z [m]</input_port>
+            <input_port name="tolerance" type="double" default="0.05">arrival position tolerance [m]</input_port>
+            <input_port name="timeout" type="double" default="30">give up (vehicle left safe) after this long [s]</input_port>
+        </Action>
+        <Action ID="SelectTarget" description="choose the next apple from the instance map and mark it targeted; FAILURE if none">
+            <input_port name="policy" type="std::string" default="nearest">nearest | lowest_first | left_to_right</input_port>
+            <input_port name="max_range" type="double" default="2.5">largest vehicle-to-apple distance [m]</input_port>
+            <output_port name="target" type="int">instance id of the chosen apple</output_port>
+        </Action>
+        <Action ID="TakeOff" description="climb to an altitude above the take-off point">
+            <input_port name="altitude" type="double" default="1">target altitude above the take-off point [m]</input_port>
+            <input_port name="timeout" type="double" default="20">give up (vehicle left safe) after this long [s]</input_port>
+        </Action>
+        <Condition ID="TargetReached" description="the jaw is at the target apple, within tolerance">
+            <input_port name="target" type="int">instance id of the apple</input_port>
+            <input_port name="standoff" type="double" default="0">jaw this far before the apple centre [m]</input_port>
+            <input_port name="tolerance" type="double" default="0.02">per-axis jaw position tolerance [m]</input_port>
+        </Condition>
+        <Action ID="VisualServo" description="bring the jaw to the target apple: velocity in x, position in y and z">
+            <input_port name="target" type="int">instance id of the apple</input_port>
+            <input_port name="standoff" type="double" default="0">stop the jaw this far before the apple centre [m]</input_port>
+            <input_port name="approach_speed" type="double" default="0.15">largest forward (x) speed [m/s]</input_port>
+            <input_port name="tolerance" type="double" default="0.02">per-axis jaw position tolerance [m]</input_port>
+            <input_port name="stable_time" type="double" default="0.3">time the jaw stays within tolerance [s]</input_port>
+            <input_port name="timeout" type="double" default="20">give up (vehicle left safe) after this long [s]</input_port>
+        </Action>
+    </TreeNodesModel>
 </root>

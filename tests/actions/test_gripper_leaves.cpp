@@ -23,9 +23,9 @@ TEST_F(GripperLeaves, OpenGripperOpensAndSucceedsWhenTheStrokeSettlesOpen) {
 
 TEST_F(GripperLeaves, OpenGripperTimesOutAndFreezesTheJaw) {
   ON_CALL(gripper, status()).WillByDefault(Return(gripAt(GripState::kMoving, 0.04)));
-  build("<OpenGripper/>");  // default timeout 3 s
+  build("<OpenGripper/>");  // default timeout 5 s (the full 10 cm stroke takes 2.5 s at 40 mm/s)
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
-  EXPECT_EQ(tickAfter(2.9), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(4.9), NodeStatus::RUNNING);
   EXPECT_CALL(gripper, setStroke(0.04)).Times(1);
   EXPECT_EQ(tickAfter(0.1), NodeStatus::FAILURE);
   EXPECT_THAT(failureReason("OpenGripper"), HasSubstr("timed out"));

@@ -109,6 +109,22 @@ TEST_F(Conditions, LocalizationHealthyNeedsOkAndASmallSigma) {
   EXPECT_EQ(tickAfter(0.02), NodeStatus::FAILURE);
 }
 
+TEST_F(Conditions, LocalizationHealthyRidesOutAShortLossWithinItsGrace) {
+  EXPECT_CALL(localization, estimate())
+      .WillOnce(Return(estimateAt({0, 0, 1})))
+      .WillOnce(Return(estimateAt({0, 0, 1}, 0.0, LocalizationHealth::kStale)))   // t = 0.5: loss begins
+      .WillOnce(Return(estimateAt({0, 0, 1}, 0.0, LocalizationHealth::kStale)))   // 0.4 s into it
+      .WillOnce(Return(estimateAt({0, 0, 1})))                                    // recovered
+      .WillOnce(Return(estimateAt({0, 0, 1}, 0.0, LocalizationHealth::kStale)))   // a new loss
+      .WillOnce(Return(estimateAt({0, 0, 1}, 0.0, LocalizationHealth::kDiverged)));  // 1.0 s in
+  EXPECT_EQ(once("<LocalizationHealthy grace=\"1.0\"/>"), NodeStatus::SUCCESS);
+  EXPECT_EQ(tickAfter(0.5), NodeStatus::SUCCESS);
+  EXPECT_EQ(tickAfter(0.4), NodeStatus::SUCCESS);
+  EXPECT_EQ(tickAfter(0.1), NodeStatus::SUCCESS);
+  EXPECT_EQ(tickAfter(0.1), NodeStatus::SUCCESS);
+  EXPECT_EQ(tickAfter(1.0), NodeStatus::FAILURE);
+}
+
 TEST_F(Conditions, AGuardFailingHaltsARunningActionWhichHoldsPosition) {
   // The mission's shape: a reactive guard over a motion leaf.
   EXPECT_CALL(kill_switch, pressed()).WillOnce(Return(false)).WillOnce(Return(true));

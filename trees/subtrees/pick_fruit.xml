@@ -12,20 +12,20 @@
        failed, and goes back to the observation pose; the mission goes on with the next apple. -->
   <BehaviorTree ID="PickFruit">
     <Sequence name="steps">
-      <OpenGripper/>
+      <OpenGripper timeout="5"/>
       <Fallback name="attempt">
         <Sequence name="grasp_and_deliver">
           <VisualServo target="{target}" standoff="0.0" approach_speed="0.15" tolerance="0.02"/>
-          <Grasp/>
+          <Grasp timeout="5"/>
           <IsGrasped/>
           <Retreat distance="0.30"/>
-          <Deliver/>
-          <Release/>
+          <Deliver spot="-0.84;-1.5;0.9"/>
+          <Release timeout="5"/>
           <MarkTarget target="{target}" state="delivered"/>
           <Script code="harvested += 1"/>
         </Sequence>
         <Sequence name="recover">
-          <Release/>
+          <Release timeout="5"/>
           <MarkTarget target="{target}" state="failed"/>
           <Script code="failed_attempts += 1"/>
         </Sequence>
