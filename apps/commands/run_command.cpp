@@ -1,0 +1,117 @@
+// `dronebee run`: the main job. Flies the harvest mission in the embedded simulator, shows
+// progress (active leaf, fruit delivered, battery) and ends with the harvest summary.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "apps/command_registry.hpp"
+#include "bt_core/errors.hpp"
+#include "bt_core/loggers/jsonl_trace_logger.hpp"
+#include "runtime/sim_mission.hpp"
+#ifdef DRONEBEE_HAVE_ROS
+#include "ros/mission_recorder.hpp"
+#endif
+
+namespace dronebee::apps {
+namespace {
+
+int runMission(const CliArgs& args) {
+  args.declare({"config", "tree", "world", "seed", "json", "battery", "time-limit", "kill-switch-at", "main-tree", "trace", "bag"},
+               {"realtime", "quiet"});
+  if (!args.positionals().empty()) throw CliError("unexpected argument '" + args.positionals()[0] + "'");
+  runtime::MissionConfig config;
+  try {
+    config = runtime::loadMissionConfig(args.valueOr("config", "configs/missions/harvest_sim.yaml"));
+    if (auto w = args.value("world")) config.world = runtime::resolveConfigPath(*w, config.source, "--world");
+    config.seed = static_cast<std::uint64_t>(args.integer("seed", static_cast<long long>(config.seed)));
+    config.battery_soc = args.number("battery", config.battery_soc);
+    config.time_limit_s = args.number("time-limit", config.time_limit_s);
+    config.kill_switch_at_s = args.number("kill-switch-at", config.kill_switch_at_s);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+#ifdef DRONEBEE_HAVE_ROS
+  std::unique_ptr<ros::MissionRecorder> recorder;  // set once the tree exists
+#else
+  if (args.value("bag")) throw CliError("--bag needs the ROS layer (build with DRONEBEE_WITH_ROS=ON)");
+#endif
+  runtime::RunOptions options;
+  options.realtime = args.flag("realtime");
+  options.tree_override = args.valueOr("tree", "");
+  options.main_tree = args.valueOr("main-tree", "");
+  if (!args.flag("quiet")) {
+    options.on_progress = [](const runtime::MissionProgress& p) {
+      std::printf("[%7.1f s] battery %5.1f %%  delivered %d  at (%5.2f %5.2f %5.2f)  %s\n", p.sim_time_s,
+                  100 * p.battery_soc, p.delivered, p.position.x(), p.position.y(), p.position.z(),
+                  p.active_leaf.c_str());
+      std::fflush(stdout);
+    };
+  }
+#ifdef DRONEBEE_HAVE_ROS
+  options.on_telemetry = [&recorder](const runtime::MissionTelemetry& t) {
+    if (!recorder) return;
+    const bt::Nanoseconds stamp = bt::fromSeconds(t.sim_time_s);
+    const Eigen::Vector3d err = t.position_estimate - t.position_truth;
+    recorder->logSample("position_error", stamp, err.norm());
+    recorder->logSample("position_z", stamp, t.position_truth.z());
+    recorder->logSample("thrust_percent", stamp, t.thrust_percent);
+    recorder->logSample("battery_soc", stamp, t.battery_soc);
+    recorder->logSample("battery_voltage", stamp, t.battery_voltage);
+  };
+#endif
+  try {
+    runtime::SimMission mission(config, options);
+    std::ofstream trace_file;
+    std::unique_ptr<bt::JsonlTraceLogger> trace;
+    if (auto path = args.value("trace")) {
+      trace_file.open(*path);
+      if (!trace_file) throw CliError("cannot write " + *path);
+      trace = std::make_unique<bt::JsonlTraceLogger>(trace_file);
+      mission.tree().addObserver(*trace);
+    }
+    std::cout << "mission: " << config.source << "  world: " << config.world << "  seed: " << config.seed << "\n";
+#ifdef DRONEBEE_HAVE_ROS
+    // The recorder watches the mission's tree: it must go first, whatever way this block ends.
+    struct ResetFirst {
+      std::unique_ptr<ros::MissionRecorder>& r;
+      ~ResetFirst() { r.reset(); }
+    } reset_first{recorder};
+    if (auto bag = args.value("bag")) {
+      recorder = ros::makeBagRecorder(mission.tree(), *bag);
+      mission.setServiceCallLogger(recorder.get());
+    }
+#endif
+    const runtime::MissionReport report = mission.run();
+    report.print(std::cout);
+#ifdef DRONEBEE_HAVE_ROS
+    if (recorder) {
+      mission.setServiceCallLogger(nullptr);
+      recorder->close();
+      const auto s = recorder->stats();
+      std::cout << "bag: " << *args.value("bag") << ": " << s.written << " records, " << s.dropped << " dropped"
+                << (s.error.empty() ? "" : ", error: " + s.error) << "\n";
+    }
+#endif
+    if (auto path = args.value("json")) {
+      std::ofstream out(*path);
+      if (!out) throw CliError("cannot write " + *path);
+      out << report.toJson() << "\n";
+    }
+    return report.outcome == "SUCCESS" ? 0 : 1;
+  } catch (const bt::BuildError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const bt::NodeError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+DRONEBEE_REGISTER_COMMAND(Command{{"run"},
+                                  "[--config C] [--tree T] [--world W] [--seed S] [--battery SOC] [--kill-switch-at T] "
+                                  "[--time-limit S] [--realtime] [--json OUT] [--trace OUT.jsonl] [--bag OUT.bag] [--quiet]",
+                                  "fly the harvest mission in the embedded simulator (the main job)", &runMission});
+
+}  // namespace
+}  // namespace dronebee::apps

@@ -1,0 +1,14 @@
+# Composition: the services on the simulator (or, later, on ROS), the leaves, the tree, the loop.
+dronebee_library(dronebee_runtime
+  SOURCES
+    mission_config.cpp
+    mission_report.cpp
+    ekf_localization.cpp
+    sim_gripper.cpp
+    sim_safety.cpp
+    perception_pipeline.cpp
+    sim_mission.cpp
+    harvest_experiments.cpp
+  PUBLIC_LIBS dronebee_bt dronebee_services
+  PRIVATE_LIBS dronebee_actions dronebee_conditions dronebee_control dronebee_estimation
+               dronebee_perception dronebee_sim yaml-cpp)

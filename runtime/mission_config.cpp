@@ -1,0 +1,63 @@
+#include "runtime/mission_config.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "services/yaml_config.hpp"
+
+namespace dronebee::runtime {
+
+namespace fs = std::filesystem;
+
+std::string resolveConfigPath(const std::string& relative, const std::string& config_file, const std::string& key) {
+  const fs::path p(relative);
+  if (p.is_absolute() || fs::exists(p)) {
+    if (!fs::exists(p)) throw std::runtime_error(config_file + ": " + key + ": no such file: " + relative);
+    return p.string();
+  }
+  for (fs::path dir = fs::absolute(config_file).parent_path(); !dir.empty(); dir = dir.parent_path()) {
+    if (fs::exists(dir / p)) return (dir / p).string();
+    if (dir == dir.root_path()) break;
+  }
+  throw std::runtime_error(config_file + ": " + key + ": no such file: " + relative);
+}
+
+MissionConfig loadMissionConfig(const std::string& path) {
+  services::YamlConfig yaml(path);
+  MissionConfig c;
+  c.source = path;
+  std::string vehicle = "configs/vehicle/drone_bee.yaml", world = "configs/worlds/nominal.yaml",
+              sensors = "configs/sensors/default.yaml", controller = "configs/control/flight_controller.yaml",
+              estimator = "configs/estimation/ekf.yaml", tree = "trees/harvest.xml";
+  yaml.read("vehicle", vehicle);
+  yaml.read("world", world);
+  yaml.read("sensors", sensors);
+  yaml.read("controller", controller);
+  yaml.read("estimator", estimator);
+  yaml.read("tree", tree);
+  c.vehicle = resolveConfigPath(vehicle, path, "vehicle");
+  c.world = resolveConfigPath(world, path, "world");
+  c.sensors = resolveConfigPath(sensors, path, "sensors");
+  c.controller = resolveConfigPath(controller, path, "controller");
+  c.estimator = resolveConfigPath(estimator, path, "estimator");
+  c.tree = resolveConfigPath(tree, path, "tree");
+  yaml.read("detector", c.detector);
+  if (c.detector != "color")
+    yaml.fail("detector", yaml.find("detector"), "unknown detector '" + c.detector + "' (available: color)");
+  yaml.read("localization", c.localization);
+  if (c.localization != "slam_like_pose_sensor")
+    yaml.fail("localization", yaml.find("localization"),
+              "unknown localization '" + c.localization + "' (available: slam_like_pose_sensor)");
+  yaml.read("seed", c.seed);
+  yaml.readInRange("rates.tick_hz", c.tick_hz, 1.0, 1000.0);
+  yaml.readInRange("rates.control_hz", c.control_hz, 10.0, 1000.0);
+  yaml.read("stereo_images", c.stereo_images);
+  yaml.readInRange("battery_soc", c.battery_soc, 0.0, 1.0);
+  yaml.readInRange("time_limit_s", c.time_limit_s, 1.0, 1e6);
+  yaml.read("kill_switch_at_s", c.kill_switch_at_s);
+  yaml.read("pose_outage_at_s", c.pose_outage_at_s);
+  yaml.read("pose_outage_s", c.pose_outage_s);
+  return c;
+}
+
+}  // namespace dronebee::runtime

@@ -1,0 +1,38 @@
+#pragma once
+// One mission configuration: which world, vehicle, sensors, estimator, controller, detector and
+// tree, the loop rates, and the scenario knobs (seed, start charge, kill switch, time limit).
+#include <cstdint>
+#include <string>
+
+namespace dronebee::runtime {
+
+struct MissionConfig {
+  std::string source;  // the YAML file it came from
+  std::string vehicle, world, sensors, controller, estimator, tree;  // resolved paths
+  std::string detector = "color";
+  std::string localization = "slam_like_pose_sensor";
+  std::uint64_t seed = 1;
+  double tick_hz = 50.0;
+  double control_hz = 100.0;
+  bool stereo_images = false;
+  double battery_soc = 1.0;
+  double time_limit_s = 900.0;
+  double kill_switch_at_s = -1.0;
+  // Scenario overrides of the world file (experiments and campaigns); negative = keep the file's.
+  int apple_count = -1;
+  double mean_wind_x = 0.0;  // m/s, added to the world's mean wind
+  bool turbulence = true;
+  /// Failure injection: poses stop reaching the estimator at this time (SLAM lost), for this long.
+  double pose_outage_at_s = -1.0;
+  double pose_outage_s = 1e9;
+};
+
+/// Reads a mission YAML; relative paths resolve against the working directory, then against the
+/// file's folder and its parents. Throws std::runtime_error naming the file, key and line.
+MissionConfig loadMissionConfig(const std::string& path);
+
+/// Resolves `relative` as loadMissionConfig does; throws when no candidate exists.
+std::string resolveConfigPath(const std::string& relative, const std::string& config_file,
+                              const std::string& key);
+
+}  // namespace dronebee::runtime

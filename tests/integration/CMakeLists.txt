@@ -1,0 +1,4 @@
+# Whole missions in the simulator (slow: minutes of simulated flight each).
+if(TARGET dronebee_runtime)
+  dronebee_gtest(test_sim_missions SOURCES test_sim_missions.cpp LIBS dronebee_runtime dronebee_sim LABELS integration)
+endif()
