@@ -23,6 +23,13 @@ option(DRONEBEE_BUILD_TESTS "Build the unit, conformance and integration tests" 
 option(DRONEBEE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(DRONEBEE_WITH_ROS "Build the ROS 1 layer (ros/) and its tests" ON)
 
+# Coverage-guided fuzzing (tests/fuzz): every target is instrumented, the drivers link libFuzzer.
+option(DRONEBEE_FUZZ "Build libFuzzer targets (clang and libclang-rt-dev; instruments everything)" OFF)
+if(DRONEBEE_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DronebeeTargets)
 

@@ -7,7 +7,6 @@ dronebee_gtest(test_fuzz_corpus SOURCES test_fuzz_corpus.cpp LIBS dronebee_fuzz_
 
 # Coverage-guided fuzzing with libFuzzer: cmake -DDRONEBEE_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++
 #   build/tests/fuzz/fuzz_tree_xml tests/fuzz/corpus/xml -max_total_time=60
-option(DRONEBEE_FUZZ "Build libFuzzer targets (needs clang and libclang-rt-dev)" OFF)
 if(DRONEBEE_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "DRONEBEE_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
@@ -19,7 +18,6 @@ if(DRONEBEE_FUZZ)
     endif()
     add_executable(fuzz_${target} ${src})
     target_link_libraries(fuzz_${target} PRIVATE dronebee_fuzz_targets)
-    target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
