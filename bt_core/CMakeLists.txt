@@ -21,11 +21,7 @@ dronebee_library(dronebee_bt
     script/lexer.cpp
     script/parser.cpp
     script/ast.cpp
-    controls/sequence_node.cpp
     controls/sequence_with_memory_node.cpp
-    controls/reactive_sequence_node.cpp
-    controls/fallback_node.cpp
-    controls/reactive_fallback_node.cpp
     controls/parallel_node.cpp
     controls/parallel_all_node.cpp
     controls/if_then_else_node.cpp

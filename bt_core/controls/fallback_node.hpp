@@ -1,21 +1,12 @@
 #pragma once
-#include "bt_core/control_node.hpp"
+#include "bt_core/controls/ordered_control_node.hpp"
 
 namespace dronebee::bt {
 
 /// Ticks children in order until one succeeds; a RUNNING child is resumed. FAILURE when all fail.
-class FallbackNode : public ControlNode {
+class FallbackNode final : public OrderedControlNode<NodeStatus::SUCCESS> {
  public:
-  using ControlNode::ControlNode;
-  static PortsList providedPorts() { return {}; }
-
- protected:
-  NodeStatus tick() override;
-  void halt() override;
-
- private:
-  std::size_t current_ = 0;
-  std::size_t skipped_ = 0;
+  using OrderedControlNode::OrderedControlNode;
 };
 
 }  // namespace dronebee::bt

@@ -1,18 +1,13 @@
 #pragma once
-#include "bt_core/control_node.hpp"
+#include "bt_core/controls/reactive_control_node.hpp"
 
 namespace dronebee::bt {
 
 /// Ticks every child from the first on every tick until one succeeds; an earlier child that
-/// starts succeeding halts a RUNNING later one. At most one child is RUNNING:
-/// when another starts running, the previous one is halted first.
-class ReactiveFallbackNode : public ControlNode {
+/// starts succeeding halts a RUNNING later one. At most one child is RUNNING.
+class ReactiveFallbackNode final : public ReactiveControlNode<NodeStatus::SUCCESS> {
  public:
-  using ControlNode::ControlNode;
-  static PortsList providedPorts() { return {}; }
-
- protected:
-  NodeStatus tick() override;
+  using ReactiveControlNode::ReactiveControlNode;
 };
 
 }  // namespace dronebee::bt
