@@ -15,7 +15,7 @@
       <OpenGripper timeout="5"/>
       <Fallback name="attempt">
         <Sequence name="grasp_and_deliver">
-          <VisualServo target="{target}" standoff="0.0" approach_speed="0.15" tolerance="0.02"/>
+          <VisualServo target="{target}" standoff="0.0" approach_speed="0.30" tolerance="0.02"/>
           <Grasp timeout="5"/>
           <IsGrasped/>
           <Retreat distance="0.30"/>
