@@ -5,6 +5,16 @@
 namespace dronebee::bt::script {
 
 namespace {
+// Scripts can double a string in a loop of statements ("s += s; s += s; ..."): without a cap, a
+// one-line script exhausts memory (found by libFuzzer). A mission script never needs more.
+constexpr std::size_t kMaxStringLength = 1 << 20;
+
+ScriptValue concatenated(const std::string& a, const std::string& b) {
+  if (a.size() + b.size() > kMaxStringLength)
+    throw RuntimeError("script: string longer than " + std::to_string(kMaxStringLength) + " bytes");
+  return a + b;
+}
+
 [[noreturn]] void typeError(const char* op, const ScriptValue& a, const ScriptValue& b) {
   throw RuntimeError(std::string("script: operator '") + op + "' cannot combine " + a.typeName() +
                      " (" + a.toText() + ") and " + b.typeName() + " (" + b.toText() + ")");
@@ -129,7 +139,7 @@ ScriptValue applyBinary(BinaryOp op, const ScriptValue& a, const ScriptValue& b)
       return x / y;
     }
     case BinaryOp::Concat:
-      return a.toText() + b.toText();
+      return concatenated(a.toText(), b.toText());
     case BinaryOp::BitAnd:
     case BinaryOp::BitOr:
     case BinaryOp::BitXor: {
@@ -174,7 +184,7 @@ ScriptValue Assignment::eval() const {
                            : op == AssignOp::Mul ? BinaryOp::Mul
                                                  : BinaryOp::Div;
       // "name += 'x'" on strings concatenates, as users expect
-      v = (bop == BinaryOp::Add && old.isString() && v.isString()) ? ScriptValue(old.asString() + v.asString())
+      v = (bop == BinaryOp::Add && old.isString() && v.isString()) ? concatenated(old.asString(), v.asString())
                                                                    : applyBinary(bop, old, v);
     }
   }

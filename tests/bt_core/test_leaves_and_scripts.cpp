@@ -168,6 +168,22 @@ TEST_F(BtTest, PostConditionsDoNotRunWhileRunning) {
   EXPECT_EQ(tree.rootBlackboard()->get<bool>("done"), true);
 }
 
+TEST_F(BtTest, ScriptStringsAreCappedSoDoublingCannotExhaustMemory) {
+  // Found by libFuzzer: 30 doublings of a 5-byte string would need 5 GiB.
+  std::string code = "s := 'apple'";
+  for (int i = 0; i < 30; ++i) code += "; s := s .. s";
+  auto tree = build("<Script code=\"" + code + "\"/>");
+  try {
+    tick(tree);
+    FAIL();
+  } catch (const NodeError& e) {
+    EXPECT_NE(e.message().find("string longer than"), std::string::npos) << e.what();
+  }
+  auto compound = build(R"(<Script code="s := 'ab'; s += s; s += s"/>)");
+  tick(compound);
+  EXPECT_EQ(compound.rootBlackboard()->get<std::string>("s"), "abababab");
+}
+
 TEST_F(BtTest, ScriptSyntaxCheckRejectsMalformedCode) {
   for (const char* bad : {"", "1 +", "x := ", "(1", "'open", "a b", "3 = 4", "x := 1 ? 2", "@"}) {
     EXPECT_THROW(Script::checkSyntax(bad), script::ScriptSyntaxError) << bad;
