@@ -2,53 +2,22 @@
 
 namespace dronebee::bt {
 
-NodeStatus RepeatNode::tick() {
-  const int cycles = getInput<int>("num_cycles").value();
+NodeStatus CountedLoopNode::loop(int limit, NodeStatus again) {
   setStatus(NodeStatus::RUNNING);
-  while (cycles < 0 || count_ < cycles) {
-    switch (child_->executeTick()) {
-      case NodeStatus::SUCCESS:
-        resetChild();
-        if (cycles < 0) return NodeStatus::RUNNING;  // one cycle per tick when forever
-        ++count_;
-        break;
-      case NodeStatus::FAILURE:
-        count_ = 0;
-        resetChild();
-        return NodeStatus::FAILURE;
-      case NodeStatus::SKIPPED:
-        resetChild();
-        return NodeStatus::SKIPPED;
-      default:
-        return NodeStatus::RUNNING;
+  while (limit < 0 || count_ < limit) {
+    const NodeStatus s = child_->executeTick();
+    if (s == NodeStatus::RUNNING) return NodeStatus::RUNNING;
+    if (s == NodeStatus::SKIPPED) return NodeStatus::SKIPPED;  // the child stayed IDLE
+    resetChild();
+    if (s != again) {
+      count_ = 0;
+      return s;
     }
+    if (limit < 0) return NodeStatus::RUNNING;  // one run per tick when forever
+    ++count_;
   }
   count_ = 0;
-  return NodeStatus::SUCCESS;
-}
-
-NodeStatus RetryNode::tick() {
-  const int attempts = getInput<int>("num_attempts").value();
-  setStatus(NodeStatus::RUNNING);
-  while (attempts < 0 || count_ < attempts) {
-    switch (child_->executeTick()) {
-      case NodeStatus::SUCCESS:
-        count_ = 0;
-        resetChild();
-        return NodeStatus::SUCCESS;
-      case NodeStatus::FAILURE:
-        resetChild();
-        if (attempts < 0) return NodeStatus::RUNNING;  // one attempt per tick when forever
-        ++count_;
-        break;
-      case NodeStatus::SKIPPED:
-        return NodeStatus::SKIPPED;  // the attempt counter is kept, as in BT.CPP
-      default:
-        return NodeStatus::RUNNING;
-    }
-  }
-  count_ = 0;
-  return NodeStatus::FAILURE;
+  return again;
 }
 
 }  // namespace dronebee::bt
