@@ -1,7 +1,7 @@
 # The `dronebee` CLI: main.cpp dispatches; every subcommand is one file under commands/ that
 # registers itself. Each component's commands link the component's library if it is built.
 file(GLOB DRONEBEE_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-add_executable(dronebee main.cpp cli_args.cpp command_registry.cpp ${DRONEBEE_COMMAND_SOURCES})
+add_executable(dronebee main.cpp cli_args.cpp command_registry.cpp tree_session.cpp ${DRONEBEE_COMMAND_SOURCES})
 target_include_directories(dronebee PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(dronebee PRIVATE dronebee_warnings)
 foreach(lib dronebee_bt dronebee_sim dronebee_control dronebee_estimation dronebee_perception

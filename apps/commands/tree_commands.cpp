@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "apps/command_registry.hpp"
+#include "apps/tree_session.hpp"
 #include "bt_core/factory.hpp"
 #include "bt_core/loggers/console_logger.hpp"
 #include "bt_core/loggers/jsonl_trace_logger.hpp"
@@ -47,24 +48,14 @@ int validate(const CliArgs& args) {
 
 int run(const CliArgs& args) {
   args.declare({"mocks", "tick-period-ms", "max-ticks", "trace", "tree"}, {"quiet", "show-idle"});
-  if (args.positionals().size() != 1) throw CliError("give exactly one tree file");
-  const double period_ms = args.number("tick-period-ms", 20.0);
-  const long long max_ticks = args.integer("max-ticks", 100000);
-  if (period_ms <= 0) throw CliError("--tick-period-ms must be positive");
-  if (max_ticks <= 0) throw CliError("--max-ticks must be positive");
-
-  auto clock = std::make_shared<bt::SimClock>();
-  BehaviorTreeFactory factory;
-  factory.setClock(clock);
-  bt::Tree tree;
+  TreeSession session;
   try {
-    if (auto m = args.value("mocks")) factory.setMocks(std::make_shared<bt::MockSet>(bt::MockSet::fromFile(*m)));
-    factory.registerBehaviorTreeFromFile(args.positionals()[0]);
-    tree = factory.createTree(args.valueOr("tree", factory.mainTreeId()));
+    session.load(args);
   } catch (const BuildError& e) {
     std::cerr << e.what() << "\n";
     return 2;
   }
+  bt::Tree& tree = session.tree;
   for (const auto& w : tree.warnings()) std::cerr << "warning: " << w << "\n";
 
   bt::ConsoleLogger console(std::cout, args.flag("show-idle"));
@@ -80,18 +71,15 @@ int run(const CliArgs& args) {
 
   NodeStatus status = NodeStatus::RUNNING;
   try {
-    for (long long i = 0; i < max_ticks && status == NodeStatus::RUNNING; ++i) {
-      if (i > 0) clock->advance(bt::fromMillis(period_ms));
-      status = tree.tickOnce();
-    }
+    status = session.tickUntilDone();
   } catch (const bt::NodeError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
-  const double t = bt::toSeconds(clock->now());
+  const double t = bt::toSeconds(session.clock->now());
   if (status == NodeStatus::RUNNING) {
     tree.haltTree();
-    std::cerr << "error: still RUNNING after " << max_ticks << " ticks (" << t << " s of clock); halted\n";
+    std::cerr << "error: still RUNNING after " << session.max_ticks << " ticks (" << t << " s of clock); halted\n";
     return 2;
   }
   std::cout << "result: " << bt::toString(status) << " after " << tree.tickCount() << " ticks, " << t
