@@ -22,6 +22,7 @@ dronebee_library(dronebee_sim
     rigid_body.cpp
     rotors.cpp
     simulator.cpp
+    stick_motion.cpp
     textures.cpp
     waypoint_pilot.cpp
     world.cpp

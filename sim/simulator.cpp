@@ -194,6 +194,16 @@ struct Simulator::Impl {
     world.stepSway(kDt, forces);
   }
 
+  // Stick apples are where their scripted motion puts them (unless the jaw holds one).
+  void moveSticks() {
+    for (const StickHold& h : sticks) {
+      if (gripper.appleId() == h.id) continue;
+      Apple& a = world.apples()[static_cast<std::size_t>(h.id)];
+      a.center = a.rest_center + h.motion.offset(physics_time);
+      a.velocity = h.motion.velocity(physics_time);
+    }
+  }
+
   Snapshot snapshotNow() const {
     Snapshot snap;
     snap.t = physics_time;
@@ -229,6 +239,7 @@ struct Simulator::Impl {
     }
     stepWash();
     physics_time = t0 + kPhysicsStep;
+    moveSticks();
     prev = cur;
     cur = snapshotNow();
     history.push_back(cur);
@@ -325,6 +336,11 @@ struct Simulator::Impl {
   bool stereo_on = false, rgbd_on = false;
   std::unique_ptr<CameraSensors> cameras;
   std::optional<RigidPart> payload;  // attachPayload()
+  struct StickHold {
+    int id;
+    StickMotion motion;
+  };
+  std::vector<StickHold> sticks;  // addAppleOnStick(), setStickMotion()
   std::deque<Snapshot> history;
   std::vector<services::ImuSample> imu_queue;
   std::vector<services::PoseStamped> pose_queue;
@@ -370,6 +386,31 @@ void Simulator::detachPayload() {
 }
 
 bool Simulator::hasPayload() const { return impl_->payload.has_value(); }
+
+int Simulator::addAppleOnStick(const StickApple& spec) {
+  if (!spec.center.allFinite() || !(spec.radius > 0) || !(spec.mass > 0) || !(spec.stick_length >= 0)) {
+    throw std::invalid_argument("Simulator::addAppleOnStick: centre finite, radius and mass > 0, stick length >= 0");
+  }
+  Apple a;
+  a.center = spec.center;
+  a.radius = spec.radius;
+  a.mass = spec.mass;
+  a.color = spec.color;
+  a.stick_length = spec.stick_length;
+  const int id = impl_->world.addAppleOnStick(a);
+  impl_->wash_noise.push_back(Eigen::Vector3d::Zero());
+  impl_->sticks.push_back({id, StickMotion{}});
+  return id;
+}
+
+void Simulator::setStickMotion(int id, const StickMotion& motion) {
+  for (auto& h : impl_->sticks) {
+    if (h.id != id) continue;
+    h.motion = motion;
+    return;
+  }
+  throw std::invalid_argument("Simulator::setStickMotion: apple " + std::to_string(id) + " is not on a stick");
+}
 
 void Simulator::setVehicleState(const services::VehicleState& state) {
   BodyState& s = impl_->body.state();

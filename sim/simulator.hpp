@@ -39,6 +39,7 @@
 #include "services/sensor_data.hpp"
 #include "sim/disturbances.hpp"
 #include "sim/sensor_params.hpp"
+#include "sim/stick_motion.hpp"
 #include "sim/vehicle_params.hpp"
 #include "sim/world_params.hpp"
 
@@ -71,6 +72,16 @@ struct MassTruth {
   double mass = 0.0;                                    // kg
   Eigen::Vector3d com = Eigen::Vector3d::Zero();        // m, body
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();    // kg m^2, about the airframe origin
+};
+
+/// An apple held on a stick (visual-servoing experiments): no stem, no sway; the stick (a thin
+/// box under the apple, drawn like a stem) holds it at `center` until a StickMotion moves it.
+struct StickApple {
+  Eigen::Vector3d center = Eigen::Vector3d(1.5, 0.0, 1.0);  // m, world, rest position
+  double radius = 0.04;                                      // m
+  double mass = 0.3;                                         // kg
+  Eigen::Vector3f color = Eigen::Vector3f(0.7f, 0.08f, 0.05f);  // linear RGB 0..1
+  double stick_length = 0.6;                                 // m, below the apple
 };
 
 struct GripperTruth {
@@ -114,6 +125,14 @@ class Simulator {
   /// Removes the attachPayload() payload (no-op if none).
   void detachPayload();
   bool hasPayload() const;
+  /// Adds an apple on a stick to the world (seen by the cameras from the next frame) and returns
+  /// its id (apples()[id]). It rests at `apple.center` until setStickMotion() moves it. Adding
+  /// one draws rotor-wash noise for it too, so runs with and without it differ from then on.
+  int addAppleOnStick(const StickApple& apple);
+  /// Moves stick apple `id` as `motion` says, from its rest position (replaces an earlier
+  /// motion; offsets apply from the next physics step). Throws std::invalid_argument for an id
+  /// that is not an apple on a stick.
+  void setStickMotion(int id, const StickMotion& motion);
   /// Teleports the vehicle (tests, experiment set-up). Rotors keep their speeds.
   void setVehicleState(const services::VehicleState& state);
 

@@ -223,15 +223,32 @@ double World::distanceToTrellis(const Eigen::Vector3d& p) const {
 }
 
 OrientedBox World::stemBox(const Apple& apple) const {
+  if (apple.on_stick) {
+    const Eigen::Vector3d bottom = apple.center - Eigen::Vector3d(0, 0, apple.radius * 0.9);
+    return boxAlong(bottom, bottom - Eigen::Vector3d(0, 0, apple.stick_length), 0.008, 0.008,
+                    Eigen::Vector3d::UnitX(), BoxMaterial::kStem);
+  }
   const Eigen::Vector3d top = apple.center + Eigen::Vector3d(0, 0, apple.radius * 0.9);
   return boxAlong(top, apple.stem_top, 0.004, 0.004, Eigen::Vector3d::UnitX(), BoxMaterial::kStem);
+}
+
+int World::addAppleOnStick(Apple apple) {
+  apple.id = static_cast<int>(apples_.size());
+  apple.on_stick = true;
+  apple.rest_center = apple.center;
+  apple.stem_top = apple.center;  // no stem: a grasp's pull is measured from the rest position
+  apple.velocity = Eigen::Vector3d::Zero();
+  apple.visibility = 1.0;  // no leaves are placed in front of it
+  apple.status = services::AppleStatus::kOnStem;
+  apples_.push_back(apple);
+  return apple.id;
 }
 
 void World::stepSway(double dt, const std::vector<Eigen::Vector3d>& wash_forces) {
   const AppleLayoutParams& a = p_.apples;
   for (std::size_t i = 0; i < apples_.size(); ++i) {
     Apple& apple = apples_[i];
-    if (apple.status != services::AppleStatus::kOnStem) continue;
+    if (apple.status != services::AppleStatus::kOnStem || apple.on_stick) continue;
     // Pendulum about the stem top (small angles) in the horizontal plane.
     const double length = (apple.stem_top - apple.rest_center).norm();
     const double wn2 = kGravity / length;

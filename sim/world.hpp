@@ -51,6 +51,10 @@ struct Apple {
   services::AppleStatus status = services::AppleStatus::kOnStem;
   Eigen::Vector3d center = Eigen::Vector3d::Zero();   // now (sway, held or fallen)
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  /// Held on a stick from below (World::addAppleOnStick) instead of hanging on a stem: it does
+  /// not sway, and whoever holds the stick sets `center` and `velocity` (Simulator, StickMotion).
+  bool on_stick = false;
+  double stick_length = 0.0;  // m, from the apple's bottom downwards
 };
 
 class World {
@@ -65,8 +69,12 @@ class World {
   const std::vector<Apple>& apples() const { return apples_; }
   /// Distance (m) from a point to the trellis rectangle.
   double distanceToTrellis(const Eigen::Vector3d& p) const;
-  /// The stem of an apple now, as a box (from the apple's top to the branch).
+  /// The stem of an apple now, as a box (from the apple's top to the branch); for an apple on a
+  /// stick, the stick (from the apple's bottom down, `stick_length` long).
   OrientedBox stemBox(const Apple& apple) const;
+  /// Adds an apple held on a stick at `center` (its rest position; id, rest_center, center,
+  /// stem_top and visibility 1 are set here) and returns its id. Stick apples do not sway.
+  int addAppleOnStick(Apple apple);
   /// Advances the apples' sway (damped pendulum, m x'' = -k_eff x - c x' + F) by dt.
   void stepSway(double dt, const std::vector<Eigen::Vector3d>& wash_forces);
 

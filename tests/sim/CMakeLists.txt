@@ -7,5 +7,6 @@ dronebee_gtest(test_sim
     test_config.cpp
     test_determinism.cpp
     test_render.cpp
+    test_stick_apple.cpp
   LIBS dronebee_sim
   LABELS sim)
