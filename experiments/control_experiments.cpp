@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "services/so3.hpp"
+#include "sim/gripper.hpp"
+#include "sim/world.hpp"
 
 namespace dronebee::experiments {
 namespace {
@@ -201,30 +203,91 @@ CaseResult pulses(const Setup& setup, ThrustLawKind law, double seconds, double 
   return r;
 }
 
-/// Picks the apple nearest the middle of the harvesting region, flies the jaw around it, closes
-/// the gripper, then backs off at 0.15 m/s (x velocity mode, y and z held) until the stem lets go.
-/// The simulator has no call to attach a mass at a body point, so the issue's "300 g apple
-/// attaches at the gripper tip" happens the physical way: the gripped apple is rigid with the
-/// vehicle, its stem carries its weight and pulls back like a spring (200 N/m) until the stem
-/// force passes the world's detach force (8 N in configs/worlds/nominal.yaml). At that instant the
-/// apple's weight (~3 N, 0.84 m ahead of the rotor centroid) and the release of the stem's pull
-/// (~7.5 N backward, which the controller had built up to pull) hit the vehicle together, a
+/// How long the grasp case backs off before it gives up on the stem letting go. At 0.15 m/s the
+/// stem (200 N/m) reaches its 8 N detach force after ~4 cm of stretch; what takes the time is the
+/// thrust law building the 8 N backward force (DA-style took up to 3.6 s on seeds 1-5). 10 s is
+/// far beyond either law on every seed, so a case that still fails says something is wrong.
+constexpr double kBackOffLimit = 10.0;
+/// How far (m) the jaw may miss the apple's centre along each axis and still close on the apple
+/// before any batten: the grasp pose's settle tolerance (2 cm on the EKF's estimate) plus the
+/// estimate's own ~1 cm error. (Seed 3's apple nearest the middle, 3 cm in radius, is clear of
+/// wood with the jaw centred, but the jaw stood 1.8 cm further in and its fingers reached the
+/// batten behind the apple.)
+constexpr double kGraspMargin = 0.03;
+
+/// The largest contact radius trellis wood would offer the closing fingers with the jaw (axis +x,
+/// yaw 0) at `jaw`, as sim/gripper.cpp computes it (rho + half thickness, for battens crossing
+/// the fingers' axial span); 0 if none.
+double battenContactRadius(const sim::World& world, const Eigen::Vector3d& jaw,
+                           double finger_length) {
+  const double half = 0.5 * finger_length;
+  const Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+  double worst = 0.0;
+  for (const sim::Batten& b : world.battens()) {
+    const Eigen::Vector3d q =
+        sim::closestOnSecondSegment(jaw - half * axis, jaw + half * axis, b.a, b.b);
+    const double along = (q - jaw).dot(axis);
+    if (std::abs(along) > half + b.half_thickness) continue;
+    worst = std::max(worst, ((q - jaw) - along * axis).norm() + b.half_thickness);
+  }
+  return worst;
+}
+
+/// Whether the fingers close on `apple` before any wood wherever the jaw stands within
+/// kGraspMargin of its centre (corners and faces of that cube). The gripper takes the object
+/// with the largest contact radius; the apple offers at least its radius.
+bool graspClearOfTrellis(const sim::World& world, const sim::Apple& apple, double finger_length) {
+  for (int i = -1; i <= 1; ++i) {
+    for (int j = -1; j <= 1; ++j) {
+      for (int k = -1; k <= 1; ++k) {
+        const Eigen::Vector3d jaw = apple.rest_center + kGraspMargin * Eigen::Vector3d(i, j, k);
+        if (battenContactRadius(world, jaw, finger_length) >= apple.radius) return false;
+      }
+    }
+  }
+  return true;
+}
+
+/// The apple the grasp case picks: nearest the middle of the harvesting region among those the
+/// jaw can close on clear of the trellis. The layout is drawn per seed and some apples hang in
+/// front of a batten (seed 3's apple nearest the middle does: the fingers closed on the trellis
+/// and the case measured nothing), so the choice is made on the world's geometry before flying,
+/// the same for both laws. Returns the index in World::apples(), -1 if none qualifies.
+int pickGraspApple(const sim::World& world, double finger_length) {
+  int best = -1;
+  double best_score = 0.0;
+  for (std::size_t i = 0; i < world.apples().size(); ++i) {
+    const sim::Apple& a = world.apples()[i];
+    if (!graspClearOfTrellis(world, a, finger_length)) continue;
+    const double score = std::abs(a.rest_center.y()) + std::abs(a.rest_center.z() - 1.15);
+    if (best < 0 || score < best_score) best = static_cast<int>(i), best_score = score;
+  }
+  return best;
+}
+
+/// Flies the jaw around the chosen apple (pickGraspApple), closes the gripper, then backs off at
+/// 0.15 m/s (x velocity mode, y and z held) until the stem lets go. The simulator's
+/// attachPayload() gives the bare attach case ("attach" experiment); here the issue's "300 g
+/// apple attaches at the gripper tip" happens the physical way: the gripped apple is rigid with
+/// the vehicle, its stem carries its weight and pulls back like a spring (200 N/m) until the stem
+/// force passes the world's detach force (8 N in configs/worlds/nominal.yaml). At that instant
+/// the apple's weight (~3 N, 0.84 m ahead of the rotor centroid) and the release of the stem's
+/// pull (~7.5 N backward, which the controller had built up to pull) hit the vehicle together, a
 /// harsher step than a bare attach.
 CaseResult grasp(const Setup& setup, ThrustLawKind law) {
   CaseResult r{"grasp", control::toString(law), "apple gripped and pulled off its stem", {}, {}, {}};
   ClosedLoop loop(setup.config(law, 1.0));
   r.note = takeOffAndSettle(loop, 3.0);
+  const sim::SimulatorConfig& sc = loop.sim().config();
+  const sim::World world(sc.world, setup.options.seed);  // the simulator's world, same seed
+  const int index = pickGraspApple(world, sc.vehicle.jaw.finger_length);
   const std::vector<services::AppleTruth> apples = loop.sim().apples();
-  if (apples.empty()) {
-    r.note = "world has no apples";
+  if (index < 0 || static_cast<std::size_t>(index) >= apples.size()) {
+    r.note = "world has no apple the jaw can reach clear of the trellis";
     return r;
   }
-  const Eigen::Vector3d jaw = loop.sim().config().vehicle.jaw.jaw_center;
-  const auto score = [&](const services::AppleTruth& a) {
-    return std::abs(a.center.y()) + std::abs(a.center.z() - 1.15);
-  };
-  const services::AppleTruth apple = *std::min_element(
-      apples.begin(), apples.end(), [&](const auto& a, const auto& b) { return score(a) < score(b); });
+  const services::AppleTruth apple = apples[static_cast<std::size_t>(index)];
+  const Eigen::Vector3d jaw = sc.vehicle.jaw.jaw_center;
   const Eigen::Vector3d at = apple.center - jaw;  // yaw 0: body axes are world axes
   auto& fc = loop.controller();
   const services::SetpointTolerance tol{0.02, 0.05, 0.05, 1.0};
@@ -232,7 +295,7 @@ CaseResult grasp(const Setup& setup, ThrustLawKind law) {
   loop.runUntil([&] { return fc.setpointReached(tol); }, 20.0);
   fc.goTo(at, 0.0);
   if (!loop.runUntil([&] { return fc.setpointReached(tol); }, 20.0)) {
-    r.note = "did not settle at the grasp pose";
+    r.note += " did not settle at the grasp pose;";
   }
   const std::size_t first = loop.samples().size();
   const double t0 = loop.time();
@@ -249,7 +312,8 @@ CaseResult grasp(const Setup& setup, ThrustLawKind law) {
     }
     return false;
   };
-  const bool detached = loop.runUntil(harvested, 5.0);
+  const double t_back = loop.time() - t0;
+  const bool detached = loop.runUntil(harvested, kBackOffLimit);
   const double t_detach = loop.time() - t0;
   loop.run(1.0);
   fc.holdPosition();
@@ -276,7 +340,9 @@ CaseResult grasp(const Setup& setup, ThrustLawKind law) {
   r.metrics = {{"apple_mass", apple.mass, "kg"},
                {"grasp_full", kind == services::GraspKind::kFull ? 1.0 : 0.0, "bool"},
                {"detached", detached ? 1.0 : 0.0, "bool"},
+               {"apple_index", double(index), ""},
                {"detach_time", t_detach, "s"},
+               {"back_off_time", t_detach - t_back, "s"},
                {"peak_pitch", services::radToDeg(peak_pitch), "deg"},
                {"peak_excursion_yz", peak_yz, "m"},
                {"peak_excursion_z", peak_z, "m"},
@@ -285,7 +351,7 @@ CaseResult grasp(const Setup& setup, ThrustLawKind law) {
                {"stem_detach_force", loop.sim().config().world.apples.detach_force, "N"}};
   if (kind == services::GraspKind::kNone) r.note += " gripper closed on nothing;";
   if (kind == services::GraspKind::kTrellis) r.note += " gripper closed on the trellis;";
-  if (!detached) r.note += " apple did not come off its stem in 5 s;";
+  if (!detached) r.note += " apple did not come off its stem in 10 s of backing off;";
   addSaturation(r);
   return r;
 }

@@ -74,5 +74,22 @@ TEST(ControlExperiments, PulseCaseNamesItsShapeAndImpulse) {
   EXPECT_LT(tmaf->metric("peak_offset_max"), da->metric("peak_offset_max"));
 }
 
+// Seed 3's apple nearest the middle of the region hangs in front of a batten: the fingers used to
+// close on the trellis and the transient was never measured. The apple is now chosen on the
+// world's geometry, clear of wood, the same for both laws, and pulled off on that seed too.
+TEST(ControlExperiments, GraspCasePullsTheSameAppleOffForBothLawsOnSeedThree) {
+  ExperimentOptions o = shortOptions({"grasp"});
+  o.seed = 3;
+  const std::vector<CaseResult> results = runControlExperiments(o);
+  ASSERT_EQ(results.size(), 2u);
+  for (const CaseResult& r : results) {
+    EXPECT_EQ(r.metric("grasp_full"), 1.0) << r.law << ": " << r.note;
+    EXPECT_EQ(r.metric("detached"), 1.0) << r.law << ": " << r.note;
+    EXPECT_GT(r.metric("peak_pitch"), 1.0) << r.law;  // the release did tip the vehicle
+  }
+  EXPECT_EQ(results[0].metric("apple_index"), results[1].metric("apple_index"));
+  EXPECT_EQ(results[0].metric("apple_mass"), results[1].metric("apple_mass"));
+}
+
 }  // namespace
 }  // namespace dronebee::experiments
