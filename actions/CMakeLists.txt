@@ -12,6 +12,7 @@ dronebee_library(dronebee_actions
     select_target.cpp
     open_gripper.cpp
     visual_servo.cpp
+    hold_standoff.cpp
     grasp.cpp
     retreat.cpp
     deliver.cpp

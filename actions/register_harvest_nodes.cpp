@@ -5,6 +5,7 @@
 #include "actions/detect_fruit.hpp"
 #include "actions/disarm.hpp"
 #include "actions/grasp.hpp"
+#include "actions/hold_standoff.hpp"
 #include "actions/hover.hpp"
 #include "actions/land.hpp"
 #include "actions/mark_target.hpp"
@@ -39,6 +40,7 @@ std::vector<conditions::LeafSpec> registerHarvestNodesWithSpecs(bt::BehaviorTree
       registerLeaf<Land>(f, "Land", s),
       registerLeaf<Disarm>(f, "Disarm", s),
       registerLeaf<MarkTarget>(f, "MarkTarget", s),
+      registerLeaf<HoldStandoff>(f, "HoldStandoff", s),
   };
   for (auto& c : conditions::registerHarvestConditions(f, s)) specs.push_back(std::move(c));
   return specs;

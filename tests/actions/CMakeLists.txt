@@ -6,6 +6,7 @@ dronebee_gtest(test_actions
     test_gripper_leaves.cpp
     test_fruit_leaves.cpp
     test_visual_servo.cpp
+    test_hold_standoff.cpp
     test_registration.cpp
   LIBS dronebee_actions tinyxml2::tinyxml2
   LABELS actions)

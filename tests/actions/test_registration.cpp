@@ -29,10 +29,10 @@ TEST_F(Registration, RegistersEveryHarvestingLeafWithTheServicesItNeeds) {
   }
   for (const char* id : {"ArmMotors", "TakeOff", "Hover", "DetectFruit", "SelectTarget", "OpenGripper",
                          "VisualServo", "Grasp", "Retreat", "Deliver", "Release", "ReturnToHover", "Land",
-                         "Disarm", "MarkTarget", "IsHoverStable", "HasTarget", "TargetReached", "IsGrasped",
+                         "Disarm", "MarkTarget", "HoldStandoff", "IsHoverStable", "HasTarget", "TargetReached", "IsGrasped",
                          "BatteryAbove", "KillSwitchReleased", "LocalizationHealthy"})
     EXPECT_TRUE(ids.count(id)) << id;
-  EXPECT_EQ(ids.size(), 22u);
+  EXPECT_EQ(ids.size(), 23u);
 }
 
 TEST_F(Registration, EveryAsynchronousLeafHasATimeoutAndEveryPortADescription) {

@@ -1,0 +1,91 @@
+#include "actions/hold_standoff.hpp"
+
+#include <cmath>
+
+namespace dronebee::actions {
+
+bt::PortsList HoldStandoff::providedPorts() {
+  return {bt::InputPort<int>("target", "instance id of the apple"),
+          bt::InputPort<double>("standoff", 0.20, "keep the jaw centre this far before the apple centre [m]"),
+          bt::InputPort<double>("duration", 30.0, "hold this long, then succeed [s]"),
+          bt::InputPort<double>("max_lost", 1.0, "fail when the track has been lost this long [s]"),
+          timeoutPort(120.0)};
+}
+
+bt::NodeStatus HoldStandoff::start() {
+  const auto target = input<int>("target");
+  const auto standoff = input<double>("standoff");
+  const auto duration = input<double>("duration");
+  const auto max_lost = input<double>("max_lost");
+  if (!target || !standoff || !duration || !max_lost) return bt::NodeStatus::FAILURE;
+  target_ = *target;
+  standoff_ = *standoff;
+  duration_ = *duration;
+  max_lost_ = *max_lost;
+  lost_since_ = -1;
+  last_stamp_ = -1;
+  velocity_.setZero();
+  if (!srv().track(target_)) return fail("target " + std::to_string(target_) + " is not in the map");
+  yaw_ = services::yawOf(srv().estimate().state.pose.orientation);
+  return update();
+}
+
+void HoldStandoff::updateVelocity(const Eigen::Vector3d& position, bt::Nanoseconds stamp) {
+  if (last_stamp_ >= 0 && stamp > last_stamp_) {
+    const double dt = bt::toSeconds(stamp - last_stamp_);
+    if (dt <= kMaxSightingGap) {
+      const Eigen::Vector3d v = (position - last_position_) / dt;
+      velocity_ += (1.0 - std::exp(-dt / kVelocityFilterTau)) * (v - velocity_);
+    } else {
+      velocity_.setZero();  // too long unseen: the difference says little about the motion now
+    }
+  }
+  if (stamp != last_stamp_) {
+    last_stamp_ = stamp;
+    last_position_ = position;
+  }
+}
+
+bt::NodeStatus HoldStandoff::update() {
+  const services::TargetEstimate apple = srv().target();
+  const std::string id = std::to_string(target_);
+  if (apple.source == services::TargetSource::kNone)
+    return failSafe("target " + id + " lost: no track and no map estimate");
+  Eigen::Vector3d feed_forward = Eigen::Vector3d::Zero();
+  Eigen::Vector3d predicted = apple.position;
+  if (apple.source == services::TargetSource::kTrack) {
+    lost_since_ = -1;
+    updateVelocity(apple.position, apple.stamp);
+    feed_forward = velocity_;
+    // The estimate is as old as its frame: carry it to now at the apple's velocity.
+    if (apple.stamp >= 0 && now() > apple.stamp) predicted += velocity_ * bt::toSeconds(now() - apple.stamp);
+  } else {
+    // Map estimate only: it does not move, so neither do we (no feed-forward), for a while.
+    if (lost_since_ < 0) lost_since_ = now();
+    if (bt::toSeconds(now() - lost_since_) > max_lost_)
+      return failSafe("target " + id + " lost for more than " + conditions::formatNumber(max_lost_) + " s");
+    velocity_.setZero();
+  }
+  if (elapsed() >= duration_) {
+    makeSafe();
+    return bt::NodeStatus::SUCCESS;
+  }
+
+  const Eigen::Vector3d heading(std::cos(yaw_), std::sin(yaw_), 0.0);
+  const Eigen::Vector3d airframe = srv().geometry().airframeForJaw(predicted - standoff_ * heading, yaw_);
+  services::FlightSetpoint sp;
+  sp.x = {services::AxisMode::kPosition, airframe.x(), feed_forward.x(), 0.0};
+  sp.y = {services::AxisMode::kPosition, airframe.y(), feed_forward.y(), 0.0};
+  sp.z = {services::AxisMode::kPosition, airframe.z(), feed_forward.z(), 0.0};
+  sp.yaw = services::AxisSetpoint::holdAt(yaw_);
+  const services::FlightCommandResult r = srv().setSetpoint(sp);
+  if (!r) return failSafe("standoff setpoint refused: " + r.reason);
+  return bt::NodeStatus::RUNNING;
+}
+
+void HoldStandoff::makeSafe() {
+  srv().holdPosition();
+  srv().stopTracking();
+}
+
+}  // namespace dronebee::actions

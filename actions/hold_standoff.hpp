@@ -1,0 +1,50 @@
+#pragma once
+#include <Eigen/Core>
+
+#include "actions/timed_action.hpp"
+
+namespace dronebee::actions {
+
+/// Keeps the JAW centre `standoff` metres before apple `target` along the heading it started
+/// with, for `duration` seconds, while the apple moves (the paper's servoing experiment: an apple
+/// on a stick moved in x, y and z in front of the hovering vehicle). Every tick it reads the
+/// target from perception (the colour track, refined by the instance map), estimates the apple's
+/// velocity from successive sightings (low-pass filtered), extrapolates the estimate to now over
+/// its age, and flies all three axes in position mode to the airframe position that puts the jaw
+/// at the goal, with the apple's velocity as feed-forward; yaw holds the starting heading.
+/// SUCCESS after `duration` (then it holds position). FAILURE when perception cannot track the id,
+/// when the target is gone (no track and no map estimate), or when the track has been lost (map
+/// estimate only) for longer than `max_lost`: it holds position. Every exit, halt and timeout
+/// included, stops tracking; halt and timeout hold position.
+class HoldStandoff final : public LeafAction<HoldStandoff> {
+ public:
+  static constexpr const char* kDescription =
+      "keep the jaw a standoff before a moving tracked apple for a while: position in x, y, z "
+      "with the apple's velocity fed forward";
+  static constexpr conditions::ServiceSet kServices =
+      conditions::kNeedFlight | conditions::kNeedLocalization | conditions::kNeedPerception;
+  /// Time constant of the low-pass on the apple's finite-difference velocity [s].
+  static constexpr double kVelocityFilterTau = 0.3;
+  /// Sightings further apart than this restart the velocity estimate [s].
+  static constexpr double kMaxSightingGap = 0.5;
+  using LeafAction::LeafAction;
+  static bt::PortsList providedPorts();
+
+ protected:
+  bt::NodeStatus start() override;
+  bt::NodeStatus update() override;
+  void makeSafe() override;
+
+ private:
+  void updateVelocity(const Eigen::Vector3d& position, bt::Nanoseconds stamp);
+
+  int target_ = 0;
+  double standoff_ = 0.0, duration_ = 0.0, max_lost_ = 0.0;
+  double yaw_ = 0.0;
+  bt::Nanoseconds lost_since_ = -1;
+  bt::Nanoseconds last_stamp_ = -1;
+  Eigen::Vector3d last_position_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace dronebee::actions

@@ -1,0 +1,168 @@
+// HoldStandoff: the per-axis position setpoint that keeps the JAW (0.84 m ahead) `standoff`
+// before a moving apple, the apple's velocity fed forward, success after the duration, the track
+// lost for too long, the target gone, timeout and halt.
+#include "actions/hold_standoff.hpp"
+#include "tests/mocks/leaf_test_fixture.hpp"
+
+namespace dronebee::testing {
+namespace {
+
+using services::AxisMode;
+using services::FlightCommandResult;
+using services::TargetSource;
+using ::testing::HasSubstr;
+using ::testing::SaveArg;
+
+services::TargetEstimate appleAt(const Eigen::Vector3d& p, bt::Nanoseconds stamp,
+                                 TargetSource source = TargetSource::kTrack) {
+  services::TargetEstimate t;
+  t.source = source;
+  t.position = p;
+  t.radius = 0.04;
+  t.stamp = stamp;
+  return t;
+}
+
+class HoldStandoffTest : public LeafTest {
+ protected:
+  HoldStandoffTest() {
+    ON_CALL(perception, track(4)).WillByDefault(Return(true));
+    ON_CALL(flight, setSetpoint(_)).WillByDefault(::testing::DoAll(SaveArg<0>(&last), Return(FlightCommandResult::ok())));
+  }
+  services::FlightSetpoint last;
+  const services::VehicleGeometry geometry;
+};
+
+TEST_F(HoldStandoffTest, HoldsTheJawTheStandoffBeforeTheAppleOnEveryAxisInPositionMode) {
+  // Vehicle at (0, 0, 1) facing +x; apple 1.2 m ahead, 0.1 m left, 0.05 m up.
+  const Eigen::Vector3d apple(1.2, 0.10, 1.05);
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt(apple, clock->now())));
+  build("<HoldStandoff target=\"4\" standoff=\"0.20\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  for (const auto* axis : {&last.x, &last.y, &last.z, &last.yaw}) EXPECT_EQ(axis->mode, AxisMode::kPosition);
+  // The jaw (0.84 m ahead, 0.05 m low) lands 0.20 m short of the apple along +x.
+  EXPECT_NEAR(last.x.position, 1.2 - 0.20 - geometry.jaw_center_body.x(), 1e-12);
+  EXPECT_NEAR(last.y.position, 0.10, 1e-12);
+  EXPECT_NEAR(last.z.position, 1.05 - geometry.jaw_center_body.z(), 1e-12);
+  EXPECT_NEAR(last.yaw.position, 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(last.x.velocity, 0.0);  // one sighting: no velocity yet
+}
+
+TEST_F(HoldStandoffTest, TheStandoffIsAlongTheStartingHeading) {
+  ON_CALL(localization, estimate()).WillByDefault(Return(estimateAt({0.0, 0.0, 1.0}, M_PI / 2)));
+  const Eigen::Vector3d apple(0.0, 1.2, 1.0);
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt(apple, clock->now())));
+  build("<HoldStandoff target=\"4\" standoff=\"0.30\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_NEAR(last.x.position, 0.0, 1e-12);
+  EXPECT_NEAR(last.y.position, 1.2 - 0.30 - geometry.jaw_center_body.x(), 1e-12);
+  EXPECT_NEAR(last.yaw.position, M_PI / 2, 1e-12);
+}
+
+TEST_F(HoldStandoffTest, FeedsTheApplesVelocityForwardAndLeadsTheEstimateOverItsAge) {
+  // The apple moves at 0.1 m/s in +y; each sighting is 20 ms old when the leaf reads it.
+  auto sighting = [&] {
+    const double t = bt::toSeconds(clock->now());
+    return appleAt(Eigen::Vector3d(1.2, 0.1 * (t - 0.02), 1.0), clock->now() - bt::fromMillis(20));
+  };
+  ON_CALL(perception, target()).WillByDefault(::testing::Invoke(sighting));
+  clock->advance(bt::fromSeconds(1.0));
+  build("<HoldStandoff target=\"4\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  for (int k = 0; k < 150; ++k) EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);  // 3 s: filter settled
+  EXPECT_NEAR(last.y.velocity, 0.1, 1e-3);
+  EXPECT_NEAR(last.x.velocity, 0.0, 1e-9);
+  const double t = bt::toSeconds(clock->now());
+  EXPECT_NEAR(last.y.position, 0.1 * t, 2e-4);  // where the apple is now, not 20 ms ago
+}
+
+TEST_F(HoldStandoffTest, SucceedsAfterTheDurationThenHoldsAndStopsTracking) {
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.2, 0.0, 1.0}, 0)));
+  build("<HoldStandoff target=\"4\" duration=\"2\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(1.9), NodeStatus::RUNNING);
+  EXPECT_CALL(flight, holdPosition()).Times(1);
+  EXPECT_CALL(perception, stopTracking()).Times(1);
+  EXPECT_EQ(tickAfter(0.1), NodeStatus::SUCCESS);
+}
+
+TEST_F(HoldStandoffTest, RidesOutAShortTrackLossOnTheMapEstimateWithoutFeedForward) {
+  EXPECT_CALL(perception, target())
+      .WillOnce(Return(appleAt({1.2, 0.0, 1.0}, 0)))
+      .WillOnce(Return(appleAt({1.2, 0.01, 1.0}, bt::fromMillis(100))))
+      .WillOnce(Return(appleAt({1.2, 0.01, 1.0}, bt::fromMillis(100), TargetSource::kMap)))
+      .WillRepeatedly(Return(appleAt({1.2, 0.02, 1.0}, bt::fromMillis(900))));
+  build("<HoldStandoff target=\"4\" max_lost=\"1.0\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.1), NodeStatus::RUNNING);
+  EXPECT_GT(last.y.velocity, 0.0);
+  EXPECT_EQ(tickAfter(0.8), NodeStatus::RUNNING);  // lost, on the map
+  EXPECT_DOUBLE_EQ(last.y.velocity, 0.0);
+  EXPECT_NEAR(last.y.position, 0.01, 1e-12);
+  EXPECT_EQ(tickAfter(0.1), NodeStatus::RUNNING);  // tracked again
+}
+
+TEST_F(HoldStandoffTest, FailsAndHoldsWhenTheTrackIsLostForLongerThanMaxLost) {
+  EXPECT_CALL(perception, target())
+      .WillOnce(Return(appleAt({1.2, 0.0, 1.0}, 0)))
+      .WillRepeatedly(Return(appleAt({1.2, 0.0, 1.0}, 0, TargetSource::kMap)));
+  build("<HoldStandoff target=\"4\" max_lost=\"0.5\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);  // lost from here
+  EXPECT_EQ(tickAfter(0.5), NodeStatus::RUNNING);
+  EXPECT_CALL(flight, holdPosition()).Times(1);
+  EXPECT_CALL(perception, stopTracking()).Times(1);
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::FAILURE);
+  EXPECT_THAT(failureReason("HoldStandoff"), HasSubstr("lost for more than 0.5 s"));
+}
+
+TEST_F(HoldStandoffTest, FailsAndHoldsWhenTheTargetIsGone) {
+  EXPECT_CALL(perception, target())
+      .WillOnce(Return(appleAt({1.2, 0.0, 1.0}, 0)))
+      .WillOnce(Return(services::TargetEstimate{}));
+  build("<HoldStandoff target=\"4\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_CALL(flight, holdPosition()).Times(1);
+  EXPECT_CALL(perception, stopTracking()).Times(1);
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::FAILURE);
+  EXPECT_THAT(failureReason("HoldStandoff"), HasSubstr("no track and no map estimate"));
+}
+
+TEST_F(HoldStandoffTest, FailsWhenPerceptionCannotTrackTheId) {
+  EXPECT_CALL(perception, track(5)).WillOnce(Return(false));
+  EXPECT_CALL(flight, setSetpoint(_)).Times(0);
+  build("<HoldStandoff target=\"5\"/>");
+  EXPECT_EQ(tick(), NodeStatus::FAILURE);
+  EXPECT_THAT(failureReason("HoldStandoff"), HasSubstr("not in the map"));
+}
+
+TEST_F(HoldStandoffTest, TimesOutBeforeTheDurationAndHolds) {
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.2, 0.0, 1.0}, 0)));
+  build("<HoldStandoff target=\"4\" duration=\"30\" timeout=\"4\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(3.9), NodeStatus::RUNNING);
+  EXPECT_CALL(flight, holdPosition()).Times(1);
+  EXPECT_CALL(perception, stopTracking()).Times(1);
+  EXPECT_EQ(tickAfter(0.1), NodeStatus::FAILURE);
+  EXPECT_THAT(failureReason("HoldStandoff"), HasSubstr("timed out"));
+}
+
+TEST_F(HoldStandoffTest, HaltedHoldsAndStopsTracking) {
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.2, 0.0, 1.0}, 0)));
+  build("<HoldStandoff target=\"4\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_CALL(flight, holdPosition()).Times(1);
+  EXPECT_CALL(perception, stopTracking()).Times(1);
+  tree.haltTree();
+}
+
+TEST_F(HoldStandoffTest, FailsAndHoldsWhenTheSetpointIsRefused) {
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.2, 0.0, 1.0}, 0)));
+  EXPECT_CALL(flight, setSetpoint(_)).WillOnce(Return(FlightCommandResult::refused("not flying")));
+  EXPECT_CALL(flight, holdPosition()).Times(1);
+  build("<HoldStandoff target=\"4\"/>");
+  EXPECT_EQ(tick(), NodeStatus::FAILURE);
+}
+
+}  // namespace
+}  // namespace dronebee::testing
