@@ -1,4 +1,4 @@
-# Composition: the services on the simulator (or, later, on ROS), the leaves, the tree, the loop.
+# Composition: the onboard core (services, leaves, tree, tick schedule) and the simulator loop around it.
 dronebee_library(dronebee_runtime
   SOURCES
     mission_config.cpp
@@ -7,8 +7,11 @@ dronebee_library(dronebee_runtime
     sim_gripper.cpp
     sim_safety.cpp
     perception_pipeline.cpp
+    mission_core.cpp
+    onboard_geometry.cpp
     sim_mission.cpp
     harvest_experiments.cpp
+    servo_experiment.cpp
   PUBLIC_LIBS dronebee_bt dronebee_services
   PRIVATE_LIBS dronebee_actions dronebee_conditions dronebee_control dronebee_estimation
                dronebee_perception dronebee_sim yaml-cpp)

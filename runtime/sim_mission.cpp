@@ -5,18 +5,8 @@
 #include <cmath>
 #include <thread>
 
-#include "actions/register_harvest_nodes.hpp"
-#include "bt_core/factory.hpp"
-#include "control/flight_controller.hpp"
-#include "control/flight_controller_config.hpp"
-#include "estimation/ekf_config.hpp"
-#include "estimation/fruit_map_service.hpp"
-#include "perception/color_apple_detector.hpp"
-#include "perception/color_tracker.hpp"
-#include "runtime/ekf_localization.hpp"
-#include "runtime/perception_pipeline.hpp"
-#include "runtime/sim_gripper.hpp"
-#include "runtime/sim_safety.hpp"
+#include "runtime/mission_core.hpp"
+#include "runtime/onboard_geometry.hpp"
 #include "sim/simulator.hpp"
 
 namespace dronebee::runtime {
@@ -32,14 +22,6 @@ sim::SimulatorConfig simulatorConfig(const MissionConfig& c) {
   s.world.turbulence.mean_wind.x() += c.mean_wind_x;
   if (!c.turbulence) s.world.turbulence.enabled = false;
   return s;
-}
-
-perception::CameraMount cameraMount(const sim::SensorParams& sensors) {
-  perception::CameraMount m;
-  m.intrinsics = sensors.rgbd.color.intrinsics;
-  m.position = sensors.rgbd.color.position;
-  m.body_to_camera = sensors.rgbd.color.body_to_camera;
-  return m;
 }
 
 const char* graspName(services::GraspKind k) {
@@ -72,156 +54,73 @@ std::string describeMiss(const sim::Simulator& simulator) {
                 offset.y(), offset.z());
   return buf;
 }
-// The leaves copy their services at registration, before a recorder (which needs the built tree)
-// can exist: they log into this slot, which forwards to whoever is plugged in later.
-class ServiceCallLoggerSlot final : public services::ServiceCallLogger {
- public:
-  void logServiceCall(services::ServiceCallRecord r) override { target_->logServiceCall(std::move(r)); }
-  bool enabled() const override { return target_->enabled(); }
-  void plug(services::ServiceCallLogger* t) { target_ = t ? t : &services::nullServiceCallLogger(); }
 
- private:
-  services::ServiceCallLogger* target_ = &services::nullServiceCallLogger();
-};
+// A crash ends the run: upside down, or through the floor (the latest cause wins).
+std::string crashOf(const services::VehicleState& truth, std::string crash) {
+  const double tilt = std::acos(std::clamp((truth.pose.orientation * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
+  if (tilt > 1.3) crash = "crash: tilted " + std::to_string(static_cast<int>(tilt * 57.3)) + " deg";
+  if (truth.pose.position.z() < -0.2) crash = "crash: below the floor";
+  return crash;
+}
 
 }  // namespace
 
 struct SimMission::Impl {
-  explicit Impl(const MissionConfig& c)
+  Impl(const MissionConfig& c, const RunOptions& o)
       : clock(std::make_shared<bt::SimClock>()),
         simulator(simulatorConfig(c), c.seed, clock.get()),
-        controller(control::loadFlightControllerConfig(c.controller), *clock),
-        localization(estimation::loadEkfConfig(c.estimator), *clock),
-        tracker(detector),
-        pipeline(detector, tracker,
-                 perception::DepthCentroid(cameraMount(simulator.config().sensors),
-                                           [&] {
-                                             perception::DepthCentroidParams p;
-                                             p.depth_noise_coeff = simulator.config().sensors.rgbd.depth.coeff;
-                                             return p;
-                                           }()),
-                 fruit_map,
-                 [&] {
-                   PerceptionPipelineParams p;
-                   p.jaw_center_body = simulator.config().vehicle.jaw.jaw_center;
-                   return p;
-                 }()),
-        gripper(simulator,
-                [&] {
-                  GripperJudgeParams p;
-                  p.stroke_max = simulator.config().vehicle.jaw.stroke_max;
-                  return p;
-                }()),
-        kill_switch(*clock, c.kill_switch_at_s < 0 ? -1 : bt::fromSeconds(c.kill_switch_at_s)),
-        battery(simulator) {
-    services.flight = &controller;
-    services.localization = &localization;
-    services.fruit_map = &fruit_map;
-    services.perception = &pipeline;
-    services.gripper = &gripper;
-    services.kill_switch = &kill_switch;
-    services.battery = &battery;
-    services.logger = &logger_slot;
-    services.geometry.jaw_center_body = simulator.config().vehicle.jaw.jaw_center;
-    services.geometry.camera_body = simulator.config().sensors.rgbd.color.position;
-  }
+        core(c, onboardGeometry(simulator.config().vehicle, simulator.config().sensors), clock, o.tree_override, o.main_tree) {}
 
   std::shared_ptr<bt::SimClock> clock;
   sim::Simulator simulator;
-  control::FlightController controller;
-  EkfLocalization localization;
-  estimation::FruitMapService fruit_map;
-  perception::ColorAppleDetector detector;
-  perception::ColorTracker tracker;
-  PerceptionPipeline pipeline;
-  SimGripper gripper;
-  ScriptedKillSwitch kill_switch;
-  SimBatteryMonitor battery;
-  ServiceCallLoggerSlot logger_slot;
-  services::MissionServices services;
-
-  bt::BehaviorTreeFactory factory;
-  bt::Tree tree;
-  MissionEventLog events;
-  bt::Nanoseconds control_period = 0;
-  long steps_per_tick = 1;
-  long step_count = 0;
-  bt::NodeStatus status = bt::NodeStatus::IDLE;
+  MissionCore core;
   double energy_j = 0;
   std::string crash;
-  services::LocalizationHealth last_health = services::LocalizationHealth::kUninitialized;
-  std::vector<std::string> notes;
 };
 
-
 SimMission::SimMission(const MissionConfig& config, const RunOptions& options)
-    : config_(config), options_(options), impl_(std::make_unique<Impl>(config)) {
-  Impl& m = *impl_;
-  m.control_period = bt::fromSeconds(1.0 / config.control_hz);
-  m.steps_per_tick = std::max<long>(1, std::lround(config.control_hz / config.tick_hz));
-  m.factory.setClock(m.clock);
-  actions::registerHarvestNodes(m.factory, m.services);
-  m.factory.registerBehaviorTreeFromFile(options.tree_override.empty() ? config.tree : options.tree_override);
-  m.tree = m.factory.createTree(options.main_tree.empty() ? m.factory.mainTreeId() : options.main_tree);
-  m.tree.addObserver(m.events);
-}
+    : config_(config), options_(options), impl_(std::make_unique<Impl>(config, options)) {}
 
 SimMission::~SimMission() = default;
 
-bt::Tree& SimMission::tree() { return impl_->tree; }
+bt::Tree& SimMission::tree() { return impl_->core.tree(); }
 sim::Simulator& SimMission::simulator() { return impl_->simulator; }
-const services::FruitMap& SimMission::fruitMap() const { return impl_->fruit_map; }
-void SimMission::setServiceCallLogger(services::ServiceCallLogger* logger) { impl_->logger_slot.plug(logger); }
+const services::FruitMap& SimMission::fruitMap() const { return impl_->core.fruitMap(); }
+void SimMission::setServiceCallLogger(services::ServiceCallLogger* logger) { impl_->core.setServiceCallLogger(logger); }
+MissionCore& SimMission::core() { return impl_->core; }
 
 bt::NodeStatus SimMission::step() {
   Impl& m = *impl_;
-  // Controller on the latest estimate first, so the tree sees a controller that knows the state;
-  // a setpoint the tick changes takes effect at the next control step.
-  const auto estimate = m.localization.estimate();
-  if (estimate.health != m.last_health) {
-    char note[160];
-    const auto& st = m.localization.ekf().stats();
-    std::snprintf(note, sizeof note, "%.2f s: localization %s (poses accepted %llu, rejected %llu, reinit %llu)",
-                  bt::toSeconds(m.clock->now()), services::toString(estimate.health),
-                  static_cast<unsigned long long>(st.poses_accepted), static_cast<unsigned long long>(st.poses_rejected),
-                  static_cast<unsigned long long>(st.reinitializations));
-    m.notes.push_back(note);
-    m.last_health = estimate.health;
-  }
-  if (estimate.health != services::LocalizationHealth::kUninitialized)
-    m.simulator.setCommand(m.controller.update(estimate.state));
-  if (m.step_count % m.steps_per_tick == 0) m.status = m.tree.tickOnce();
-  if (m.events.graspJustFinished()) {
+  MissionCore& core = m.core;
+  core.setBattery(m.simulator.battery());
+  const ControlOutput out = core.control();
+  // Same order as the drone's link: attitude command, gripper target, then arming (arming resets
+  // the emulated autopilot).
+  if (out.command_valid) m.simulator.setCommand(out.command);
+  if (out.gripper_target) m.simulator.setGripperTarget(*out.gripper_target);
+  if (core.events().graspJustFinished()) {
     const auto g = m.simulator.gripper();
-    m.events.setGraspTruth(graspName(g.grasp), g.apple_id, describeMiss(m.simulator));
+    core.events().setGraspTruth(graspName(g.grasp), g.apple_id, describeMiss(m.simulator));
   }
-  ++m.step_count;
-  m.simulator.setArmed(m.controller.phase() != services::FlightPhase::kDisarmed);
+  m.simulator.setArmed(out.armed);
 
-  m.simulator.step(m.control_period);
+  const bt::Nanoseconds period = core.controlPeriod();
+  m.simulator.step(period);
 
-  for (const auto& s : m.simulator.takeImu()) m.localization.addImu(s);
+  for (const auto& s : m.simulator.takeImu()) core.addImu(s);
   const double now_s = bt::toSeconds(m.clock->now());
+  // Failure injection (SLAM lost): the sensor's poses never reach the onboard stack.
   const bool outage = config_.pose_outage_at_s >= 0 && now_s >= config_.pose_outage_at_s &&
                       now_s < config_.pose_outage_at_s + config_.pose_outage_s;
   for (const auto& p : m.simulator.takePoses())
-    if (!outage) m.localization.addPose(p);
-  for (const auto& f : m.simulator.takeGripperFeedback()) m.gripper.onFeedback(f);
-  auto frames = m.simulator.takeRgbd();
-  if (m.pipeline.active() && m.localization.ekf().initialized()) {
-    const auto state = m.localization.ekf().state();
-    const Eigen::Matrix<double, 6, 6> cov = m.localization.ekf().covariance().block<6, 6>(0, 0);
-    for (const auto& f : frames) m.pipeline.onFrame(f, state.pose, cov);
-  }
+    if (!outage) core.addPose(p);
+  for (const auto& f : m.simulator.takeGripperFeedback()) core.addGripperFeedback(f);
+  core.addRgbd(m.simulator.takeRgbd());
   const auto b = m.simulator.battery();
-  m.energy_j += b.voltage * b.current * bt::toSeconds(m.control_period);
+  m.energy_j += b.voltage * b.current * bt::toSeconds(period);
 
-  // A crash ends the run: upside down, or through the floor.
-  const auto truth = m.simulator.groundTruth();
-  const double tilt = std::acos(std::clamp((truth.pose.orientation * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
-  if (tilt > 1.3) m.crash = "crash: tilted " + std::to_string(static_cast<int>(tilt * 57.3)) + " deg";
-  if (truth.pose.position.z() < -0.2) m.crash = "crash: below the floor";
-  return m.status;
+  m.crash = crashOf(m.simulator.groundTruth(), m.crash);
+  return out.status;
 }
 
 MissionReport SimMission::run() {
@@ -238,7 +137,7 @@ MissionReport SimMission::run() {
     if (options_.on_progress && t >= next_progress) {
       MissionProgress p;
       p.sim_time_s = t;
-      p.active_leaf = m.events.activeLeaf();
+      p.active_leaf = m.core.events().activeLeaf();
       for (const auto& a : m.simulator.apples()) p.delivered += a.status == services::AppleStatus::kDelivered;
       p.battery_soc = m.simulator.battery().state_of_charge;
       p.position = m.simulator.groundTruth().pose.position;
@@ -249,11 +148,11 @@ MissionReport SimMission::run() {
       MissionTelemetry tm;
       tm.sim_time_s = t;
       tm.position_truth = m.simulator.groundTruth().pose.position;
-      tm.position_estimate = m.localization.estimate().state.pose.position;
+      tm.position_estimate = m.core.estimate().state.pose.position;
       const auto b = m.simulator.battery();
       tm.battery_soc = b.state_of_charge;
       tm.battery_voltage = b.voltage;
-      tm.thrust_percent = m.controller.lastCommand().thrust_percent;
+      tm.thrust_percent = m.core.lastCommand().thrust_percent;
       options_.on_telemetry(tm);
       next_telemetry += options_.telemetry_period_s;
     }
@@ -272,28 +171,28 @@ MissionReport SimMission::run() {
       break;
     }
   }
-  m.tree.haltTree();
+  m.core.halt();
 
   MissionReport r;
   r.outcome = outcome;
-  r.tree_status = std::string(bt::toString(m.status));
+  r.tree_status = std::string(bt::toString(m.core.status()));
   r.sim_time_s = bt::toSeconds(m.clock->now());
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  r.ticks = m.tree.tickCount();
+  r.ticks = m.core.tree().tickCount();
   r.energy_wh = m.energy_j / 3600.0;
   r.battery_start = soc0;
   r.battery_end = m.simulator.battery().state_of_charge;
-  const double takeoff = m.events.takeOffStart();
-  const double touchdown = m.events.touchDown();
+  const double takeoff = m.core.events().takeOffStart();
+  const double touchdown = m.core.events().touchDown();
   if (takeoff >= 0) r.flight_time_s = (touchdown >= 0 ? touchdown : r.sim_time_s) - takeoff;
   for (const auto& a : m.simulator.apples()) {
     ++r.apples_in_world;
     r.delivered += a.status == services::AppleStatus::kDelivered;
     r.dropped += a.status == services::AppleStatus::kDropped;
   }
-  r.fruit_detected = static_cast<int>(m.fruit_map.instances().size());
-  r.attempts = m.events.attempts();
-  r.notes = m.notes;
+  r.fruit_detected = static_cast<int>(m.core.fruitMap().instances().size());
+  r.attempts = m.core.events().attempts();
+  r.notes = m.core.notes();
   r.attempted = static_cast<int>(r.attempts.size());
   double total = 0;
   int delivered_attempts = 0;

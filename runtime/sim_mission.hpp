@@ -1,10 +1,10 @@
 #pragma once
-// The harvest mission in the embedded simulator: composes the simulator, the EKF, the flight
-// controller, the perception pipeline, the fruit map, the gripper and the safety inputs behind the
-// service contracts, registers the leaves, loads the tree (which fails before take-off if a leaf's
-// service is missing), and runs everything in lockstep on one SimClock:
-//   every control period: [tree tick when due] -> controller(estimate) -> autopilot command ->
-//   simulator step -> IMU/poses -> EKF, gripper feedback, RGB-D -> perception -> map.
+// The harvest mission in the embedded simulator: the onboard MissionCore (EKF, flight controller,
+// perception pipeline, fruit map, gripper judge, safety inputs, leaves and tree; see
+// mission_core.hpp) plus the simulator, in lockstep on one SimClock:
+//   every control period: battery -> core.control() (controller(estimate), tree tick when due) ->
+//   autopilot command, gripper target, arming -> simulator step -> IMU/poses/gripper feedback/RGB-D
+//   -> core. The ground truth (grasp outcome, crash, delivered fruit, energy) stays on this side.
 // Stops on mission end, a crash, or the time limit. Same config and seed, same mission.
 #include <functional>
 #include <memory>
@@ -23,6 +23,8 @@ class Simulator;
 }
 
 namespace dronebee::runtime {
+
+class MissionCore;
 
 struct MissionProgress {
   double sim_time_s = 0;
@@ -69,6 +71,8 @@ class SimMission {
   /// Where the leaves' service calls are logged from now on (a ROS recorder, say); null: nowhere.
   void setServiceCallLogger(services::ServiceCallLogger* logger);
   const MissionConfig& config() const { return config_; }
+  /// The onboard half (estimate, commands, events), for loggers that record it.
+  MissionCore& core();
 
  private:
   struct Impl;
