@@ -11,7 +11,6 @@ dronebee_library(dronebee_runtime
     onboard_geometry.cpp
     sim_mission.cpp
     harvest_experiments.cpp
-    servo_experiment.cpp
   PUBLIC_LIBS dronebee_bt dronebee_services
   PRIVATE_LIBS dronebee_actions dronebee_conditions dronebee_control dronebee_estimation
                dronebee_perception dronebee_sim yaml-cpp)
