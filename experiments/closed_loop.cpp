@@ -41,6 +41,10 @@ void ClosedLoop::step() {
         axes[i]->mode == services::AxisMode::kPosition ? axes[i]->position : s.position[i];
   }
   s.accel_desired = controller_->desiredAcceleration();
+  s.accel_fed_back = controller_->filteredAcceleration();
+  s.accel_true = truth.acceleration;
+  s.roll_command = controller_->lastCommand().roll;
+  s.pitch_command = controller_->lastCommand().pitch;
   const services::SaturationReport sat = controller_->saturation();
   s.thrust_percent = sat.thrust_percent;
   s.thrust_saturated = sat.thrust_high || sat.thrust_low;

@@ -30,6 +30,10 @@ struct LoopSample {
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();       // truth, rad
   Eigen::Vector3d setpoint = Eigen::Vector3d::Zero();  // position-mode targets (else truth)
   Eigen::Vector3d accel_desired = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_fed_back = Eigen::Vector3d::Zero();  // what the thrust law was fed
+  Eigen::Vector3d accel_true = Eigen::Vector3d::Zero();      // truth, gravity-free, world
+  double roll_command = 0.0;   // rad, to the autopilot
+  double pitch_command = 0.0;  // rad
   double thrust_percent = 0.0;
   bool thrust_saturated = false;
   bool tilt_saturated = false;

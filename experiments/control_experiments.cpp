@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "control/lee_attitude.hpp"
 #include "services/so3.hpp"
 #include "sim/gripper.hpp"
 #include "sim/world.hpp"
@@ -18,6 +19,8 @@ using services::FlightPhase;
 
 constexpr double kHoverAltitude = 1.0;  // m
 constexpr double kGravity = 9.81;
+constexpr double kMaxTiltDeg = 35.0;   // the autopilot's limit (configs/vehicle, DJI)
+constexpr double kFullTiltDeg = 30.0;  // "asks for nearly all of it"
 
 // ---- set-up ------------------------------------------------------------------------------
 
@@ -172,18 +175,35 @@ CaseResult pulses(const Setup& setup, ThrustLawKind law, double seconds, double 
   if (!quiet.empty()) quiet_mean /= static_cast<double>(quiet.size());
   const double baseline = rms(quiet);
   const double band = std::max(0.01, 2.0 * quiet_mean);
-  double peak_sum = 0, peak_max = 0, rec_sum = 0, rec_max = 0;
-  int recovered = 0;
+  double peak_sum = 0, peak_max = 0, rec_sum = 0, rec_max = 0, moved_sum = 0, moved_max = 0;
+  double full_tilt_sum = 0;
+  int recovered = 0, n_full_tilt = 0;
   for (double onset : onsets) {
-    double peak = 0, last_out = onset;
+    // Where the vehicle stood in the second before the push: the pose sensor's modelled drift
+    // (random walk 2 mm/sqrt(s), configs/sensors/default.yaml) has it 1-3 cm off the setpoint by
+    // the later pulses, an offset the controller cannot see. "Moved" is the push's own doing.
+    Eigen::Vector3d before = Eigen::Vector3d::Zero();
+    int n_before = 0;
+    for (const LoopSample& s : r.trace) {
+      if (s.t >= onset - 1.0 && s.t < onset) before += s.position, ++n_before;
+    }
+    if (n_before > 0) before /= n_before;
+    double peak = 0, moved = 0, last_out = onset, full_tilt_at = NAN;
     for (std::size_t i = 0; i < r.trace.size(); ++i) {
       const double t = r.trace[i].t;
       if (t < onset || t >= onset + 15.0) continue;
+      const LoopSample& s = r.trace[i];
+      const double cmd_tilt = std::acos(std::cos(s.roll_command) * std::cos(s.pitch_command));
+      if (std::isnan(full_tilt_at) && cmd_tilt >= services::degToRad(kFullTiltDeg)) full_tilt_at = t;
       peak = std::max(peak, err[i]);
+      if (t < onset + 3.0) moved = std::max(moved, (r.trace[i].position - before).norm());
       if (smooth[i] > band) last_out = t;
     }
     peak_sum += peak / onsets.size();
     peak_max = std::max(peak_max, peak);
+    moved_sum += moved / onsets.size();
+    moved_max = std::max(moved_max, moved);
+    if (!std::isnan(full_tilt_at)) full_tilt_sum += full_tilt_at - onset, ++n_full_tilt;
     // Recovered: back inside the band for good (the rest of the 15 s window, at least 1 s).
     if (last_out < onset + 14.0) {
       ++recovered;
@@ -195,6 +215,12 @@ CaseResult pulses(const Setup& setup, ThrustLawKind law, double seconds, double 
                {"baseline_rmse", baseline, "m"},
                {"peak_offset_mean", peak_sum, "m"},
                {"peak_offset_max", peak_max, "m"},
+               {"peak_moved_mean", moved_sum, "m"},
+               {"peak_moved_max", moved_max, "m"},
+               // How soon the controller asks the autopilot for (nearly) all the tilt it has:
+               // from then on only the autopilot's attitude response limits the push-back.
+               {"full_tilt_command_delay_mean", n_full_tilt ? full_tilt_sum / n_full_tilt : NAN, "s"},
+               {"pulses_full_tilt_commanded", double(n_full_tilt), "of 6"},
                {"recovery_band", band, "m"},
                {"recovery_time_mean", recovered ? rec_sum / recovered : NAN, "s"},
                {"recovery_time_max", recovered ? rec_max : NAN, "s"},
@@ -410,6 +436,70 @@ CaseResult servo(const Setup& setup, ThrustLawKind law) {
   return r;
 }
 
+/// The least push the emulated autopilot allows: no estimator, no controller, an oracle that
+/// knows the push. `delay` s after the onset of one 15 N half-sine (the scored 0.25 s) it commands
+/// the full 35 deg tilt straight against the push, with the thrust that keeps the altitude, and
+/// holds it until the vehicle has stopped along the push (after the push's peak); the peak
+/// displacement is then what
+/// the autopilot's attitude response (~0.2 s to tilt) leaves for any controller with that
+/// reaction time. Turbulence off, so the figure is the push's alone. Along x (pitch only) and at
+/// 45 deg (roll and pitch).
+CaseResult bound(const Setup& setup, double delay, double direction_deg) {
+  char condition[96];
+  std::snprintf(condition, sizeof condition, "15 N half-sine %g s at %g deg, reacts after %g s",
+                kScoredPulseDuration, direction_deg, delay);
+  CaseResult r{"bound", "oracle", condition, {}, {}, {}};
+  sim::SimulatorConfig c = sim::SimulatorConfig::fromFiles(
+      setup.options.vehicle_yaml, setup.options.world_yaml, setup.options.sensors_yaml);
+  c.enable_cameras = false;
+  c.enable_labels = false;
+  c.start_height = kHoverAltitude;
+  c.world.turbulence.enabled = false;
+  sim::Simulator sim(c, setup.options.seed);
+  const double hover = sim.hoverThrustPercent();
+  const double onset = 1.0, period = 0.005, tilt = services::degToRad(kMaxTiltDeg);
+  const double a = services::degToRad(direction_deg);
+  const Eigen::Vector3d d(std::cos(a), std::sin(a), 0.0);
+  sim::ForcePulse p;
+  p.start = bt::fromSeconds(onset);
+  p.duration = kScoredPulseDuration;
+  p.magnitude = 15.0;
+  p.direction = d;
+  p.shape = sim::PulseShape::kHalfSine;
+  sim.addForcePulse(p);
+  const Eigen::Vector3d start = sim.groundTruth().pose.position;
+  bool pushing_back = false, stopped = false;
+  double peak = 0.0, stop_time = NAN;
+  for (double t = 0.0; t < onset + 3.0; t += period) {
+    const services::VehicleState g = sim.groundTruth();
+    if (!stopped && !pushing_back && t >= onset + delay) pushing_back = true;
+    // Stopped: moving no further along the push once it has passed its peak (before that, a
+    // vehicle tilted early may still be drifting back against a push that is only building).
+    if (pushing_back && t > onset + 0.5 * kScoredPulseDuration && g.velocity.dot(d) <= 0.0) {
+      pushing_back = false;
+      stopped = true;
+      stop_time = t - onset;
+    }
+    services::AttitudeCommand cmd;
+    if (pushing_back) {
+      const Eigen::Vector3d force = -std::tan(tilt) * d + Eigen::Vector3d::UnitZ();
+      const double up = (g.pose.orientation * Eigen::Vector3d::UnitZ()).z();
+      cmd = control::toAttitudeCommand(control::desiredRotation(force, 0.0).rotation,
+                                       hover / std::max(0.5, up), sim.now());
+    } else {
+      cmd = control::toAttitudeCommand(Eigen::Matrix3d::Identity(), hover, sim.now());
+    }
+    sim.setCommand(cmd);
+    sim.step(bt::fromSeconds(period));
+    if (t >= onset) peak = std::max(peak, (sim.groundTruth().pose.position - start).norm());
+    if (stopped) break;
+  }
+  r.metrics = {{"reaction_delay", delay, "s"},
+               {"peak_moved", peak, "m"},
+               {"stop_time", stop_time, "s"}};
+  return r;
+}
+
 bool wants(const ExperimentOptions& o, const std::string& name) {
   return std::find(o.experiments.begin(), o.experiments.end(), name) != o.experiments.end();
 }
@@ -436,6 +526,11 @@ std::vector<CaseResult> runControlExperiments(const ExperimentOptions& options) 
     }
     if (wants(options, "grasp")) out.push_back(grasp(setup, law));
     if (wants(options, "servo")) out.push_back(servo(setup, law));
+  }
+  if (wants(options, "bound")) {
+    for (double direction : {0.0, 45.0}) {
+      for (double delay : {0.0, 0.02, 0.05, 0.08}) out.push_back(bound(setup, delay, direction));
+    }
   }
   return out;
 }

@@ -92,13 +92,18 @@ void writeResultFiles(const std::vector<CaseResult>& results, const std::string&
     }
     std::ofstream trace(dir + "/" + slug(r.experiment + "_" + r.law + "_" + r.condition) + ".csv");
     trace << "t,x,y,z,x_est,y_est,z_est,x_sp,y_sp,z_sp,roll,pitch,yaw,thrust_percent,"
-             "thrust_saturated,tilt_saturated\n";
+             "thrust_saturated,tilt_saturated,ax_sp,ay_sp,az_sp,ax_fb,ay_fb,az_fb,ax,ay,az,"
+             "roll_cmd,pitch_cmd\n";
     for (const LoopSample& s : r.trace) {
       trace << s.t << "," << s.position.x() << "," << s.position.y() << "," << s.position.z()
             << "," << s.estimate.x() << "," << s.estimate.y() << "," << s.estimate.z() << ","
             << s.setpoint.x() << "," << s.setpoint.y() << "," << s.setpoint.z() << ","
             << s.rpy.x() << "," << s.rpy.y() << "," << s.rpy.z() << "," << s.thrust_percent
-            << "," << s.thrust_saturated << "," << s.tilt_saturated << "\n";
+            << "," << s.thrust_saturated << "," << s.tilt_saturated;
+      for (const Eigen::Vector3d* v : {&s.accel_desired, &s.accel_fed_back, &s.accel_true}) {
+        trace << "," << v->x() << "," << v->y() << "," << v->z();
+      }
+      trace << "," << s.roll_command << "," << s.pitch_command << "\n";
     }
   }
   // One plot per experiment: position error (and pitch for the grasp), every case overlaid.

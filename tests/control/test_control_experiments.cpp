@@ -74,6 +74,23 @@ TEST(ControlExperiments, PulseCaseNamesItsShapeAndImpulse) {
   EXPECT_LT(tmaf->metric("peak_offset_max"), da->metric("peak_offset_max"));
 }
 
+// The oracle bound: no estimator, no controller, full tilt against a push it knows about. Its
+// peak grows with its reaction time, and even a perfect, instant reaction leaves a few
+// centimetres (the autopilot takes ~0.2 s to tilt), which is what bounds every controller here.
+TEST(ControlExperiments, OracleBoundGrowsWithReactionTimeAndNeverReachesZero) {
+  const std::vector<CaseResult> results = runControlExperiments(shortOptions({"bound"}));
+  ASSERT_EQ(results.size(), 8u);  // 2 directions x 4 reaction times
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    EXPECT_EQ(results[i].law, "oracle");
+    EXPECT_GT(results[i].metric("peak_moved"), 0.02) << results[i].condition;
+    EXPECT_LT(results[i].metric("peak_moved"), 0.15) << results[i].condition;
+    if (i % 4 != 0) {
+      EXPECT_GT(results[i].metric("peak_moved"), results[i - 1].metric("peak_moved"))
+          << results[i].condition;
+    }
+  }
+}
+
 // Seed 3's apple nearest the middle of the region hangs in front of a batten: the fingers used to
 // close on the trellis and the transient was never measured. The apple is now chosen on the
 // world's geometry, clear of wood, the same for both laws, and pulled off on that seed too.
