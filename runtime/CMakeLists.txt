@@ -8,7 +8,7 @@ dronebee_library(dronebee_runtime
     sim_safety.cpp
     perception_pipeline.cpp
     mission_core.cpp
-    onboard_geometry.cpp
+    sim_setup.cpp
     sim_mission.cpp
     harvest_experiments.cpp
   PUBLIC_LIBS dronebee_bt dronebee_services

@@ -1,6 +1,7 @@
 #include "runtime/mission_core.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "actions/register_harvest_nodes.hpp"
@@ -151,6 +152,9 @@ struct MissionCore::Impl {
   long steps_per_tick = 1;
   long step_count = 0;
   bt::NodeStatus status = bt::NodeStatus::IDLE;
+  bool battery_seen = false;
+  double battery_first = 0;
+  double energy_j = 0;  // from telemetry: V * I over each control period
   services::LocalizationHealth last_health = services::LocalizationHealth::kUninitialized;
   std::vector<std::string> notes;
 };
@@ -171,7 +175,12 @@ MissionCore::MissionCore(const MissionConfig& config, const OnboardGeometry& geo
 
 MissionCore::~MissionCore() = default;
 
-void MissionCore::setBattery(const services::BatteryState& b) { impl_->battery.set(b); }
+void MissionCore::setBattery(const services::BatteryState& b) {
+  Impl& m = *impl_;
+  if (!m.battery_seen) m.battery_first = b.state_of_charge;
+  m.battery_seen = true;
+  m.battery.set(b);
+}
 void MissionCore::setKillSwitch(bool pressed) { impl_->kill_switch.set(pressed); }
 void MissionCore::addImu(const services::ImuSample& s) { impl_->localization.addImu(s); }
 void MissionCore::addPose(const services::PoseStamped& p) { impl_->localization.addPose(p); }
@@ -193,6 +202,8 @@ void MissionCore::addRgbd(const std::vector<services::RgbdFrame>& frames) {
 ControlOutput MissionCore::control() {
   Impl& m = *impl_;
   ControlOutput out;
+  const auto b = m.battery.battery();
+  m.energy_j += b.voltage * b.current * bt::toSeconds(m.control_period);
   // Controller on the latest estimate first, so the tree sees a controller that knows the state;
   // a setpoint the tick changes takes effect at the next control step.
   const auto estimate = m.localization.estimate();
@@ -232,5 +243,38 @@ services::FlightPhase MissionCore::phase() const { return impl_->controller.phas
 const std::vector<std::string>& MissionCore::notes() const { return impl_->notes; }
 void MissionCore::setServiceCallLogger(services::ServiceCallLogger* logger) { impl_->logger_slot.plug(logger); }
 bt::Nanoseconds MissionCore::controlPeriod() const { return impl_->control_period; }
+
+MissionReport MissionCore::report(const std::string& outcome) const {
+  const Impl& m = *impl_;
+  MissionReport r;
+  r.outcome = outcome;
+  r.tree_status = std::string(bt::toString(m.status));
+  r.sim_time_s = bt::toSeconds(m.clock->now());
+  r.ticks = m.tree.tickCount();
+  r.energy_wh = m.energy_j / 3600.0;
+  r.battery_start = m.battery_first;
+  r.battery_end = m.battery.battery().state_of_charge;
+  const double takeoff = m.events.takeOffStart();
+  const double touchdown = m.events.touchDown();
+  if (takeoff >= 0) r.flight_time_s = (touchdown >= 0 ? touchdown : r.sim_time_s) - takeoff;
+  r.fruit_detected = static_cast<int>(m.fruit_map.instances().size());
+  r.attempts = m.events.attempts();
+  r.notes = m.notes;
+  r.attempted = static_cast<int>(r.attempts.size());
+  double total = 0;
+  int delivered_attempts = 0;
+  for (const auto& a : r.attempts) {
+    r.grasped_full += a.grasp == "full";
+    r.grasped_partial += a.grasp == "partial";
+    r.grasped_trellis += a.grasp == "trellis";
+    if (a.delivered) {
+      total += a.end_s - a.start_s;
+      ++delivered_attempts;
+    }
+  }
+  r.delivered = delivered_attempts;
+  r.time_per_fruit_s = delivered_attempts ? total / delivered_attempts : 0.0;
+  return r;
+}
 
 }  // namespace dronebee::runtime

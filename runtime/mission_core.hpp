@@ -102,6 +102,12 @@ class MissionCore {
   void setServiceCallLogger(services::ServiceCallLogger* logger);
   bt::Nanoseconds controlPeriod() const;
 
+  /// The mission as the onboard stack saw it: tree outcome, attempts from the leaves'
+  /// transitions, delivered = attempts whose delivery succeeded, battery and energy from the
+  /// telemetry handed in. What only ground truth knows (apples in the rig, grasp kinds, drops)
+  /// stays at its default; SimMission fills it in from the simulator.
+  MissionReport report(const std::string& outcome) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

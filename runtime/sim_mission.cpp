@@ -6,23 +6,12 @@
 #include <thread>
 
 #include "runtime/mission_core.hpp"
-#include "runtime/onboard_geometry.hpp"
+#include "runtime/sim_setup.hpp"
 #include "sim/simulator.hpp"
 
 namespace dronebee::runtime {
 
 namespace {
-
-sim::SimulatorConfig simulatorConfig(const MissionConfig& c) {
-  auto s = sim::SimulatorConfig::fromFiles(c.vehicle, c.world, c.sensors);
-  s.vehicle.battery.initial_soc = c.battery_soc;
-  s.sensors.stereo.enabled = c.stereo_images;
-  s.enable_labels = false;  // ground truth boxes are for scoring detectors, not for flying
-  if (c.apple_count >= 0) s.world.apples.count = c.apple_count;
-  s.world.turbulence.mean_wind.x() += c.mean_wind_x;
-  if (!c.turbulence) s.world.turbulence.enabled = false;
-  return s;
-}
 
 const char* graspName(services::GraspKind k) {
   switch (k) {
@@ -68,7 +57,7 @@ std::string crashOf(const services::VehicleState& truth, std::string crash) {
 struct SimMission::Impl {
   Impl(const MissionConfig& c, const RunOptions& o)
       : clock(std::make_shared<bt::SimClock>()),
-        simulator(simulatorConfig(c), c.seed, clock.get()),
+        simulator(simulatorConfigFor(c), c.seed, clock.get()),
         core(c, onboardGeometry(simulator.config().vehicle, simulator.config().sensors), clock, o.tree_override, o.main_tree) {}
 
   std::shared_ptr<bt::SimClock> clock;
@@ -153,6 +142,10 @@ MissionReport SimMission::run() {
       tm.battery_soc = b.state_of_charge;
       tm.battery_voltage = b.voltage;
       tm.thrust_percent = m.core.lastCommand().thrust_percent;
+      tm.truth = m.simulator.groundTruth();
+      tm.estimate = m.core.estimate();
+      tm.command = m.core.lastCommand();
+      tm.battery = b;
       options_.on_telemetry(tm);
       next_telemetry += options_.telemetry_period_s;
     }
@@ -173,39 +166,18 @@ MissionReport SimMission::run() {
   }
   m.core.halt();
 
-  MissionReport r;
-  r.outcome = outcome;
-  r.tree_status = std::string(bt::toString(m.core.status()));
-  r.sim_time_s = bt::toSeconds(m.clock->now());
+  MissionReport r = m.core.report(outcome);
+  // The simulator's truth replaces what the onboard stack could only believe.
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  r.ticks = m.core.tree().tickCount();
   r.energy_wh = m.energy_j / 3600.0;
   r.battery_start = soc0;
   r.battery_end = m.simulator.battery().state_of_charge;
-  const double takeoff = m.core.events().takeOffStart();
-  const double touchdown = m.core.events().touchDown();
-  if (takeoff >= 0) r.flight_time_s = (touchdown >= 0 ? touchdown : r.sim_time_s) - takeoff;
+  r.delivered = 0;
   for (const auto& a : m.simulator.apples()) {
     ++r.apples_in_world;
     r.delivered += a.status == services::AppleStatus::kDelivered;
     r.dropped += a.status == services::AppleStatus::kDropped;
   }
-  r.fruit_detected = static_cast<int>(m.core.fruitMap().instances().size());
-  r.attempts = m.core.events().attempts();
-  r.notes = m.core.notes();
-  r.attempted = static_cast<int>(r.attempts.size());
-  double total = 0;
-  int delivered_attempts = 0;
-  for (const auto& a : r.attempts) {
-    r.grasped_full += a.grasp == "full";
-    r.grasped_partial += a.grasp == "partial";
-    r.grasped_trellis += a.grasp == "trellis";
-    if (a.delivered) {
-      total += a.end_s - a.start_s;
-      ++delivered_attempts;
-    }
-  }
-  r.time_per_fruit_s = delivered_attempts ? total / delivered_attempts : 0.0;
   return r;
 }
 

@@ -13,7 +13,11 @@
 #include <Eigen/Core>
 
 #include "bt_core/tree.hpp"
+#include "services/attitude_command.hpp"
+#include "services/battery_state.hpp"
 #include "services/fruit_map.hpp"
+#include "services/geometry.hpp"
+#include "services/localization.hpp"
 #include "services/service_call_logger.hpp"
 #include "runtime/mission_config.hpp"
 #include "runtime/mission_report.hpp"
@@ -41,6 +45,11 @@ struct MissionTelemetry {
   Eigen::Vector3d position_estimate = Eigen::Vector3d::Zero();
   double battery_soc = 0, battery_voltage = 0;
   double thrust_percent = 0;
+  // The same moment in full, for recorders (poses, odometry, the command, the battery).
+  services::VehicleState truth;
+  services::LocalizationEstimate estimate;
+  services::AttitudeCommand command;
+  services::BatteryState battery;
 };
 
 struct RunOptions {

@@ -1,8 +1,19 @@
-#include "runtime/onboard_geometry.hpp"
+#include "runtime/sim_setup.hpp"
 
 #include "sim/config_loader.hpp"
 
 namespace dronebee::runtime {
+
+sim::SimulatorConfig simulatorConfigFor(const MissionConfig& c) {
+  auto s = sim::SimulatorConfig::fromFiles(c.vehicle, c.world, c.sensors);
+  s.vehicle.battery.initial_soc = c.battery_soc;
+  s.sensors.stereo.enabled = c.stereo_images;
+  s.enable_labels = false;  // ground truth boxes are for scoring detectors, not for flying
+  if (c.apple_count >= 0) s.world.apples.count = c.apple_count;
+  s.world.turbulence.mean_wind.x() += c.mean_wind_x;
+  if (!c.turbulence) s.world.turbulence.enabled = false;
+  return s;
+}
 
 OnboardGeometry onboardGeometry(const sim::VehicleParams& vehicle, const sim::SensorParams& sensors) {
   OnboardGeometry g;

@@ -1,0 +1,18 @@
+#pragma once
+// How a mission configuration sets up the simulator and the onboard stack's view of it: the
+// simulator config with the scenario's overrides, and the onboard geometry from the same vehicle
+// and sensor descriptions (one source of truth for the jaw and the RGB-D camera). Used by
+// SimMission and by the dronebee_sim / dronebee_mission ROS nodes.
+#include "runtime/mission_config.hpp"
+#include "runtime/mission_core.hpp"
+#include "sim/simulator.hpp"
+
+namespace dronebee::runtime {
+
+/// The simulator's config for a mission: its files plus the scenario knobs (start charge, apple
+/// count, extra wind, turbulence off, stereo on or off; no ground-truth labels).
+sim::SimulatorConfig simulatorConfigFor(const MissionConfig& c);
+
+OnboardGeometry onboardGeometry(const sim::VehicleParams& vehicle, const sim::SensorParams& sensors);
+
+}  // namespace dronebee::runtime
