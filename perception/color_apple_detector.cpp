@@ -46,6 +46,26 @@ void fitCircle(const Blob& b, int width, int height, FruitDetection& d) {
   if (cut_y && !cut_x) d.center_y = b.y0 == 0 ? b.y1 - r + 0.5 : b.y0 + r - 0.5;
 }
 
+// The fitted disc as far as it lies inside the image: its box sides and its area in pixels.
+struct VisibleDisc {
+  double w, h, area;
+};
+
+VisibleDisc visibleDisc(const FruitDetection& d, int width, int height) {
+  const double r = d.radius_px, cx = d.center_x + 0.5, cy = d.center_y + 0.5;  // pixel-edge coords
+  VisibleDisc v;
+  v.w = std::min<double>(width, cx + r) - std::max(0.0, cx - r);
+  v.h = std::min<double>(height, cy + r) - std::max(0.0, cy - r);
+  v.area = 0;
+  const int y0 = std::max(0, static_cast<int>(std::floor(cy - r)));
+  const int y1 = std::min(height - 1, static_cast<int>(std::ceil(cy + r)));
+  for (int y = y0; y <= y1; ++y) {  // chord of each pixel row through its centre
+    const double dy = y + 0.5 - cy, half = std::sqrt(std::max(0.0, r * r - dy * dy));
+    v.area += std::max(0.0, std::min<double>(width, cx + half) - std::max(0.0, cx - half));
+  }
+  return v;
+}
+
 // Round on its own: a box near square, well filled by the disc it spans.
 bool complete(const Blob& b) {
   const double aspect = static_cast<double>(std::min(b.w(), b.h())) / std::max(b.w(), b.h());
@@ -103,25 +123,53 @@ std::vector<FruitDetection> ColorAppleDetector::detect(const services::Image& rg
                                       : static_cast<float>(px[0] - std::max(px[1], px[2])) / px[0];
     }
   }
-  // Close pin-holes (specular highlights, lenticels) so an apple is one blob, not a ring.
-  cv::morphologyEx(weak, weak, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(weak, labels, stats, centroids, 8, CV_32S);
-  std::vector<Blob> blobs(static_cast<std::size_t>(n));
-  for (int i = 1; i < n; ++i) {
-    Blob& b = blobs[static_cast<std::size_t>(i)];
-    b.x0 = stats.at<int>(i, cv::CC_STAT_LEFT);
-    b.y0 = stats.at<int>(i, cv::CC_STAT_TOP);
-    b.x1 = b.x0 + stats.at<int>(i, cv::CC_STAT_WIDTH) - 1;
-    b.y1 = b.y0 + stats.at<int>(i, cv::CC_STAT_HEIGHT) - 1;
-    b.area = stats.at<int>(i, cv::CC_STAT_AREA);
+  // Blob cores: skin pixels that are part of a solid patch (an opening drops the speckle a red,
+  // brown or yellow wall poster makes near the skin thresholds, and with it the bridges through
+  // such a poster that joined an apple to it or to the next apple) plus strong pixels among at
+  // least three strong neighbours (a thin red sliver of an occluded apple stays, isolated strong
+  // speckle does not); pin-holes (specular highlights, lenticels) closed so an apple is one blob,
+  // not a ring. Skin pixels next to a core that the opening took off its rim are given back to
+  // it (they connect nothing), so the box still reaches the apple's outline.
+  cv::Mat core;
+  const cv::Mat k3 = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+  cv::morphologyEx(weak, core, cv::MORPH_OPEN, k3);
+  {
+    cv::Mat sm = cv::Mat(h, w, CV_8U, strong.data()).clone(), cnt;
+    cv::boxFilter(sm, cnt, CV_8U, {3, 3}, {-1, -1}, false);
+    core |= (sm != 0) & (cnt >= 4);
   }
+  cv::morphologyEx(core, core, cv::MORPH_CLOSE, k3);
+  cv::morphologyEx(weak, weak, cv::MORPH_CLOSE, k3);
+  cv::Mat labels;
+  const int n = cv::connectedComponents(core, labels, 8, CV_32S);
+  std::vector<Blob> blobs(static_cast<std::size_t>(n));
+  for (Blob& b : blobs) b = Blob{w, h, -1, -1};
   for (int y = 0; y < h; ++y) {
-    const int* lrow = labels.ptr<int>(y);
+    int* lrow = labels.ptr<int>(y);
+    const std::uint8_t* wrow = weak.ptr<std::uint8_t>(y);
     const float* crow = contrast.ptr<float>(y);
     for (int x = 0; x < w; ++x) {
-      if (lrow[x] == 0) continue;
-      Blob& b = blobs[static_cast<std::size_t>(lrow[x])];
+      int l = lrow[x];
+      if (l == 0 && wrow[x] != 0) {
+        // A rim pixel joins a core 8-adjacent to it; rim pixels never pass membership on.
+        for (int dy = -1; dy <= 1 && l == 0; ++dy) {
+          const int yy = y + dy;
+          if (yy < 0 || yy >= h) continue;
+          const int* nrow = labels.ptr<int>(yy);
+          const std::uint8_t* crow2 = core.ptr<std::uint8_t>(yy);
+          for (int dx = -1; dx <= 1 && l == 0; ++dx) {
+            const int xx = x + dx;
+            if (xx >= 0 && xx < w && crow2[xx] != 0) l = nrow[xx];
+          }
+        }
+      }
+      if (l == 0) continue;
+      Blob& b = blobs[static_cast<std::size_t>(l)];
+      b.x0 = std::min(b.x0, x);
+      b.y0 = std::min(b.y0, y);
+      b.x1 = std::max(b.x1, x);
+      b.y1 = std::max(b.y1, y);
+      ++b.area;
       b.strong += strong[static_cast<std::size_t>(y * w + x)];
       b.contrast_sum += crow[x];
     }
@@ -149,19 +197,22 @@ std::vector<FruitDetection> ColorAppleDetector::detect(const services::Image& rg
   std::vector<FruitDetection> out;
   for (const Blob& b : kept) {
     if (b.area < params_.min_area) continue;
-    const double aspect = static_cast<double>(std::min(b.w(), b.h())) / std::max(b.w(), b.h());
-    if (aspect < params_.min_aspect) continue;
     FruitDetection d;
     d.x_min = b.x0;
     d.y_min = b.y0;
     d.x_max = b.x1;
     d.y_max = b.y1;
     fitCircle(b, w, h, d);
+    // Roundness is judged on the part of the fitted disc inside the image: an apple cut by the
+    // border is as round as any other where it can be seen.
+    const VisibleDisc vis = visibleDisc(d, w, h);
+    const double aspect = std::min<double>(b.w(), vis.w) / std::max<double>(b.w(), vis.w) *
+                          std::min<double>(b.h(), vis.h) / std::max<double>(b.h(), vis.h);
+    if (aspect < params_.min_aspect) continue;
     // Confidence: colour (mean red contrast), roundness (fill of the fitted disc) and size, each
     // in 0..1; a product, so one bad cue is enough to doubt a blob.
     const double colour = std::clamp((b.contrast_sum / b.area - 0.15) / 0.35, 0.0, 1.0);
-    const double disc = M_PI * d.radius_px * d.radius_px;
-    const double fill = std::clamp(b.area / disc / 0.7, 0.0, 1.0);
+    const double fill = std::clamp(b.area / std::max(vis.area, 1.0) / 0.7, 0.0, 1.0);
     const double size = 1.0 - std::exp(-b.area / 40.0);
     d.confidence = colour * (0.3 + 0.7 * fill) * (0.4 + 0.6 * aspect) * size;
     if (d.confidence >= params_.min_confidence) out.push_back(d);

@@ -2,8 +2,10 @@
 // The first apple detector: colour and shape, no learning. Pixels are classified as apple skin by
 // channel ratios (apple_color.hpp), blobs are grown by hysteresis (weak skin pixels joined to at
 // least a few unmistakably red ones, so the yellowish tops stay with their apple but wood and
-// stems do not start blobs), fragments of one apple split by a leaf or stem are joined again, and
-// each blob is scored by its colour, roundness and size. One set of parameters for every world:
+// stems do not start blobs) from solid cores only (so the speckle of a wall poster near the skin
+// thresholds neither grows an apple's box nor bridges two apples), fragments of one apple split
+// by a leaf or stem are joined again, and each blob is scored by its colour, roundness (of the
+// part of its disc inside the image) and size. One set of parameters for every world:
 // nothing here is tuned per scene.
 #include <string>
 #include <vector>

@@ -1,6 +1,7 @@
 // The colour-and-shape detector on rendered frames with known apples: none, one, many, partly
 // occluded, cut by the image border, under other lighting; and bad input.
 #include <algorithm>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -108,6 +109,78 @@ TEST(ColorDetector, AppleCutByTheImageBorder) {
   EXPECT_GT(iou(d[0], f.labels.boxes[0]), 0.7);
   // The fitted disc reaches beyond the border, centred near the true centre.
   EXPECT_NEAR(d[0].center_x, 8.0, 3.0);
+}
+
+TEST(ColorDetector, AppleMostlyOutsideTheImageIsStillConfident) {
+  // Centre 8 px outside the right border: well under half of the disc shows. Roundness is judged
+  // on the part of the fitted disc inside the image, so the sliver is not doubted for being cut.
+  RigScene scene;
+  scene.hideApples();
+  const auto& k = scene.config.sensors.rgbd.color.intrinsics;
+  const double z = 0.6;
+  scene.placeInView(0, {(k.width - 1 + 8.0 - k.cx) / k.fx * z, 0.0, z});
+  const auto f = scene.render();
+  ASSERT_EQ(f.labels.boxes.size(), 1u);
+  ColorAppleDetector det;
+  const auto d = confident(det.detect(f.color));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].x_max, k.width - 1);
+  EXPECT_GT(d[0].confidence, 0.6);  // as sure as of a whole apple (judging the box alone: ~0.4)
+  EXPECT_GT(iou(d[0], f.labels.boxes[0]), 0.7);
+}
+
+TEST(ColorDetector, TinyAppleIsFound) {
+  // Under the paper's "tiny" (15 x 15 px): an apple of 1.2 cm radius 0.6 m away spans ~12 px.
+  RigScene scene;
+  scene.hideApples();
+  scene.world.apples()[0].radius = 0.012;
+  scene.placeInView(0, {0.05, -0.05, 0.6});
+  const auto f = scene.render();
+  ASSERT_EQ(f.labels.boxes.size(), 1u);
+  const auto& g = f.labels.boxes[0];
+  ASSERT_LT((g.x_max - g.x_min + 1) * (g.y_max - g.y_min + 1), 15 * 15);
+  ColorAppleDetector det;
+  const auto d = confident(det.detect(f.color));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_GT(iou(d[0], g), 0.6);
+}
+
+// Paints a poster-like patch: a flat colour just at the skin threshold plus pixel noise, so that
+// pixels flip between "weak skin" and "not skin" at random, as the simulator's yellow and
+// brown-red wall posters behind the rig do (measured there: about 15-40 % of a poster's pixels
+// pass as weak skin, a few as strong).
+void paintSpeckledPoster(services::Image& img, int x0, int y0, int x1, int y1, const double (&base)[3],
+                         std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, 6.0);
+  for (int y = std::max(0, y0); y <= std::min(img.height - 1, y1); ++y) {
+    for (int x = std::max(0, x0); x <= std::min(img.width - 1, x1); ++x) {
+      std::uint8_t* p = &img.data[static_cast<std::size_t>(3 * (y * img.width + x))];
+      for (int c = 0; c < 3; ++c) p[c] = static_cast<std::uint8_t>(std::clamp(base[c] + noise(rng), 0.0, 255.0));
+    }
+  }
+}
+
+TEST(ColorDetector, AppleTouchingASpeckledPosterKeepsItsOwnBox) {
+  // A poster patch as large as the apple touching its right side and another bridging two apples:
+  // neither may grow the apples' boxes or join them into one.
+  RigScene scene;
+  scene.hideApples();
+  scene.placeInView(0, {-0.15, 0.0, 0.6});
+  scene.placeInView(1, {0.05, 0.0, 0.6});
+  scene.placeInView(2, {0.18, 0.0, 0.6});
+  auto f = scene.render();
+  ASSERT_EQ(f.labels.boxes.size(), 3u);
+  std::vector<services::AppleBox> g = f.labels.boxes;
+  std::sort(g.begin(), g.end(), [](const auto& a, const auto& b) { return a.x_min < b.x_min; });
+  const int w0 = g[0].x_max - g[0].x_min + 1;
+  const double yellow[3] = {160, 150, 80}, brown_red[3] = {150, 112, 82};
+  paintSpeckledPoster(f.color, g[0].x_max + 1, g[0].y_min - 4, g[0].x_max + w0, g[0].y_max + 4, yellow, 7);
+  paintSpeckledPoster(f.color, g[1].x_max + 1, g[1].y_min + 5, g[2].x_min - 1, g[1].y_max - 5, brown_red, 8);
+  ColorAppleDetector det;
+  const auto d = confident(det.detect(f.color));
+  EXPECT_EQ(d.size(), 3u);
+  for (const auto& a : g) EXPECT_GT(bestIou(d, a), 0.8) << "apple " << a.id;
 }
 
 TEST(ColorDetector, SameAnswerUnderDimmerAndBrighterLight) {
