@@ -7,6 +7,9 @@ namespace dronebee::actions {
 bt::PortsList HoldStandoff::providedPorts() {
   return {bt::InputPort<int>("target", "instance id of the apple"),
           bt::InputPort<double>("standoff", 0.20, "keep the jaw centre this far before the apple centre [m]"),
+          bt::InputPort<double>("below", 0.0,
+                                "keep the jaw centre this far below the apple centre, e.g. so that the camera sees "
+                                "the apple past the jaw [m]"),
           bt::InputPort<double>("duration", 30.0, "hold this long, then succeed [s]"),
           bt::InputPort<double>("max_lost", 1.0, "fail when the track has been lost this long [s]"),
           timeoutPort(120.0)};
@@ -15,11 +18,13 @@ bt::PortsList HoldStandoff::providedPorts() {
 bt::NodeStatus HoldStandoff::start() {
   const auto target = input<int>("target");
   const auto standoff = input<double>("standoff");
+  const auto below = input<double>("below");
   const auto duration = input<double>("duration");
   const auto max_lost = input<double>("max_lost");
-  if (!target || !standoff || !duration || !max_lost) return bt::NodeStatus::FAILURE;
+  if (!target || !standoff || !below || !duration || !max_lost) return bt::NodeStatus::FAILURE;
   target_ = *target;
   standoff_ = *standoff;
+  below_ = *below;
   duration_ = *duration;
   max_lost_ = *max_lost;
   lost_since_ = -1;
@@ -72,7 +77,8 @@ bt::NodeStatus HoldStandoff::update() {
   }
 
   const Eigen::Vector3d heading(std::cos(yaw_), std::sin(yaw_), 0.0);
-  const Eigen::Vector3d airframe = srv().geometry().airframeForJaw(predicted - standoff_ * heading, yaw_);
+  const Eigen::Vector3d goal = predicted - standoff_ * heading - Eigen::Vector3d(0.0, 0.0, below_);
+  const Eigen::Vector3d airframe = srv().geometry().airframeForJaw(goal, yaw_);
   services::FlightSetpoint sp;
   sp.x = {services::AxisMode::kPosition, airframe.x(), feed_forward.x(), 0.0};
   sp.y = {services::AxisMode::kPosition, airframe.y(), feed_forward.y(), 0.0};

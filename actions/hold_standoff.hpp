@@ -6,7 +6,7 @@
 namespace dronebee::actions {
 
 /// Keeps the JAW centre `standoff` metres before apple `target` along the heading it started
-/// with, for `duration` seconds, while the apple moves (the paper's servoing experiment: an apple
+/// with (and `below` metres lower than the apple centre: 0 holds it level), for `duration` seconds, while the apple moves (the paper's servoing experiment: an apple
 /// on a stick moved in x, y and z in front of the hovering vehicle). Every tick it reads the
 /// target from perception (the colour track, refined by the instance map), estimates the apple's
 /// velocity from successive sightings (low-pass filtered), extrapolates the estimate to now over
@@ -39,7 +39,7 @@ class HoldStandoff final : public LeafAction<HoldStandoff> {
   void updateVelocity(const Eigen::Vector3d& position, bt::Nanoseconds stamp);
 
   int target_ = 0;
-  double standoff_ = 0.0, duration_ = 0.0, max_lost_ = 0.0;
+  double standoff_ = 0.0, below_ = 0.0, duration_ = 0.0, max_lost_ = 0.0;
   double yaw_ = 0.0;
   bt::Nanoseconds lost_since_ = -1;
   bt::Nanoseconds last_stamp_ = -1;

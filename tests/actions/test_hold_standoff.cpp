@@ -59,6 +59,14 @@ TEST_F(HoldStandoffTest, TheStandoffIsAlongTheStartingHeading) {
   EXPECT_NEAR(last.yaw.position, M_PI / 2, 1e-12);
 }
 
+TEST_F(HoldStandoffTest, HoldsTheJawBelowTheAppleWhenAsked) {
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.2, 0.0, 1.05}, clock->now())));
+  build("<HoldStandoff target=\"4\" below=\"0.06\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_NEAR(last.z.position, 1.05 - 0.06 - geometry.jaw_center_body.z(), 1e-12);
+  EXPECT_NEAR(last.x.position, 1.2 - 0.20 - geometry.jaw_center_body.x(), 1e-12);
+}
+
 TEST_F(HoldStandoffTest, FeedsTheApplesVelocityForwardAndLeadsTheEstimateOverItsAge) {
   // The apple moves at 0.1 m/s in +y; each sighting is 20 ms old when the leaf reads it.
   auto sighting = [&] {
