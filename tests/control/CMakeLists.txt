@@ -1,6 +1,7 @@
 dronebee_gtest(test_control
   SOURCES
     test_tmaf.cpp
+    test_tmaf_shipped_gains.cpp
     test_da_style_thrust.cpp
     test_lee_attitude.cpp
     test_axis_controller.cpp
