@@ -382,6 +382,59 @@ CaseResult grasp(const Setup& setup, ThrustLawKind law) {
   return r;
 }
 
+/// The grasp transient as written: hovering at 1 m, a 300 g apple (a 4 cm sphere)
+/// attaches rigidly at the jaw, 0.84 m ahead (Simulator::attachPayload, the composite mass, CoM
+/// and inertia change in one step; neither the controller nor the autopilot is told). No stem,
+/// no trellis: the bare step in payload, the same on every seed but for the noise.
+CaseResult attach(const Setup& setup, ThrustLawKind law) {
+  CaseResult r{"attach", control::toString(law), "300 g attached at the jaw, hovering", {}, {}, {}};
+  ClosedLoop loop(setup.config(law, 1.0));
+  r.note = takeOffAndSettle(loop, 3.0);
+  const Eigen::Vector3d jaw = loop.sim().config().vehicle.jaw.jaw_center;
+  const double before = 3.0, window = 10.0;
+  const std::size_t first = loop.samples().size();
+  const double t0 = loop.time();
+  loop.run(before);
+  loop.sim().attachPayload(0.3, jaw, 0.04);
+  loop.run(window);
+  r.trace = since(loop, first);
+  for (LoopSample& s : r.trace) s.t -= t0 + before;  // t = 0 at the attach
+
+  // The pitch and position it held before: the hover's noise and the pose sensor's drift are
+  // not the attach's doing.
+  double pitch0 = 0, sq0 = 0;
+  Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
+  int n0 = 0;
+  for (const LoopSample& s : r.trace) {
+    if (s.t >= 0.0) continue;
+    pitch0 += s.rpy.y();
+    p0 += s.position;
+    sq0 += (s.position - s.setpoint).squaredNorm();
+    ++n0;
+  }
+  if (n0 > 0) pitch0 /= n0, p0 /= n0;
+  double peak_pitch = 0, peak = 0, moved = 0, peak_z = 0, late_sq = 0;
+  int n_late = 0;
+  for (const LoopSample& s : r.trace) {
+    if (s.t < 0.0) continue;
+    const Eigen::Vector3d d = s.position - s.setpoint;
+    peak_pitch = std::max(peak_pitch, std::abs(s.rpy.y() - pitch0));
+    peak = std::max(peak, d.norm());
+    if (s.t < 3.0) moved = std::max(moved, (s.position - p0).norm());
+    peak_z = std::max(peak_z, std::abs(d.z()));
+    if (s.t > 5.0) late_sq += d.squaredNorm(), ++n_late;
+  }
+  r.metrics = {{"payload_mass", 0.3, "kg"},
+               {"peak_pitch", services::radToDeg(peak_pitch), "deg"},
+               {"peak_excursion", peak, "m"},
+               {"peak_moved", moved, "m"},
+               {"peak_excursion_z", peak_z, "m"},
+               {"rmse_before", n0 ? std::sqrt(sq0 / n0) : NAN, "m"},
+               {"rmse_after_5s", n_late ? std::sqrt(late_sq / n_late) : NAN, "m"}};
+  addSaturation(r);
+  return r;
+}
+
 /// From hover, x at 0.25 m/s toward a point 1.2 m ahead while y and z hold; x switches to
 /// position mode (bumplessly) where that mode's own reference speed equals 0.25 m/s, so it stops
 /// 0.20 m short of the point.
@@ -525,6 +578,7 @@ std::vector<CaseResult> runControlExperiments(const ExperimentOptions& options) 
       for (double d : options.pulse_durations) out.push_back(pulses(setup, law, options.pulse_seconds, d));
     }
     if (wants(options, "grasp")) out.push_back(grasp(setup, law));
+    if (wants(options, "attach")) out.push_back(attach(setup, law));
     if (wants(options, "servo")) out.push_back(servo(setup, law));
   }
   if (wants(options, "bound")) {

@@ -6,6 +6,8 @@
 //               peak offset, recovery time
 //  grasp      - a ~300 g apple gripped at the jaw 0.84 m ahead and pulled off its stem while the
 //               vehicle holds y and z: peak pitch and position excursion
+//  attach     - a 300 g mass attached at the jaw in one step while hovering (no stem): peak
+//               pitch and position excursion
 //  servo      - x in velocity mode toward a point while y and z hold, stop 0.20 m before it
 //  bound      - no controller: an oracle that knows the push tilts fully against it after a set
 //               reaction time; what the autopilot's attitude response allows any controller
@@ -34,8 +36,8 @@ struct ExperimentOptions {
   double pulse_seconds = 120.0;
   /// Half-sine pulse durations (s) to run; the first is the one scored against the paper.
   std::vector<double> pulse_durations = {kScoredPulseDuration, 1.0};
-  std::vector<std::string> experiments = {"hover", "pulses", "grasp", "servo",
-                                          "bound"};
+  std::vector<std::string> experiments = {"hover", "pulses", "grasp", "attach",
+                                          "servo",  "bound"};
 };
 
 /// One named figure of one run (e.g. "rmse_m" = 0.021).
@@ -47,7 +49,7 @@ struct Metric {
 
 /// One experiment with one thrust law under one condition, with its trace for plots.
 struct CaseResult {
-  std::string experiment;  // hover | pulses | grasp | servo
+  std::string experiment;  // hover | pulses | grasp | attach | servo | bound
   std::string law;         // TMAF | DA-style | oracle (bound)
   std::string condition;   // e.g. "battery 50 %"
   std::vector<Metric> metrics;

@@ -108,7 +108,7 @@ void writeResultFiles(const std::vector<CaseResult>& results, const std::string&
   }
   // One plot per experiment: position error (and pitch for the grasp), every case overlaid.
   const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"};
-  for (const char* experiment : {"hover", "pulses", "grasp", "servo"}) {
+  for (const char* experiment : {"hover", "pulses", "grasp", "attach", "servo"}) {
     Panel error{"|p - p_sp| [m]", {}}, z{"z - z_sp [m]", {}}, pitch{"pitch [deg]", {}},
         x{"x [m]", {}};
     int k = 0;
@@ -134,7 +134,8 @@ void writeResultFiles(const std::vector<CaseResult>& results, const std::string&
     }
     if (k == 0) continue;
     std::vector<Panel> panels{error, z};
-    if (std::string(experiment) == "grasp" || std::string(experiment) == "pulses") {
+    if (std::string(experiment) == "grasp" || std::string(experiment) == "pulses" ||
+        std::string(experiment) == "attach") {
       panels.push_back(pitch);
     }
     if (std::string(experiment) == "servo") panels = {x, error, z};

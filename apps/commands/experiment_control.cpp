@@ -38,10 +38,10 @@ int runExperimentControl(const CliArgs& args) {
     o.experiments.clear();
     std::stringstream ss(*list);
     for (std::string name; std::getline(ss, name, ',');) {
-      if (name != "hover" && name != "pulses" && name != "grasp" && name != "servo" &&
-          name != "bound") {
+      if (name != "hover" && name != "pulses" && name != "grasp" && name != "attach" &&
+          name != "servo" && name != "bound") {
         throw CliError("--experiments: unknown experiment '" + name +
-                       "' (hover, pulses, grasp, servo, bound)");
+                       "' (hover, pulses, grasp, attach, servo, bound)");
       }
       o.experiments.push_back(name);
     }
@@ -84,10 +84,10 @@ int runExperimentControl(const CliArgs& args) {
 
 DRONEBEE_REGISTER_COMMAND(Command{
     {"experiment", "control"},
-    "[--experiments hover,pulses,grasp,servo,bound] [--seed N] [--out DIR] [--json FILE] "
+    "[--experiments hover,pulses,grasp,attach,servo,bound] [--seed N] [--out DIR] [--json FILE] "
     "[--hover-seconds S] [--pulse-seconds S] [--pulse-durations 0.25,1] [--vehicle|--world|--sensors|--controller|--ekf YAML]",
     "TMAF vs DA-style in the simulator with the EKF in the loop: hover (full and 50 % battery), "
-    "15 N pulses, apple grasp, per-axis servoing; bound: what the autopilot allows any controller",
+    "15 N pulses, apple grasp (pulled off its stem; bare attach), per-axis servoing; bound: what the autopilot allows any controller",
     &runExperimentControl});
 
 }  // namespace dronebee::apps

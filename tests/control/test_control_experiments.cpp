@@ -91,6 +91,24 @@ TEST(ControlExperiments, OracleBoundGrowsWithReactionTimeAndNeverReachesZero) {
   }
 }
 
+// The bare attach (Simulator::attachPayload, 300 g at the jaw): both laws run it on the same
+// set-up, it does tip the vehicle, neither saturates, and TMAF, which needs no model of the new
+// mass, is moved less than DA-style, whose model is now wrong.
+TEST(ControlExperiments, AttachCaseTipsTheVehicleAndTmafHoldsItCloser) {
+  const std::vector<CaseResult> results = runControlExperiments(shortOptions({"attach"}));
+  ASSERT_EQ(results.size(), 2u);
+  const CaseResult* tmaf = find(results, "attach", "TMAF", "300 g attached at the jaw, hovering");
+  const CaseResult* da = find(results, "attach", "DA-style", "300 g attached at the jaw, hovering");
+  ASSERT_NE(tmaf, nullptr);
+  ASSERT_NE(da, nullptr);
+  for (const CaseResult* r : {tmaf, da}) {
+    EXPECT_GT(r->metric("peak_pitch"), 0.5) << r->law;
+    EXPECT_EQ(r->metric("tilt_saturated_steps"), 0.0) << r->law;
+    EXPECT_EQ(r->metric("thrust_saturated_steps"), 0.0) << r->law;
+  }
+  EXPECT_LT(tmaf->metric("peak_excursion"), da->metric("peak_excursion"));
+}
+
 // Seed 3's apple nearest the middle of the region hangs in front of a batten: the fingers used to
 // close on the trellis and the transient was never measured. The apple is now chosen on the
 // world's geometry, clear of wood, the same for both laws, and pulled off on that seed too.
