@@ -58,6 +58,39 @@ std::string jsonString(const std::string& s) {
 
 std::string jsonNumber(double v) { return std::isfinite(v) ? num(v) : "null"; }
 
+/// The oracle bound against reaction time, with what the two laws and the paper reach on the
+/// scored pulse drawn across it: where a law's line meets the oracle's curve is the reaction
+/// time an oracle would need to do as well.
+void writeBoundPlot(const std::vector<CaseResult>& results, const std::string& dir) {
+  Panel panel{"peak displacement [m]", {}};
+  const char* colors[] = {"#1f77b4", "#2ca02c"};
+  int k = 0;
+  for (const char* direction : {"at 0 deg", "at 45 deg"}) {
+    Series oracle{std::string("oracle ") + (direction + 3), {}, {}, colors[k++]};
+    for (const CaseResult& r : results) {
+      if (r.experiment == "bound" && r.condition.find(direction) != std::string::npos) {
+        oracle.x.push_back(r.metric("reaction_delay"));
+        oracle.y.push_back(r.metric("peak_moved"));
+      }
+    }
+    if (!oracle.x.empty()) panel.series.push_back(oracle);
+  }
+  if (panel.series.empty()) return;
+  const double x0 = panel.series.front().x.front(), x1 = panel.series.front().x.back();
+  const auto level = [&](const std::string& label, double y, const char* color) {
+    if (std::isfinite(y)) panel.series.push_back({label, {x0, x1}, {y, y}, color});
+  };
+  for (const CaseResult& r : results) {
+    if (r.experiment != "pulses" || r.condition != "6 x 15 N half-sine 0.25 s") continue;
+    level(r.law + " moved (max)", r.metric("peak_moved_max"),
+          r.law == "TMAF" ? "#d62728" : "#ff7f0e");
+  }
+  level("paper TMAF 0.07", 0.07, "#7f7f7f");
+  writeSvgPlot(dir + "/bound.svg",
+               "15 N half-sine 0.25 s: oracle (full tilt after a reaction time) vs the laws",
+               "oracle reaction time after the push's onset [s]", {panel});
+}
+
 }  // namespace
 
 void printResultTable(const std::vector<CaseResult>& results, std::ostream& out) {
@@ -90,6 +123,7 @@ void writeResultFiles(const std::vector<CaseResult>& results, const std::string&
               << m.unit << "," << num(m.value) << ","
               << (p ? num(r.law == "TMAF" ? p->tmaf : p->da) : "") << "\n";
     }
+    if (r.trace.empty()) continue;  // e.g. the oracle bound: figures only
     std::ofstream trace(dir + "/" + slug(r.experiment + "_" + r.law + "_" + r.condition) + ".csv");
     trace << "t,x,y,z,x_est,y_est,z_est,x_sp,y_sp,z_sp,roll,pitch,yaw,thrust_percent,"
              "thrust_saturated,tilt_saturated,ax_sp,ay_sp,az_sp,ax_fb,ay_fb,az_fb,ax,ay,az,"
@@ -143,6 +177,7 @@ void writeResultFiles(const std::vector<CaseResult>& results, const std::string&
                  std::string("control experiment: ") + experiment + " (truth; EKF in the loop)",
                  "t [s]", panels);
   }
+  writeBoundPlot(results, dir);
 }
 
 void writeResultJson(const std::vector<CaseResult>& results, const ExperimentOptions& options,
