@@ -232,8 +232,8 @@ CaseResult pulses(const Setup& setup, ThrustLawKind law, double seconds, double 
 /// How long the grasp case backs off before it gives up on the stem letting go. At 0.15 m/s the
 /// stem (200 N/m) reaches its 8 N detach force after ~4 cm of stretch; what takes the time is the
 /// thrust law building the 8 N backward force (seeds 1-5: TMAF 1.0-1.6 s, DA-style 2.0-2.3 s).
-/// 10 s is far beyond either law on every seed, so a case that still fails says something is
-/// wrong (the old limit was 5 s from closing the gripper, about 3 s of backing off).
+/// 10 s (was 5 s) is far beyond either law on every seed, so a case that still fails says
+/// something is wrong: seed 3 failed because the fingers held a batten, not for want of time.
 constexpr double kBackOffLimit = 10.0;
 /// How far (m) the jaw may miss the apple's centre along each axis and still close on the apple
 /// before any batten: the grasp pose's settle tolerance (2 cm on the EKF's estimate) plus the
