@@ -68,7 +68,25 @@ dronebee_library(dronebee_ros
     mission_log.cpp
     review.cpp
     review_html.cpp
+    msg_conversions.cpp
   PUBLIC_LIBS dronebee_bt dronebee_services
   PRIVATE_LIBS dronebee_msgs tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
 # Lets apps/commands/*.cpp compile their ROS commands only when this library exists.
 target_compile_definitions(dronebee_ros PUBLIC DRONEBEE_HAVE_ROS=1)
+
+# ---- the nodes: package dronebee_ros (launch files + executables) in the devel space -----------
+# roslaunch finds <node pkg="dronebee_ros" type="dronebee_sim"> in devel/lib/dronebee_ros (through
+# CMAKE_PREFIX_PATH), the package in devel/share/dronebee_ros (ROS_PACKAGE_PATH), and
+# `roslaunch dronebee_ros harvest.launch` in ros/launch through the devel space's .catkin marker
+# (which names this source folder); no copies, or roslaunch sees each file twice.
+set(NODE_PKG dronebee_ros)
+configure_file(launch/package.xml ${DRONEBEE_DEVEL}/share/${NODE_PKG}/package.xml COPYONLY)
+# Targets <node>_node (the library dronebee_sim has the plain name), executables <node>.
+foreach(node dronebee_sim dronebee_mission)
+  add_executable(${node}_node nodes/${node}_node.cpp nodes/node_config.cpp)
+  target_link_libraries(${node}_node PRIVATE dronebee_ros dronebee_msgs dronebee_runtime dronebee_sim dronebee_warnings)
+  target_include_directories(${node}_node PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${node}_node PRIVATE DRONEBEE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(${node}_node PROPERTIES OUTPUT_NAME ${node}
+                        RUNTIME_OUTPUT_DIRECTORY ${DRONEBEE_DEVEL}/lib/${NODE_PKG})
+endforeach()

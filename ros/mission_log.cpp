@@ -3,6 +3,7 @@
 #include <dronebee_msgs/BehaviorTree.h>
 #include <dronebee_msgs/BlackboardChange.h>
 #include <dronebee_msgs/LoggerStatus.h>
+#include <dronebee_msgs/MissionReport.h>
 #include <dronebee_msgs/ServiceCall.h>
 #include <dronebee_msgs/StatusChange.h>
 #include <dronebee_msgs/TickSummary.h>
@@ -103,6 +104,9 @@ MissionLog readMissionBag(const std::string& path, const std::string& prefix) {
     } else if (type == "dronebee_msgs/LoggerStatus") {
       if (auto m = mi.instantiate<dronebee_msgs::LoggerStatus>())
         log.logger = LoggerHealth{m->enqueued, m->written, m->dropped, m->queue_capacity, m->queue_high_water};
+    } else if (type == "dronebee_msgs/MissionReport") {
+      if (auto m = mi.instantiate<dronebee_msgs::MissionReport>())
+        log.report = LoggedReport{ns(m->header.stamp), m->outcome, m->summary, m->json};
     } else {
       std::string name = topic;
       const std::string series_prefix = prefix + "/series/";

@@ -54,6 +54,12 @@ struct LoggerHealth {
   std::uint64_t enqueued = 0, written = 0, dropped = 0, capacity = 0, high_water = 0;
 };
 
+/// The mission's end as `dronebee run` / dronebee_mission reported it (dronebee_msgs/MissionReport).
+struct LoggedReport {
+  bt::Nanoseconds stamp = 0;
+  std::string outcome, summary, json;
+};
+
 struct MissionLog {
   std::string tree_xml;
   std::string tree_hash;
@@ -64,6 +70,7 @@ struct MissionLog {
   std::vector<LoggedServiceCall> service_calls;
   std::vector<Series> series;
   std::optional<LoggerHealth> logger;  // the last LoggerStatus
+  std::optional<LoggedReport> report;  // the last MissionReport
   std::map<std::string, std::uint64_t> topic_counts;
   bt::Nanoseconds start = 0, end = 0;
 };

@@ -5,6 +5,7 @@
 #include <dronebee_msgs/LoggerStatus.h>
 #include <dronebee_msgs/ServiceCall.h>
 #include <dronebee_msgs/StatusChange.h>
+#include <dronebee_msgs/MissionReport.h>
 #include <dronebee_msgs/TickSummary.h>
 #include <ros/ros.h>
 #include <rosbag/bag.h>
@@ -17,6 +18,7 @@
 
 #include "bt_core/blackboard.hpp"
 #include "ros/bounded_queue.hpp"
+#include "ros/msg_conversions.hpp"
 #include "ros/tree_xml.hpp"
 
 namespace dronebee::ros {
@@ -24,7 +26,12 @@ namespace {
 
 using Payload = std::variant<dronebee_msgs::BehaviorTree, dronebee_msgs::StatusChange, dronebee_msgs::TickSummary,
                              dronebee_msgs::BlackboardChange, dronebee_msgs::ServiceCall,
-                             dronebee_msgs::LoggerStatus, std_msgs::Float64>;
+                             dronebee_msgs::LoggerStatus, std_msgs::Float64, geometry_msgs::PoseStamped,
+                             nav_msgs::Odometry, visualization_msgs::MarkerArray, dronebee_msgs::FruitDetections,
+                             dronebee_msgs::AttitudeCommand, sensor_msgs::BatteryState, dronebee_msgs::MissionReport>;
+
+// Recorded into the bag but never published: the control link publishes this topic itself.
+bool bagOnly(const std::string& topic) { return topic == "/command/attitude"; }
 
 struct Record {
   std::string topic;  // relative to the prefix, e.g. "/status_change"
@@ -132,7 +139,7 @@ struct MissionRecorder::Impl {
   ::ros::Publisher& publisher(const std::string& topic) {
     auto it = publishers.find(topic);
     if (it == publishers.end()) {
-      const bool latch = topic == "/tree" || topic == "/logger";
+      const bool latch = topic == "/tree" || topic == "/logger" || topic == "/mission_report";
       it = publishers.emplace(topic, nh->advertise<M>(options.topic_prefix + topic, options.publisher_queue, latch)).first;
     }
     return it->second;
@@ -150,7 +157,7 @@ struct MissionRecorder::Impl {
               bag.reset();
             }
           }
-          if (nh) publisher<M>(r.topic).publish(msg);
+          if (nh && !bagOnly(r.topic)) publisher<M>(r.topic).publish(msg);
         },
         r.msg);
     if (options.after_write) options.after_write(options.topic_prefix + r.topic, r.stamp);
@@ -280,6 +287,46 @@ void MissionRecorder::logSample(const std::string& name, bt::Nanoseconds stamp, 
   std_msgs::Float64 m;
   m.data = value;
   impl_->push("/series/" + name, stamp, std::move(m));
+}
+
+void MissionRecorder::logPose(const std::string& name, bt::Nanoseconds stamp, const services::Pose& pose) {
+  impl_->push("/vehicle/" + name, stamp, toPoseMsg(stamp, pose));
+}
+
+void MissionRecorder::logOdometry(bt::Nanoseconds stamp, const services::LocalizationEstimate& estimate) {
+  impl_->push("/odometry", stamp, toOdometry(estimate, stamp));
+}
+
+void MissionRecorder::logFruitMap(bt::Nanoseconds stamp, const std::vector<services::FruitInstance>& fruit) {
+  impl_->push("/fruit_map", stamp, toMarkers(fruit, stamp));
+}
+
+void MissionRecorder::logDetections(bt::Nanoseconds stamp, const std::vector<services::FruitDetection>& detections,
+                                    const std::string& detector) {
+  impl_->push("/detections", stamp, toMsg(detections, stamp, detector));
+}
+
+void MissionRecorder::logCommand(bt::Nanoseconds stamp, const services::AttitudeCommand& command, bool valid,
+                                 bool armed) {
+  auto m = toMsg(command, valid, armed);
+  m.header.stamp = rosTime(stamp);
+  impl_->push("/command/attitude", stamp, std::move(m));
+}
+
+void MissionRecorder::logBattery(bt::Nanoseconds stamp, const services::BatteryState& battery) {
+  auto m = toMsg(battery);
+  m.header.stamp = rosTime(stamp);
+  impl_->push("/battery", stamp, std::move(m));
+}
+
+void MissionRecorder::logReport(bt::Nanoseconds stamp, const std::string& outcome, const std::string& summary,
+                                const std::string& json) {
+  dronebee_msgs::MissionReport m;
+  m.header.stamp = rosTime(stamp);
+  m.outcome = outcome;
+  m.summary = summary;
+  m.json = json;
+  impl_->push("/mission_report", stamp, std::move(m));
 }
 
 RecorderStats MissionRecorder::stats() const {

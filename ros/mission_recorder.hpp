@@ -14,6 +14,12 @@
 
 #include "bt_core/observer.hpp"
 #include "bt_core/tree.hpp"
+#include "services/attitude_command.hpp"
+#include "services/battery_state.hpp"
+#include "services/fruit_detector.hpp"
+#include "services/fruit_map.hpp"
+#include "services/geometry.hpp"
+#include "services/localization.hpp"
 #include "services/service_call_logger.hpp"
 
 namespace dronebee::ros {
@@ -71,6 +77,27 @@ class MissionRecorder final : public bt::TreeObserver, public services::ServiceC
   /// A numeric series (battery, thrust, position error...): std_msgs/Float64 on
   /// <prefix>/series/<name>, bag time = stamp. From any thread, never blocks.
   void logSample(const std::string& name, bt::Nanoseconds stamp, double value);
+
+  // The vehicle, in standard messages (from any thread, never block; converted on the caller's
+  // thread). Topics relative to the prefix:
+  /// geometry_msgs/PoseStamped on /vehicle/<name> ("true_pose", "estimated_pose").
+  void logPose(const std::string& name, bt::Nanoseconds stamp, const services::Pose& pose);
+  /// nav_msgs/Odometry on /odometry (pose in world, twist in body).
+  void logOdometry(bt::Nanoseconds stamp, const services::LocalizationEstimate& estimate);
+  /// visualization_msgs/MarkerArray on /fruit_map (every instance, tentative ones included).
+  void logFruitMap(bt::Nanoseconds stamp, const std::vector<services::FruitInstance>& fruit);
+  /// dronebee_msgs/FruitDetections on /detections (stamp = the image's capture time).
+  void logDetections(bt::Nanoseconds stamp, const std::vector<services::FruitDetection>& detections,
+                     const std::string& detector);
+  /// dronebee_msgs/AttitudeCommand on /command/attitude: written to the bag only, never
+  /// published (that topic is the control link's, see ros/nodes/topics.hpp).
+  void logCommand(bt::Nanoseconds stamp, const services::AttitudeCommand& command, bool valid, bool armed);
+  /// sensor_msgs/BatteryState on /battery.
+  void logBattery(bt::Nanoseconds stamp, const services::BatteryState& battery);
+  /// dronebee_msgs/MissionReport on /mission_report (latched): the harvest summary as printed
+  /// and the JSON report.
+  void logReport(bt::Nanoseconds stamp, const std::string& outcome, const std::string& summary,
+                 const std::string& json);
 
   RecorderStats stats() const;
   /// Waits at most `timeout` (wall time) until every accepted record is written. Never call it

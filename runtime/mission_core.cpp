@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "actions/register_harvest_nodes.hpp"
 #include "bt_core/factory.hpp"
@@ -57,6 +58,26 @@ class CommandedGripper final : public services::Gripper {
   std::optional<double> pending_;
 };
 
+/// Passes the detector's output through and keeps a copy while someone records it (the ROS
+/// node's detections topic, a bag): the pipeline sees exactly what the detector returned.
+class DetectionTap final : public services::FruitDetector {
+ public:
+  explicit DetectionTap(services::FruitDetector& d) : detector_(d) {}
+  std::vector<services::FruitDetection> detect(const services::Image& rgb) override {
+    auto r = detector_.detect(rgb);
+    if (keep_) taken_.push_back(DetectionSet{rgb.stamp, r});
+    return r;
+  }
+  std::string name() const override { return detector_.name(); }
+  void keep(bool on) { keep_ = on; }
+  std::vector<DetectionSet> take() { return std::exchange(taken_, {}); }
+
+ private:
+  services::FruitDetector& detector_;
+  bool keep_ = false;
+  std::vector<DetectionSet> taken_;
+};
+
 /// The ground station's switch (latched) or the scenario's scripted press, whichever comes first.
 class KillSwitchInput final : public services::KillSwitch {
  public:
@@ -100,7 +121,8 @@ struct MissionCore::Impl {
         controller(control::loadFlightControllerConfig(c.controller), *clock),
         localization(estimation::loadEkfConfig(c.estimator), *clock),
         tracker(detector),
-        pipeline(detector, tracker,
+        tap(detector),
+        pipeline(tap, tracker,
                  perception::DepthCentroid(cameraMount(g),
                                            [&] {
                                              perception::DepthCentroidParams p;
@@ -138,6 +160,7 @@ struct MissionCore::Impl {
   estimation::FruitMapService fruit_map;
   perception::ColorAppleDetector detector;
   perception::ColorTracker tracker;
+  DetectionTap tap;
   PerceptionPipeline pipeline;
   CommandedGripper gripper;
   KillSwitchInput kill_switch;
@@ -242,6 +265,9 @@ const services::AttitudeCommand& MissionCore::lastCommand() const { return impl_
 services::FlightPhase MissionCore::phase() const { return impl_->controller.phase(); }
 const std::vector<std::string>& MissionCore::notes() const { return impl_->notes; }
 void MissionCore::setServiceCallLogger(services::ServiceCallLogger* logger) { impl_->logger_slot.plug(logger); }
+void MissionCore::recordDetections(bool on) { impl_->tap.keep(on); }
+std::vector<DetectionSet> MissionCore::takeDetections() { return impl_->tap.take(); }
+std::string MissionCore::detectorName() const { return impl_->tap.name(); }
 bt::Nanoseconds MissionCore::controlPeriod() const { return impl_->control_period; }
 
 MissionReport MissionCore::report(const std::string& outcome) const {

@@ -24,6 +24,7 @@
 #include "services/battery_state.hpp"
 #include "services/camera_frames.hpp"
 #include "services/flight_control.hpp"
+#include "services/fruit_detector.hpp"
 #include "services/fruit_map.hpp"
 #include "services/gripper_feedback.hpp"
 #include "services/localization.hpp"
@@ -47,6 +48,12 @@ struct OnboardGeometry {
 
 /// Reads the geometry from the vehicle and sensor YAML files of a mission configuration.
 OnboardGeometry onboardGeometryFromFiles(const std::string& vehicle_yaml, const std::string& sensors_yaml);
+
+/// The detector's boxes for one RGB image.
+struct DetectionSet {
+  bt::Nanoseconds stamp = 0;  // the image's capture time
+  std::vector<services::FruitDetection> detections;
+};
 
 /// What one control period asks of the vehicle.
 struct ControlOutput {
@@ -101,6 +108,10 @@ class MissionCore {
   /// Where the leaves' service calls are logged from now on; null: nowhere.
   void setServiceCallLogger(services::ServiceCallLogger* logger);
   bt::Nanoseconds controlPeriod() const;
+  /// Keep a copy of every detector output (off by default) and hand them over, oldest first.
+  void recordDetections(bool on);
+  std::vector<DetectionSet> takeDetections();
+  std::string detectorName() const;
 
   /// The mission as the onboard stack saw it: tree outcome, attempts from the leaves'
   /// transitions, delivered = attempts whose delivery succeeded, battery and energy from the

@@ -2,6 +2,10 @@
 # HTML in headless Chromium) need no master; test_ros_live_master gets its own roscore on a
 # private port from a CTest fixture (label ros_master).
 if(NOT TARGET dronebee_ros)
+  # ROS 1 was not found: say so in the test list instead of silently having no ROS tests.
+  add_test(NAME test_ros_node_pair COMMAND ${CMAKE_COMMAND} -E echo
+           "SKIPPED: the ROS layer is not built (ROS 1 packages missing; see scripts/install_deps.sh)")
+  set_tests_properties(test_ros_node_pair PROPERTIES LABELS "ros;skipped")
   return()
 endif()
 set(ROS_TEST_DIR ${CMAKE_CURRENT_BINARY_DIR}/scratch)
@@ -26,6 +30,14 @@ target_include_directories(test_ros_live_master PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_ros_live_master PRIVATE DRONEBEE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                         DRONEBEE_ROS_TEST_DIR="${ROS_TEST_DIR}")
 
+# dronebee_sim + dronebee_mission launched together over the fixture's master (roslaunch).
+add_executable(test_ros_node_pair test_node_pair.cpp)
+target_link_libraries(test_ros_node_pair PRIVATE dronebee_msgs GTest::gtest dronebee_warnings)
+target_include_directories(test_ros_node_pair PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_ros_node_pair PRIVATE DRONEBEE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                      DRONEBEE_ROS_TEST_DIR="${ROS_TEST_DIR}")
+add_dependencies(test_ros_node_pair dronebee_sim_node dronebee_mission_node)
+
 string(MD5 _h "${CMAKE_BINARY_DIR}")
 string(SUBSTRING "${_h}" 0 4 _h)
 math(EXPR ROS_TEST_PORT "20000 + 0x${_h} % 20000")  # per-build-dir port: builds never share a master
@@ -42,3 +54,6 @@ set_tests_properties(ros_master_stop PROPERTIES FIXTURES_CLEANUP ros_master ENVI
                      LABELS "ros;ros_master" TIMEOUT 60)
 set_tests_properties(test_ros_live_master PROPERTIES FIXTURES_REQUIRED ros_master ENVIRONMENT "${ROS_TEST_ENV}"
                      LABELS "ros;ros_master" TIMEOUT 120 RESOURCE_LOCK ros_master)
+add_test(NAME test_ros_node_pair COMMAND test_ros_node_pair)
+set_tests_properties(test_ros_node_pair PROPERTIES FIXTURES_REQUIRED ros_master ENVIRONMENT "${ROS_TEST_ENV}"
+                     LABELS "ros;ros_master" TIMEOUT 300 RESOURCE_LOCK ros_master)

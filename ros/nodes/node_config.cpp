@@ -1,0 +1,42 @@
+#include "ros/nodes/node_config.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+namespace dronebee::ros {
+namespace {
+
+std::string locate(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (path.empty() || fs::path(path).is_absolute() || fs::exists(path)) return path;
+  for (const char* root : {static_cast<const char*>(std::getenv("DRONEBEE_ROOT")), DRONEBEE_SOURCE_DIR}) {
+    if (root && *root && fs::exists(fs::path(root) / path)) return (fs::path(root) / path).string();
+  }
+  throw std::runtime_error("no such file: " + path + " (looked in the working directory, $DRONEBEE_ROOT and " +
+                           DRONEBEE_SOURCE_DIR + ")");
+}
+
+}  // namespace
+
+NodeMission loadNodeMission(const ::ros::NodeHandle& nh) {
+  NodeMission n;
+  std::string config = "configs/missions/harvest_sim.yaml";
+  nh.getParam("config", config);
+  n.config = runtime::loadMissionConfig(locate(config));
+  runtime::MissionConfig& c = n.config;
+  std::string s;
+  if (nh.getParam("world", s)) c.world = runtime::resolveConfigPath(locate(s), c.source, "~world");
+  if (nh.getParam("tree", s) && !s.empty()) n.tree_override = runtime::resolveConfigPath(locate(s), c.source, "~tree");
+  int i = 0;
+  if (nh.getParam("seed", i)) c.seed = static_cast<std::uint64_t>(i);
+  if (nh.getParam("apples", i)) c.apple_count = i;
+  double d = 0;
+  if (nh.getParam("battery", d)) c.battery_soc = d;
+  if (nh.getParam("time_limit", d)) c.time_limit_s = d;
+  if (nh.getParam("kill_switch_at", d)) c.kill_switch_at_s = d;
+  nh.getParam("step_timeout", n.step_timeout_s);
+  return n;
+}
+
+}  // namespace dronebee::ros
