@@ -176,8 +176,8 @@ CaseResult pulses(const Setup& setup, ThrustLawKind law, double seconds, double 
   const double baseline = rms(quiet);
   const double band = std::max(0.01, 2.0 * quiet_mean);
   double peak_sum = 0, peak_max = 0, rec_sum = 0, rec_max = 0, moved_sum = 0, moved_max = 0;
-  double full_tilt_sum = 0;
-  int recovered = 0, n_full_tilt = 0;
+  double full_tilt_sum = 0, back_sum = 0, back_max = 0;
+  int recovered = 0, n_full_tilt = 0, back = 0;
   for (double onset : onsets) {
     // Where the vehicle stood in the second before the push: the pose sensor's modelled drift
     // (random walk 2 mm/sqrt(s), configs/sensors/default.yaml) has it 1-3 cm off the setpoint by
@@ -188,10 +188,16 @@ CaseResult pulses(const Setup& setup, ThrustLawKind law, double seconds, double 
       if (s.t >= onset - 1.0 && s.t < onset) before += s.position, ++n_before;
     }
     if (n_before > 0) before /= n_before;
-    double peak = 0, moved = 0, last_out = onset, full_tilt_at = NAN;
+    double peak = 0, moved = 0, last_out = onset, full_tilt_at = NAN, last_away = onset;
+    std::vector<double> away;  // |p - p_before| over the window, for its trailing 0.5 s mean
+    double away_sum = 0;
     for (std::size_t i = 0; i < r.trace.size(); ++i) {
       const double t = r.trace[i].t;
       if (t < onset || t >= onset + 15.0) continue;
+      away.push_back((r.trace[i].position - before).norm());
+      away_sum += away.back();
+      if (away.size() > window) away_sum -= away[away.size() - 1 - window];
+      if (away_sum / static_cast<double>(std::min(away.size(), window)) > band) last_away = t;
       const LoopSample& s = r.trace[i];
       const double cmd_tilt = std::acos(std::cos(s.roll_command) * std::cos(s.pitch_command));
       if (std::isnan(full_tilt_at) && cmd_tilt >= services::degToRad(kFullTiltDeg)) full_tilt_at = t;
@@ -210,6 +216,13 @@ CaseResult pulses(const Setup& setup, ThrustLawKind law, double seconds, double 
       rec_sum += last_out - onset;
       rec_max = std::max(rec_max, last_out - onset);
     }
+    // Back where it stood: the same test on the displacement from p_before, which the pose
+    // sensor's drift (1-3 cm over the run, a few mm within a window) does not move out of the band.
+    if (last_away < onset + 14.0) {
+      ++back;
+      back_sum += last_away - onset;
+      back_max = std::max(back_max, last_away - onset);
+    }
   }
   r.metrics = {{"impulse", 15.0 * duration * 2.0 / services::kPi, "N s"},
                {"baseline_rmse", baseline, "m"},
@@ -224,7 +237,10 @@ CaseResult pulses(const Setup& setup, ThrustLawKind law, double seconds, double 
                {"recovery_band", band, "m"},
                {"recovery_time_mean", recovered ? rec_sum / recovered : NAN, "s"},
                {"recovery_time_max", recovered ? rec_max : NAN, "s"},
-               {"pulses_recovered", double(recovered), "of 6"}};
+               {"pulses_recovered", double(recovered), "of 6"},
+               {"return_time_mean", back ? back_sum / back : NAN, "s"},
+               {"return_time_max", back ? back_max : NAN, "s"},
+               {"pulses_returned", double(back), "of 6"}};
   addSaturation(r);
   return r;
 }
