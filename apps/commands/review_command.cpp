@@ -36,6 +36,9 @@ int review(const CliArgs& args) {
   }
   std::cout << "Mission review: " << bag << "\n";
   ros::printReview(log, r, std::cout);
+  // `dronebee run --bag` and dronebee_mission record their harvest summary at the end.
+  if (log.report) std::cout << log.report->summary;
+  else std::cout << "\n(no mission report in the bag: recorded by `tree record`, or the run did not end)\n";
   return 0;
 }
 

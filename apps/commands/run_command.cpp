@@ -3,10 +3,12 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "apps/command_registry.hpp"
 #include "bt_core/errors.hpp"
 #include "bt_core/loggers/jsonl_trace_logger.hpp"
+#include "runtime/mission_core.hpp"
 #include "runtime/sim_mission.hpp"
 #ifdef DRONEBEE_HAVE_ROS
 #include "ros/mission_recorder.hpp"
@@ -16,7 +18,8 @@ namespace dronebee::apps {
 namespace {
 
 int runMission(const CliArgs& args) {
-  args.declare({"config", "tree", "world", "seed", "json", "battery", "time-limit", "kill-switch-at", "main-tree", "trace", "bag"},
+  args.declare({"config", "tree", "world", "seed", "json", "battery", "time-limit", "kill-switch-at", "main-tree", "trace", "bag",
+                "apples"},
                {"realtime", "quiet"});
   if (!args.positionals().empty()) throw CliError("unexpected argument '" + args.positionals()[0] + "'");
   runtime::MissionConfig config;
@@ -27,6 +30,7 @@ int runMission(const CliArgs& args) {
     config.battery_soc = args.number("battery", config.battery_soc);
     config.time_limit_s = args.number("time-limit", config.time_limit_s);
     config.kill_switch_at_s = args.number("kill-switch-at", config.kill_switch_at_s);
+    config.apple_count = static_cast<int>(args.integer("apples", config.apple_count));
   } catch (const std::runtime_error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
@@ -49,7 +53,9 @@ int runMission(const CliArgs& args) {
     };
   }
 #ifdef DRONEBEE_HAVE_ROS
-  options.on_telemetry = [&recorder](const runtime::MissionTelemetry& t) {
+  runtime::SimMission* flying = nullptr;  // set once the mission exists
+  bt::Nanoseconds next_map = 0;
+  options.on_telemetry = [&recorder, &flying, &next_map](const runtime::MissionTelemetry& t) {
     if (!recorder) return;
     const bt::Nanoseconds stamp = bt::fromSeconds(t.sim_time_s);
     const Eigen::Vector3d err = t.position_estimate - t.position_truth;
@@ -58,6 +64,24 @@ int runMission(const CliArgs& args) {
     recorder->logSample("thrust_percent", stamp, t.thrust_percent);
     recorder->logSample("battery_soc", stamp, t.battery_soc);
     recorder->logSample("battery_voltage", stamp, t.battery_voltage);
+    // The vehicle in standard messages, at the telemetry rate (10 Hz): the topics dronebee_sim
+    // and dronebee_mission publish live (ros/nodes/topics.hpp).
+    recorder->logPose("true_pose", stamp, t.truth.pose);
+    if (t.estimate.health != services::LocalizationHealth::kUninitialized) {
+      recorder->logPose("estimated_pose", stamp, t.estimate.state.pose);
+      recorder->logOdometry(stamp, t.estimate);
+    }
+    recorder->logCommand(stamp, t.command, t.estimate.health != services::LocalizationHealth::kUninitialized,
+                         flying && flying->core().phase() != services::FlightPhase::kDisarmed);
+    recorder->logBattery(stamp, t.battery);
+    if (flying) {
+      for (const auto& d : flying->core().takeDetections())
+        recorder->logDetections(d.stamp, d.detections, flying->core().detectorName());
+      if (stamp >= next_map) {  // 2 Hz: a MarkerArray per instance is the largest record
+        recorder->logFruitMap(stamp, flying->core().fruitMap().instances(true));
+        next_map = stamp + bt::fromSeconds(0.5);
+      }
+    }
   };
 #endif
   try {
@@ -80,12 +104,19 @@ int runMission(const CliArgs& args) {
     if (auto bag = args.value("bag")) {
       recorder = ros::makeBagRecorder(mission.tree(), *bag);
       mission.setServiceCallLogger(recorder.get());
+      mission.core().recordDetections(true);
+      flying = &mission;
     }
 #endif
     const runtime::MissionReport report = mission.run();
     report.print(std::cout);
 #ifdef DRONEBEE_HAVE_ROS
     if (recorder) {
+      // The harvest summary as printed, and the JSON report: `dronebee review` prints the former.
+      std::ostringstream summary;
+      report.print(summary);
+      recorder->logReport(bt::fromSeconds(report.sim_time_s), report.outcome, summary.str(), report.toJson());
+      flying = nullptr;
       mission.setServiceCallLogger(nullptr);
       recorder->close();
       const auto s = recorder->stats();
@@ -110,7 +141,7 @@ int runMission(const CliArgs& args) {
 
 DRONEBEE_REGISTER_COMMAND(Command{{"run"},
                                   "[--config C] [--tree T] [--world W] [--seed S] [--battery SOC] [--kill-switch-at T] "
-                                  "[--time-limit S] [--realtime] [--json OUT] [--trace OUT.jsonl] [--bag OUT.bag] [--quiet]",
+                                  "[--apples N] [--time-limit S] [--realtime] [--json OUT] [--trace OUT.jsonl] [--bag OUT.bag] [--quiet]",
                                   "fly the harvest mission in the embedded simulator (the main job)", &runMission});
 
 }  // namespace
