@@ -188,7 +188,8 @@ CaseResult pulses(const Setup& setup, ThrustLawKind law, double seconds, double 
       if (s.t >= onset - 1.0 && s.t < onset) before += s.position, ++n_before;
     }
     if (n_before > 0) before /= n_before;
-    double peak = 0, moved = 0, last_out = onset, full_tilt_at = NAN, last_away = onset;
+    double peak = 0, moved = 0, last_out = onset, full_tilt_at = NAN, moved_at = onset;
+    double returned_at = NAN;
     std::vector<double> away;  // |p - p_before| over the window, for its trailing 0.5 s mean
     double away_sum = 0;
     for (std::size_t i = 0; i < r.trace.size(); ++i) {
@@ -197,12 +198,13 @@ CaseResult pulses(const Setup& setup, ThrustLawKind law, double seconds, double 
       away.push_back((r.trace[i].position - before).norm());
       away_sum += away.back();
       if (away.size() > window) away_sum -= away[away.size() - 1 - window];
-      if (away_sum / static_cast<double>(std::min(away.size(), window)) > band) last_away = t;
+      const double away_smooth = away_sum / static_cast<double>(std::min(away.size(), window));
       const LoopSample& s = r.trace[i];
       const double cmd_tilt = std::acos(std::cos(s.roll_command) * std::cos(s.pitch_command));
       if (std::isnan(full_tilt_at) && cmd_tilt >= services::degToRad(kFullTiltDeg)) full_tilt_at = t;
       peak = std::max(peak, err[i]);
-      if (t < onset + 3.0) moved = std::max(moved, (r.trace[i].position - before).norm());
+      if (t < onset + 3.0 && away.back() > moved) moved = away.back(), moved_at = t, returned_at = NAN;
+      if (t > moved_at && std::isnan(returned_at) && away_smooth <= band) returned_at = t;
       if (smooth[i] > band) last_out = t;
     }
     peak_sum += peak / onsets.size();
@@ -216,12 +218,14 @@ CaseResult pulses(const Setup& setup, ThrustLawKind law, double seconds, double 
       rec_sum += last_out - onset;
       rec_max = std::max(rec_max, last_out - onset);
     }
-    // Back where it stood: the same test on the displacement from p_before, which the pose
-    // sensor's drift (1-3 cm over the run, a few mm within a window) does not move out of the band.
-    if (last_away < onset + 14.0) {
+    // Back where it stood: the first time after the peak displacement that the displacement from
+    // p_before, 0.5 s smoothed, is inside the band again. Against p_before, not the setpoint, so
+    // the pose sensor's drift (1-3 cm over the run, a few mm within a window) does not count;
+    // the first return, not "for good", so that later hover noise does not either.
+    if (!std::isnan(returned_at)) {
       ++back;
-      back_sum += last_away - onset;
-      back_max = std::max(back_max, last_away - onset);
+      back_sum += returned_at - onset;
+      back_max = std::max(back_max, returned_at - onset);
     }
   }
   r.metrics = {{"impulse", 15.0 * duration * 2.0 / services::kPi, "N s"},

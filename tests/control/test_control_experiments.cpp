@@ -72,6 +72,15 @@ TEST(ControlExperiments, PulseCaseNamesItsShapeAndImpulse) {
   EXPECT_NEAR(tmaf->metric("impulse"), 15.0 * 0.25 * 2.0 / services::kPi, 1e-9);
   EXPECT_GT(tmaf->metric("peak_offset_max"), 0.02);  // the push did move the vehicle
   EXPECT_LT(tmaf->metric("peak_offset_max"), da->metric("peak_offset_max"));
+  // The push did displace both, and both come back to where they stood within the 5 s that
+  // follow (the run ends then).
+  for (const CaseResult* r : {tmaf, da}) {
+    EXPECT_GT(r->metric("peak_moved_max"), 0.02) << r->law;
+    EXPECT_EQ(r->metric("pulses_returned"), 1.0) << r->law;
+    EXPECT_GT(r->metric("return_time_mean"), 0.1) << r->law;
+    EXPECT_LT(r->metric("return_time_mean"), 5.0) << r->law;
+  }
+  EXPECT_EQ(tmaf->metric("pulses_full_tilt_commanded"), 1.0);  // TMAF asks for all it can get
 }
 
 // The oracle bound: no estimator, no controller, full tilt against a push it knows about. Its
