@@ -16,12 +16,13 @@ target_compile_definitions(bag_crash_writer PRIVATE DRONEBEE_SOURCE_DIR="${PROJE
                                                     DRONEBEE_ROS_TEST_DIR="${ROS_TEST_DIR}")
 
 dronebee_gtest(test_ros
-  SOURCES test_recorder.cpp test_review.cpp
+  SOURCES test_recorder.cpp test_review.cpp test_run_bag.cpp
   LIBS dronebee_ros
   LABELS ros)
 target_compile_definitions(test_ros PRIVATE DRONEBEE_ROS_TEST_DIR="${ROS_TEST_DIR}"
-                                            DRONEBEE_BAG_CRASH_WRITER="$<TARGET_FILE:bag_crash_writer>")
-add_dependencies(test_ros bag_crash_writer)
+                                            DRONEBEE_BAG_CRASH_WRITER="$<TARGET_FILE:bag_crash_writer>"
+                                            DRONEBEE_CLI="$<TARGET_FILE:dronebee>")
+add_dependencies(test_ros bag_crash_writer dronebee)
 
 # Needs a master in main(): plain add_test, not gtest discovery (recipe gotcha 14).
 add_executable(test_ros_live_master test_live_master.cpp)
@@ -32,7 +33,7 @@ target_compile_definitions(test_ros_live_master PRIVATE DRONEBEE_SOURCE_DIR="${P
 
 # dronebee_sim + dronebee_mission launched together over the fixture's master (roslaunch).
 add_executable(test_ros_node_pair test_node_pair.cpp)
-target_link_libraries(test_ros_node_pair PRIVATE dronebee_msgs GTest::gtest dronebee_warnings)
+target_link_libraries(test_ros_node_pair PRIVATE dronebee_msgs dronebee_runtime GTest::gtest dronebee_warnings)
 target_include_directories(test_ros_node_pair PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_ros_node_pair PRIVATE DRONEBEE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                       DRONEBEE_ROS_TEST_DIR="${ROS_TEST_DIR}")

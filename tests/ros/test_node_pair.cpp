@@ -17,6 +17,7 @@
 #include <mutex>
 #include <thread>
 
+#include "runtime/sim_mission.hpp"
 #include "tests/ros/ros_test_util.hpp"
 
 namespace dronebee::ros {
