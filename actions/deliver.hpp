@@ -3,7 +3,9 @@
 
 namespace dronebee::actions {
 
-/// Flies the airframe to the delivery `spot` (x;y;z, world) keeping the current heading.
+/// Flies the airframe to the delivery `spot` (x;y;z, world) keeping the current heading; with
+/// `radius` > 0, to the nearest point of the horizontal disc of that radius around the spot (a
+/// basket is wider than the arrival tolerance: the shorter flight saves time per fruit).
 /// FAILURE when the spot is not three numbers. Halt or timeout holds position.
 class Deliver final : public LeafAction<Deliver, FlyToAction> {
  public:

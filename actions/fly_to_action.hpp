@@ -3,6 +3,10 @@
 // start() asks goal() where to go (from the ports and the current estimate) and commands goTo();
 // update() succeeds when the flight controller reports the setpoint reached (see
 // services::SetpointTolerance) with the leaf's arrival tolerance. Halt and timeout hold position.
+// A goal that needs the vehicle pose waits (RUNNING, holding position) while localization is not
+// kOk: the SLAM-like pose drops out for a few hundred ms now and then (kStale), and failing then
+// made the mission let go of a grasped apple wherever it was. A loss that lasts is the
+// LocalizationHealthy guard's to handle (or the leaf's timeout).
 #include <optional>
 #include <string>
 
@@ -32,16 +36,23 @@ class FlyToAction : public TimedAction {
   /// Called once on success.
   virtual void arrived(const Goal&) {}
 
-  /// The current estimate's pose; nullopt (reason recorded) unless localization is kOk.
+  /// The current estimate's pose; nullopt (reason recorded, and the leaf told to wait) unless
+  /// localization is kOk.
   std::optional<services::Pose> vehiclePose();
+  /// Called once per activation when the goTo() has been commanded.
+  virtual void commanded(const Goal&) {}
 
   bt::NodeStatus start() override;
   bt::NodeStatus update() override;
   void makeSafe() override;
 
  private:
+  bt::NodeStatus command();
+
   Goal goal_;
   services::SetpointTolerance tolerance_;
+  bool commanded_ = false;
+  bool waiting_for_pose_ = false;
 };
 
 }  // namespace dronebee::actions

@@ -12,6 +12,11 @@ bt::PortsList VisualServo::providedPorts() {
           bt::InputPort<double>("approach_speed", 0.15, "largest forward (x) speed [m/s]"),
           bt::InputPort<double>("tolerance", 0.02, "per-axis jaw position tolerance [m]"),
           bt::InputPort<double>("stable_time", 0.3, "time the jaw stays within tolerance [s]"),
+          bt::InputPort<double>("gain", kApproachGain, "x speed per metre of x error near the goal [1/s]"),
+          bt::InputPort<double>("finger_reach", 0.04, "how far the fingers reach past the jaw centre [m]"),
+          bt::InputPort<double>("tip_clearance", -1.0,
+                                "keep the fingertips this far short of the apple's far side [m]; < 0: off"),
+          bt::InputPort<double>("max_standoff", 0.025, "largest standoff tip_clearance may ask for [m]"),
           timeoutPort(20.0)};
 }
 
@@ -21,7 +26,17 @@ bt::NodeStatus VisualServo::start() {
   const auto speed = input<double>("approach_speed");
   const auto tolerance = input<double>("tolerance");
   const auto stable_time = input<double>("stable_time");
-  if (!target || !standoff || !speed || !tolerance || !stable_time) return bt::NodeStatus::FAILURE;
+  const auto gain = input<double>("gain");
+  const auto reach = input<double>("finger_reach");
+  const auto clearance = input<double>("tip_clearance");
+  const auto max_standoff = input<double>("max_standoff");
+  if (!target || !standoff || !speed || !tolerance || !stable_time || !gain || !reach || !clearance ||
+      !max_standoff)
+    return bt::NodeStatus::FAILURE;
+  gain_ = *gain;
+  finger_reach_ = *reach;
+  tip_clearance_ = *clearance;
+  max_standoff_ = *max_standoff;
   target_ = *target;
   standoff_ = *standoff;
   speed_ = *speed;
@@ -38,7 +53,10 @@ bt::NodeStatus VisualServo::update() {
   if (apple.source == services::TargetSource::kNone)
     return failSafe("target " + std::to_string(target_) + " lost: no track and no map estimate");
   const services::Pose pose = srv().estimate().state.pose;
-  const conditions::JawAlignment a = conditions::jawAlignment(srv().geometry(), pose, apple.position, standoff_);
+  double standoff = standoff_;
+  if (tip_clearance_ >= 0.0 && apple.radius > 0.0)
+    standoff = std::max(standoff, std::min(max_standoff_, finger_reach_ + tip_clearance_ - apple.radius));
+  const conditions::JawAlignment a = conditions::jawAlignment(srv().geometry(), pose, apple.position, standoff);
 
   if (a.within(tolerance_)) {
     if (within_since_ < 0) within_since_ = now();
@@ -51,7 +69,13 @@ bt::NodeStatus VisualServo::update() {
   }
 
   services::FlightSetpoint sp;
-  sp.x = services::AxisSetpoint::moveAt(std::clamp(kApproachGain * a.error.x(), -speed_, speed_));
+  const double vx = std::clamp(gain_ * a.error.x(), -speed_, speed_);
+  sp.x = services::AxisSetpoint::moveAt(vx);
+  // Inside the slow-down zone the commanded speed falls as gain x error, i.e. at gain x speed:
+  // feeding that deceleration forward keeps the vehicle (whose velocity loop lags ~0.4 s) on the
+  // profile instead of overshooting the apple by centimetres, and brakes early and gently, so the
+  // jaw 0.84 m ahead does not swing up as the vehicle pitches back at the last moment.
+  if (std::abs(gain_ * a.error.x()) < speed_) sp.x.acceleration = -gain_ * vx;
   sp.y = services::AxisSetpoint::holdAt(a.airframe_goal.y());
   sp.z = services::AxisSetpoint::holdAt(a.airframe_goal.z());
   sp.yaw = services::AxisSetpoint::holdAt(yaw_);

@@ -12,13 +12,20 @@ namespace dronebee::actions {
 /// every axis for `stable_time` (then it holds position). FAILURE when perception cannot track the
 /// id or loses the target altogether (no track and no map estimate): it holds position. Every
 /// exit, halt and timeout included, stops tracking; halt and timeout hold position.
+///
+/// Trellis wood: the apple hangs against the rig, so the wood lies about one radius behind its
+/// centre, and fingers that reach `finger_reach` past the jaw centre touch it when the jaw comes
+/// to the centre of a small apple. With `tip_clearance` >= 0 the standoff grows to
+/// finger_reach + tip_clearance - radius (the target's estimated radius; at most `max_standoff`,
+/// so the apple still ends up inside the fingers), which keeps the tips that far short of the
+/// apple's far side.
 class VisualServo final : public LeafAction<VisualServo> {
  public:
   static constexpr const char* kDescription =
       "bring the jaw to the target apple: velocity in x, position in y and z";
   static constexpr conditions::ServiceSet kServices =
       conditions::kNeedFlight | conditions::kNeedLocalization | conditions::kNeedPerception;
-  /// Slow-down gain of the x velocity near the goal [1/s].
+  /// Default slow-down gain of the x velocity near the goal [1/s] (port `gain`).
   static constexpr double kApproachGain = 1.0;
   using LeafAction::LeafAction;
   static bt::PortsList providedPorts();
@@ -30,7 +37,8 @@ class VisualServo final : public LeafAction<VisualServo> {
 
  private:
   int target_ = 0;
-  double standoff_ = 0.0, speed_ = 0.0, tolerance_ = 0.0, stable_time_ = 0.0;
+  double standoff_ = 0.0, speed_ = 0.0, tolerance_ = 0.0, stable_time_ = 0.0, gain_ = kApproachGain;
+  double finger_reach_ = 0.0, tip_clearance_ = -1.0, max_standoff_ = 0.0;
   double yaw_ = 0.0;
   bt::Nanoseconds within_since_ = -1;
 };

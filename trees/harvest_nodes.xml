@@ -15,6 +15,7 @@
         </Condition>
         <Action ID="Deliver" description="fly to the delivery spot">
             <input_port name="spot" type="std::vector&lt;double&gt;" default="-0.5;-1.0;1.0">x;y;z [m], world</input_port>
+            <input_port name="radius" type="double" default="0">stop this far short of the spot, horizontally [m]</input_port>
             <input_port name="tolerance" type="double" default="0.1">arrival position tolerance [m]</input_port>
             <input_port name="timeout" type="double" default="30">give up (vehicle left safe) after this long [s]</input_port>
         </Action>
@@ -70,10 +71,13 @@
             <input_port name="timeout" type="double" default="5">give up (vehicle left safe) after this long [s]</input_port>
         </Action>
         <Action ID="Release" description="open the jaw and let the apple go">
+            <input_port name="opened_by" type="double" default="0">succeed once the stroke opened this much [m]; 0: when fully open</input_port>
             <input_port name="timeout" type="double" default="5">give up (vehicle left safe) after this long [s]</input_port>
         </Action>
         <Action ID="Retreat" description="pull back along -body x to detach the apple">
             <input_port name="distance" type="double" default="0.3">backward distance along -body x [m]</input_port>
+            <input_port name="stuck_time" type="double" default="2.5">time after which a pull that has not moved fails [s]; 0: never</input_port>
+            <input_port name="stuck_distance" type="double" default="0.02">least airframe motion by stuck_time [m]</input_port>
             <input_port name="tolerance" type="double" default="0.05">arrival position tolerance [m]</input_port>
             <input_port name="timeout" type="double" default="10">give up (vehicle left safe) after this long [s]</input_port>
         </Action>
@@ -103,6 +107,10 @@
             <input_port name="approach_speed" type="double" default="0.15">largest forward (x) speed [m/s]</input_port>
             <input_port name="tolerance" type="double" default="0.02">per-axis jaw position tolerance [m]</input_port>
             <input_port name="stable_time" type="double" default="0.3">time the jaw stays within tolerance [s]</input_port>
+            <input_port name="gain" type="double" default="1">x speed per metre of x error near the goal [1/s]</input_port>
+            <input_port name="finger_reach" type="double" default="0.04">how far the fingers reach past the jaw centre [m]</input_port>
+            <input_port name="tip_clearance" type="double" default="-1">keep the fingertips this far short of the apple's far side [m]; &lt; 0: off</input_port>
+            <input_port name="max_standoff" type="double" default="0.025">largest standoff tip_clearance may ask for [m]</input_port>
             <input_port name="timeout" type="double" default="20">give up (vehicle left safe) after this long [s]</input_port>
         </Action>
     </TreeNodesModel>

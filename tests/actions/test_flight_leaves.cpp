@@ -125,13 +125,16 @@ TEST_F(FlightLeaves, HoverHoldsXYAndYawAtTheAltitudeUntilStableAndWritesTheObser
   EXPECT_NEAR((*obs)[3], 0.5, 1e-9);
 }
 
-TEST_F(FlightLeaves, HoverFailsWithoutAHealthyEstimateOrWhenRefused) {
+TEST_F(FlightLeaves, HoverWaitsForAHealthyEstimateAndFailsWhenRefused) {
   ON_CALL(localization, estimate())
       .WillByDefault(Return(estimateAt({0, 0, 1}, 0.0, services::LocalizationHealth::kStale)));
   EXPECT_CALL(flight, goTo(_, _)).Times(0);
-  build("<Hover/>");
-  EXPECT_EQ(tick(), NodeStatus::FAILURE);
+  build("<Hover timeout=\"1\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);  // holds, waiting for the estimate
   EXPECT_THAT(failureReason("Hover"), HasSubstr("localization is stale"));
+  EXPECT_EQ(tickAfter(1.0), NodeStatus::FAILURE);
+  ::testing::Mock::VerifyAndClearExpectations(&flight);
+  ON_CALL(flight, phase()).WillByDefault(Return(services::FlightPhase::kFlying));
 
   ON_CALL(localization, estimate()).WillByDefault(Return(estimateAt({0, 0, 1})));
   EXPECT_CALL(flight, goTo(_, _)).WillOnce(Return(FlightCommandResult::refused("not flying")));

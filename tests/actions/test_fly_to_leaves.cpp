@@ -37,11 +37,66 @@ TEST_F(FlyToLeaves, RetreatFailsWhenTheGoToIsRefused) {
 }
 
 TEST_F(FlyToLeaves, RetreatTimesOutAndHoldsPosition) {
-  build("<Retreat/>");  // default timeout 10 s
+  build("<Retreat stuck_time=\"0\"/>");  // default timeout 10 s; no held-fast check
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
   EXPECT_EQ(tickAfter(9.9), NodeStatus::RUNNING);
   EXPECT_CALL(flight, holdPosition()).Times(1);
   EXPECT_EQ(tickAfter(0.1), NodeStatus::FAILURE);
+}
+
+TEST_F(FlyToLeaves, RetreatFailsAtOnceWhenThePullDoesNotMoveTheVehicle) {
+  // Jaw closed on trellis wood: the vehicle stays where it was (the mock never moves).
+  build("<Retreat stuck_time=\"2.5\" stuck_distance=\"0.02\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(2.4), NodeStatus::RUNNING);
+  EXPECT_CALL(flight, holdPosition()).Times(1);
+  EXPECT_EQ(tickAfter(0.1), NodeStatus::FAILURE);
+  EXPECT_THAT(failureReason("Retreat"), HasSubstr("held fast"));
+}
+
+TEST_F(FlyToLeaves, RetreatKeepsPullingWhileTheVehicleMovesBack) {
+  // An apple on its stem: slow at first, but the vehicle does move back.
+  EXPECT_CALL(localization, estimate())
+      .WillOnce(Return(estimateAt({1.0, 0.0, 1.0})))
+      .WillRepeatedly(Return(estimateAt({0.97, 0.0, 1.0})));
+  build("<Retreat stuck_time=\"2.5\" stuck_distance=\"0.02\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(2.5), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(3.0), NodeStatus::RUNNING);
+}
+
+TEST_F(FlyToLeaves, RetreatArrivesOnPositionAloneAtAnySpeed) {
+  EXPECT_CALL(flight, setpointReached(::testing::AllOf(Field(&services::SetpointTolerance::position, 0.18),
+                                                       Field(&services::SetpointTolerance::velocity, ::testing::Gt(10.0)))))
+      .WillOnce(Return(true));
+  build("<Retreat distance=\"0.25\" tolerance=\"0.18\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::SUCCESS);
+}
+
+TEST_F(FlyToLeaves, AFlightWaitsForLocalizationToComeBackInsteadOfFailing) {
+  // SLAM drops out for a few hundred ms: the leaf holds and flies once the estimate is back.
+  EXPECT_CALL(localization, estimate())
+      .WillOnce(Return(estimateAt({0.5, 0.0, 1.0}, 0.0, services::LocalizationHealth::kStale)))
+      .WillOnce(Return(estimateAt({0.5, 0.0, 1.0}, 0.0, services::LocalizationHealth::kStale)))
+      .WillRepeatedly(Return(estimateAt({0.5, 0.0, 1.0})));
+  EXPECT_CALL(flight, holdPosition()).Times(1);
+  EXPECT_CALL(flight, goTo(Near3(Eigen::Vector3d(-0.5, -1.0, 1.0), 1e-12), _)).WillOnce(Return(FlightCommandResult::ok()));
+  build("<Deliver/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);  // still stale: no go-to yet
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);  // back: flies
+}
+
+TEST_F(FlyToLeaves, AFlightThatNeverGetsAnEstimateTimesOut) {
+  ON_CALL(localization, estimate())
+      .WillByDefault(Return(estimateAt({0, 0, 1}, 0.0, services::LocalizationHealth::kDiverged)));
+  EXPECT_CALL(flight, goTo(_, _)).Times(0);
+  build("<Deliver timeout=\"1\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.5), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.5), NodeStatus::FAILURE);
+  EXPECT_THAT(failureReason("Deliver"), HasSubstr("timed out"));
 }
 
 TEST_F(FlyToLeaves, RetreatHaltedHoldsPosition) {
@@ -60,6 +115,22 @@ TEST_F(FlyToLeaves, DeliverFliesToTheSpotKeepingTheHeading) {
   build("<Deliver/>");
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
   EXPECT_EQ(tickAfter(0.02), NodeStatus::SUCCESS);
+}
+
+TEST_F(FlyToLeaves, DeliverWithARadiusStopsAtTheNearEdgeOfTheBasket) {
+  // From (0.5, 0, 1) to the spot (-0.5, -1): 0.2 m short of it along the way there.
+  ON_CALL(localization, estimate()).WillByDefault(Return(estimateAt({0.5, 0.0, 1.0})));
+  const Eigen::Vector3d edge = Eigen::Vector3d(-0.5, -1.0, 1.0) + 0.2 * Eigen::Vector3d(1, 1, 0).normalized();
+  EXPECT_CALL(flight, goTo(Near3(edge, 1e-12), _)).WillOnce(Return(FlightCommandResult::ok()));
+  build("<Deliver radius=\"0.2\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+}
+
+TEST_F(FlyToLeaves, DeliverWithARadiusFliesNowhereWhenAlreadyOverTheBasket) {
+  ON_CALL(localization, estimate()).WillByDefault(Return(estimateAt({-0.45, -1.0, 1.2})));
+  EXPECT_CALL(flight, goTo(Near3(Eigen::Vector3d(-0.45, -1.0, 1.0), 1e-12), _)).WillOnce(Return(FlightCommandResult::ok()));
+  build("<Deliver radius=\"0.2\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
 }
 
 TEST_F(FlyToLeaves, DeliverFailsOnASpotThatIsNotThreeNumbers) {

@@ -79,10 +79,26 @@ TEST_F(GripperLeaves, GraspTimesOutAndHaltFreezesTheJaw) {
 
 TEST_F(GripperLeaves, ReleaseOpensTheJaw) {
   EXPECT_CALL(gripper, open()).Times(1);
-  EXPECT_CALL(gripper, status()).WillOnce(Return(gripAt(GripState::kOpen)));
+  EXPECT_CALL(gripper, status())
+      .WillOnce(Return(gripAt(GripState::kHolding, 0.06)))  // where it starts from
+      .WillOnce(Return(gripAt(GripState::kMoving, 0.03)))
+      .WillOnce(Return(gripAt(GripState::kOpen)));
   build("<Release/>");
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);  // fully open is asked for
   EXPECT_EQ(tickAfter(0.02), NodeStatus::SUCCESS);
+}
+
+TEST_F(GripperLeaves, ReleaseWithOpenedBySucceedsOnceTheFingersOpenedThatFar) {
+  EXPECT_CALL(gripper, open()).Times(1);
+  EXPECT_CALL(gripper, status())
+      .WillOnce(Return(gripAt(GripState::kHolding, 0.060)))  // contact stroke
+      .WillOnce(Return(gripAt(GripState::kMoving, 0.050)))
+      .WillOnce(Return(gripAt(GripState::kMoving, 0.044)));
+  build("<Release opened_by=\"0.015\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.25), NodeStatus::RUNNING);  // 10 mm: maybe still touching
+  EXPECT_EQ(tickAfter(0.15), NodeStatus::SUCCESS);  // 16 mm: let go, the jaw opens on
 }
 
 TEST_F(GripperLeaves, ReleaseTimesOutAndHaltStopsTheJaw) {

@@ -55,6 +55,46 @@ TEST_F(VisualServoTest, SlowsDownNearTheGoalAndHonoursTheStandoff) {
   EXPECT_NEAR(last.x.velocity, 0.05 * actions::VisualServo::kApproachGain, 1e-12);
 }
 
+TEST_F(VisualServoTest, TipClearanceStopsShortOfASmallApplesFarSideOnly) {
+  // finger_reach 0.04 + tip_clearance 0.005 - radius: a 3 cm apple gets a 1.5 cm standoff, a 5 cm
+  // one none (its far side is beyond the fingertips anyway).
+  const Eigen::Vector3d jaw = geometry.jawInWorld({0.0, 0.0, 1.0}, Eigen::Quaterniond::Identity());
+  services::TargetEstimate small = appleAt(jaw + Eigen::Vector3d(0.10, 0, 0));
+  small.radius = 0.03;
+  services::TargetEstimate big = small;
+  big.radius = 0.05;
+  EXPECT_CALL(perception, target()).WillOnce(Return(small)).WillOnce(Return(big));
+  build("<VisualServo target=\"4\" tip_clearance=\"0.005\" gain=\"1.0\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_NEAR(last.x.velocity, 0.10 - 0.015, 1e-12);
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
+  EXPECT_NEAR(last.x.velocity, 0.10, 1e-12);
+}
+
+TEST_F(VisualServoTest, TipClearanceStandoffIsCappedSoTheAppleStaysInTheFingers) {
+  const Eigen::Vector3d jaw = geometry.jawInWorld({0.0, 0.0, 1.0}, Eigen::Quaterniond::Identity());
+  services::TargetEstimate tiny = appleAt(jaw + Eigen::Vector3d(0.10, 0, 0));
+  tiny.radius = 0.005;  // a badly occluded apple's radius estimate
+  ON_CALL(perception, target()).WillByDefault(Return(tiny));
+  build("<VisualServo target=\"4\" tip_clearance=\"0.005\" max_standoff=\"0.025\" gain=\"1.0\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_NEAR(last.x.velocity, 0.10 - 0.025, 1e-12);
+}
+
+TEST_F(VisualServoTest, FeedsTheSlowDownForwardInsideTheSlowDownZoneOnly) {
+  const Eigen::Vector3d jaw = geometry.jawInWorld({0.0, 0.0, 1.0}, Eigen::Quaterniond::Identity());
+  EXPECT_CALL(perception, target())
+      .WillOnce(Return(appleAt(jaw + Eigen::Vector3d(0.60, 0, 0))))
+      .WillOnce(Return(appleAt(jaw + Eigen::Vector3d(0.10, 0, 0))));
+  build("<VisualServo target=\"4\" approach_speed=\"0.5\" gain=\"2.0\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_DOUBLE_EQ(last.x.velocity, 0.5);  // cruising: capped, no feed-forward
+  EXPECT_DOUBLE_EQ(last.x.acceleration, 0.0);
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
+  EXPECT_NEAR(last.x.velocity, 0.2, 1e-12);       // gain x error
+  EXPECT_NEAR(last.x.acceleration, -0.4, 1e-12);  // d/dt (gain x error) = -gain x speed
+}
+
 TEST_F(VisualServoTest, SucceedsWhenTheJawStaysWithinToleranceForTheStableTimeThenHolds) {
   const Eigen::Vector3d jaw = geometry.jawInWorld({0.0, 0.0, 1.0}, Eigen::Quaterniond::Identity());
   ON_CALL(perception, target()).WillByDefault(Return(appleAt(jaw + Eigen::Vector3d(0.01, -0.01, 0.015))));
