@@ -5,24 +5,27 @@
     <SubTree ID="PickFruit">
       <input_port name="target">instance id of the apple to pick</input_port>
     </SubTree>
+    <SubTree ID="GraspAndDeliver">
+      <input_port name="target">instance id of the apple to pick</input_port>
+      <input_port name="clearance">VisualServo tip_clearance: fingertips short of the apple's far side [m]</input_port>
+    </SubTree>
   </TreeNodesModel>
 
   <!-- One attempt, as in the paper's state machine: open, servo, grasp, retreat, deliver,
-       release. A failed attempt opens the jaw (it may hold trellis wood), marks the apple as
-       failed, and goes back to the observation pose; the mission goes on with the next apple. -->
+       release. A failed try opens the jaw fully (it may hold trellis wood: Retreat finds that
+       out when the pull does not move the vehicle) and tries once more with the fingertips kept
+       further short of the wood behind the apple; when that fails too the apple is marked failed
+       and the mission goes on with the next one. Either way it goes back to the observation pose. -->
   <BehaviorTree ID="PickFruit">
     <Sequence name="steps">
       <OpenGripper timeout="5"/>
       <Fallback name="attempt">
-        <Sequence name="grasp_and_deliver">
-          <VisualServo target="{target}" standoff="0.0" approach_speed="0.30" tolerance="0.02"/>
-          <Grasp timeout="5"/>
-          <IsGrasped/>
-          <Retreat distance="0.30"/>
-          <Deliver spot="-0.84;-1.5;0.9"/>
-          <Release timeout="5"/>
-          <MarkTarget target="{target}" state="delivered"/>
-          <Script code="harvested += 1"/>
+        <SubTree ID="GraspAndDeliver" name="first_try" target="{target}" clearance="0.005"
+                 _autoremap="true"/>
+        <Sequence name="second_try">
+          <Release name="let_go" timeout="5"/>
+          <SubTree ID="GraspAndDeliver" name="short_of_the_wood" target="{target}" clearance="0.02"
+                   _autoremap="true"/>
         </Sequence>
         <Sequence name="recover">
           <Release timeout="5"/>
@@ -31,6 +34,23 @@
         </Sequence>
       </Fallback>
       <ReturnToHover altitude="1.0"/>
+    </Sequence>
+  </BehaviorTree>
+
+  <!-- Servo (fast far away, slowing near the apple), grasp, confirm by stroke, pull the apple off
+       its stem, fly to the nearest edge of the basket and let go as soon as the fingers opened. -->
+  <BehaviorTree ID="GraspAndDeliver">
+    <Sequence name="grasp_and_deliver">
+      <VisualServo target="{target}" standoff="0.0" approach_speed="0.50" gain="2.0" tolerance="0.02"
+                   tip_clearance="{clearance}"/>
+      <Grasp timeout="5"/>
+      <IsGrasped/>
+      <!-- pull toward 0.25 m back, done 7 cm back (the stem lets go after ~4 cm) -->
+      <Retreat distance="0.25" tolerance="0.18"/>
+      <Deliver spot="-0.84;-1.5;0.9" radius="0.2"/>
+      <Release timeout="5" opened_by="0.015"/>
+      <MarkTarget target="{target}" state="delivered"/>
+      <Script code="harvested += 1"/>
     </Sequence>
   </BehaviorTree>
 </root>
