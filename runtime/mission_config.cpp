@@ -57,6 +57,10 @@ MissionConfig loadMissionConfig(const std::string& path) {
   yaml.read("kill_switch_at_s", c.kill_switch_at_s);
   yaml.read("pose_outage_at_s", c.pose_outage_at_s);
   yaml.read("pose_outage_s", c.pose_outage_s);
+  yaml.read("rgbd_outage_at_s", c.rgbd_outage_at_s);
+  yaml.read("rgbd_outage_s", c.rgbd_outage_s);
+  yaml.read("pose_bias_at_s", c.pose_bias_at_s);
+  yaml.read("pose_bias_x", c.pose_bias_x);
   return c;
 }
 

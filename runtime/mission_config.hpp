@@ -25,6 +25,14 @@ struct MissionConfig {
   /// Failure injection: poses stop reaching the estimator at this time (SLAM lost), for this long.
   double pose_outage_at_s = -1.0;
   double pose_outage_s = 1e9;
+  /// Failure injection (tracker outage: the camera link drops): no RGB-D frame reaches
+  /// perception from this time, for this long.
+  double rgbd_outage_at_s = -1.0;
+  double rgbd_outage_s = 0.0;
+  /// Failure injection (SLAM drift): from this time the pose sensor's positions are off by this
+  /// much along world x (m), as when SLAM drifts after the map of the fruit was made.
+  double pose_bias_at_s = -1.0;
+  double pose_bias_x = 0.0;
 };
 
 /// Reads a mission YAML; relative paths resolve against the working directory, then against the

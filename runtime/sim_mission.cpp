@@ -101,10 +101,18 @@ bt::NodeStatus SimMission::step() {
   // Failure injection (SLAM lost): the sensor's poses never reach the onboard stack.
   const bool outage = config_.pose_outage_at_s >= 0 && now_s >= config_.pose_outage_at_s &&
                       now_s < config_.pose_outage_at_s + config_.pose_outage_s;
-  for (const auto& p : m.simulator.takePoses())
-    if (!outage) core.addPose(p);
+  const bool biased = config_.pose_bias_at_s >= 0 && now_s >= config_.pose_bias_at_s;
+  for (auto p : m.simulator.takePoses()) {
+    if (outage) continue;
+    if (biased) p.pose.position.x() += config_.pose_bias_x;  // SLAM drift
+    core.addPose(p);
+  }
   for (const auto& f : m.simulator.takeGripperFeedback()) core.addGripperFeedback(f);
-  core.addRgbd(m.simulator.takeRgbd());
+  // Failure injection (tracker outage): the frames are rendered but never reach perception.
+  auto frames = m.simulator.takeRgbd();
+  const bool camera_out = config_.rgbd_outage_at_s >= 0 && now_s >= config_.rgbd_outage_at_s &&
+                          now_s < config_.rgbd_outage_at_s + config_.rgbd_outage_s;
+  if (!camera_out) core.addRgbd(std::move(frames));
   const auto b = m.simulator.battery();
   m.energy_j += b.voltage * b.current * bt::toSeconds(period);
 

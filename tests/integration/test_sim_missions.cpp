@@ -2,6 +2,7 @@
 // cases of the mission issue. Each asserts on the outcome the vehicle and the fruit end up in.
 #include <gtest/gtest.h>
 
+#include "runtime/mission_core.hpp"
 #include "runtime/sim_mission.hpp"
 #include "sim/simulator.hpp"
 
@@ -18,6 +19,21 @@ MissionConfig baseConfig() {
 
 // Landed, the airframe origin sits 0.33 m above the floor on the landing gear.
 bool onTheGround(SimMission& m) { return m.simulator().groundTruth().pose.position.z() < 0.45; }
+
+// When leaf `id` first runs in the mission of `c` (same seed, same mission: a failure can then be
+// injected at a moment of that leaf instead of at a hand-picked time that drifts with tuning).
+double firstRunOf(const MissionConfig& c, const std::string& id) {
+  SimMission probe(c);
+  const std::string suffix = "/" + id;
+  for (int i = 0; i < 100 * 120; ++i) {
+    probe.step();
+    const std::string& leaf = probe.core().events().activeLeaf();
+    if (leaf.size() >= suffix.size() && leaf.compare(leaf.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return bt::toSeconds(probe.simulator().now());
+  }
+  ADD_FAILURE() << id << " never ran";
+  return -1;
+}
 
 TEST(SimMission, NominalHarvestDeliversTheFruitAndLands) {
   SimMission mission(baseConfig());
@@ -38,6 +54,53 @@ TEST(SimMission, KillSwitchMidMissionLandsAndDisarms) {
   EXPECT_EQ(mission.tree().rootBlackboard()->get<bool>("aborted"), true);
   EXPECT_TRUE(onTheGround(mission));
   EXPECT_LT(r.sim_time_s, 60.0);
+}
+
+TEST(SimMission, KillSwitchMidServoLandsAndDisarmsWithoutLettingGo) {
+  MissionConfig c = baseConfig();
+  c.kill_switch_at_s = firstRunOf(c, "VisualServo") + 1.0;  // the jaw on its way to the first apple
+  SimMission mission(c);
+  const MissionReport r = mission.run();
+  EXPECT_EQ(r.outcome, "FAILURE");
+  EXPECT_EQ(mission.tree().rootBlackboard()->get<bool>("aborted"), true);
+  EXPECT_TRUE(onTheGround(mission));
+  EXPECT_EQ(r.delivered, 0);
+  EXPECT_EQ(r.dropped, 0);
+  ASSERT_EQ(r.attempts.size(), 1u);
+  EXPECT_FALSE(r.attempts[0].delivered);
+}
+
+TEST(SimMission, TargetLostDuringServoIsFollowedOnTheMapAndPicked) {
+  // The camera link drops for 2 s in the middle of the first approach: the colour track is lost,
+  // VisualServo goes on with the instance map's estimate, and the track is re-acquired after it.
+  MissionConfig c = baseConfig();
+  c.rgbd_outage_at_s = firstRunOf(c, "VisualServo") + 0.5;
+  c.rgbd_outage_s = 2.0;
+  SimMission mission(c);
+  const MissionReport r = mission.run();
+  EXPECT_EQ(r.outcome, "SUCCESS");
+  ASSERT_GE(r.attempts.size(), 1u);
+  EXPECT_TRUE(r.attempts[0].delivered) << r.attempts[0].failure;
+  EXPECT_EQ(r.dropped, 0);
+  EXPECT_TRUE(onTheGround(mission));
+}
+
+TEST(SimMission, GraspOnTrellisIsDetectedReleasedAndTheMissionGoesOn) {
+  // SLAM drifts 6 cm along x late in the first approach (after the fruit was mapped): the jaw
+  // overshoots the apple and the fingers close on the wood behind it. Retreat finds it out (the
+  // pull does not move the vehicle), the jaw is opened, the apple retried or given up, and the
+  // mission carries on to a landing with nothing dropped and nothing left in the jaw.
+  MissionConfig c = baseConfig();
+  c.pose_bias_at_s = firstRunOf(c, "VisualServo") + 2.0;
+  c.pose_bias_x = -0.06;
+  SimMission mission(c);
+  const MissionReport r = mission.run();
+  EXPECT_EQ(r.outcome, "SUCCESS");
+  ASSERT_GE(r.attempts.size(), 1u);
+  EXPECT_NE(r.attempts[0].failure.find("held fast"), std::string::npos) << r.attempts[0].failure;
+  EXPECT_EQ(r.dropped, 0);
+  EXPECT_EQ(mission.simulator().gripper().grasp, services::GraspKind::kNone);
+  EXPECT_TRUE(onTheGround(mission));
 }
 
 TEST(SimMission, LowBatteryReturnsAndLands) {
