@@ -10,8 +10,11 @@ bt::PortsList HoldStandoff::providedPorts() {
           bt::InputPort<double>("below", 0.0,
                                 "keep the jaw centre this far below the apple centre, e.g. so that the camera sees "
                                 "the apple past the jaw [m]"),
+          bt::InputPort<double>("lead", 0.0,
+                                "also extrapolate the apple this far ahead at its estimated velocity, for the lag of "
+                                "its estimate [s]"),
           bt::InputPort<double>("duration", 30.0, "hold this long, then succeed [s]"),
-          bt::InputPort<double>("max_lost", 1.0, "fail when the track has been lost this long [s]"),
+          bt::InputPort<double>("max_lost", 1.0, "fail when the apple has not been seen for this long [s]"),
           timeoutPort(120.0)};
 }
 
@@ -19,15 +22,16 @@ bt::NodeStatus HoldStandoff::start() {
   const auto target = input<int>("target");
   const auto standoff = input<double>("standoff");
   const auto below = input<double>("below");
+  const auto lead = input<double>("lead");
   const auto duration = input<double>("duration");
   const auto max_lost = input<double>("max_lost");
-  if (!target || !standoff || !below || !duration || !max_lost) return bt::NodeStatus::FAILURE;
+  if (!target || !standoff || !below || !lead || !duration || !max_lost) return bt::NodeStatus::FAILURE;
   target_ = *target;
   standoff_ = *standoff;
   below_ = *below;
+  lead_ = *lead;
   duration_ = *duration;
   max_lost_ = *max_lost;
-  lost_since_ = -1;
   last_stamp_ = -1;
   velocity_.setZero();
   if (!srv().track(target_)) return fail("target " + std::to_string(target_) + " is not in the map");
@@ -56,21 +60,18 @@ bt::NodeStatus HoldStandoff::update() {
   const std::string id = std::to_string(target_);
   if (apple.source == services::TargetSource::kNone)
     return failSafe("target " + id + " lost: no track and no map estimate");
-  Eigen::Vector3d feed_forward = Eigen::Vector3d::Zero();
-  Eigen::Vector3d predicted = apple.position;
-  if (apple.source == services::TargetSource::kTrack) {
-    lost_since_ = -1;
-    updateVelocity(apple.position, apple.stamp);
-    feed_forward = velocity_;
-    // The estimate is as old as its frame: carry it to now at the apple's velocity.
-    if (apple.stamp >= 0 && now() > apple.stamp) predicted += velocity_ * bt::toSeconds(now() - apple.stamp);
-  } else {
-    // Map estimate only: it does not move, so neither do we (no feed-forward), for a while.
-    if (lost_since_ < 0) lost_since_ = now();
-    if (bt::toSeconds(now() - lost_since_) > max_lost_)
-      return failSafe("target " + id + " lost for more than " + conditions::formatNumber(max_lost_) + " s");
-    velocity_.setZero();
-  }
+  // Seen when the estimate's stamp is recent: the track, or a detection the map fused (mapping
+  // goes on while the track is lost); a stamp that stops advancing is an apple no longer seen.
+  const double age = apple.stamp >= 0 ? bt::toSeconds(now() - apple.stamp) : 0.0;
+  if (age > max_lost_)
+    return failSafe("target " + id + " not seen for more than " + conditions::formatNumber(max_lost_) + " s");
+  // Unseen for a while, the apple coasts at its last velocity (as the colour tracker's own
+  // prediction does) until max_lost.
+  updateVelocity(apple.position, apple.stamp);
+  // The estimate is as old as its frame (and lags the apple by about `lead`): carry it to now at
+  // the apple's velocity.
+  const Eigen::Vector3d feed_forward = velocity_;
+  const Eigen::Vector3d predicted = apple.position + velocity_ * (std::max(0.0, age) + lead_);
   if (elapsed() >= duration_) {
     makeSafe();
     return bt::NodeStatus::SUCCESS;

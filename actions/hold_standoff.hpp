@@ -8,13 +8,16 @@ namespace dronebee::actions {
 /// Keeps the JAW centre `standoff` metres before apple `target` along the heading it started
 /// with (and `below` metres lower than the apple centre: 0 holds it level), for `duration` seconds, while the apple moves (the paper's servoing experiment: an apple
 /// on a stick moved in x, y and z in front of the hovering vehicle). Every tick it reads the
-/// target from perception (the colour track, refined by the instance map), estimates the apple's
-/// velocity from successive sightings (low-pass filtered), extrapolates the estimate to now over
-/// its age, and flies all three axes in position mode to the airframe position that puts the jaw
-/// at the goal, with the apple's velocity as feed-forward; yaw holds the starting heading.
-/// SUCCESS after `duration` (then it holds position). FAILURE when perception cannot track the id,
-/// when the target is gone (no track and no map estimate), or when the track has been lost (map
-/// estimate only) for longer than `max_lost`: it holds position. Every exit, halt and timeout
+/// target from perception (the colour track, or the instance map's estimate, which mapping keeps
+/// fusing from the detector while the track is lost), estimates the apple's velocity from
+/// successive sightings (the estimate's stamp advancing; low-pass filtered), extrapolates the
+/// estimate to now over its age plus `lead` (the lag of the instance map's static-point fusion
+/// behind a moving apple, which the leaf cannot see), and flies all three axes in position mode to the airframe
+/// position that puts the jaw at the goal, with the apple's velocity as feed-forward; yaw holds
+/// the starting heading. SUCCESS after `duration` (then it holds position). FAILURE when
+/// perception cannot track the id, when the target is gone (no track and no map estimate), or
+/// when the apple has not been seen (the estimate's stamp) for longer than `max_lost` (until then
+/// it coasts at its last velocity): it holds position. Every exit, halt and timeout
 /// included, stops tracking; halt and timeout hold position.
 class HoldStandoff final : public LeafAction<HoldStandoff> {
  public:
@@ -25,7 +28,7 @@ class HoldStandoff final : public LeafAction<HoldStandoff> {
       conditions::kNeedFlight | conditions::kNeedLocalization | conditions::kNeedPerception;
   /// Time constant of the low-pass on the apple's finite-difference velocity [s].
   static constexpr double kVelocityFilterTau = 0.3;
-  /// Sightings further apart than this restart the velocity estimate [s].
+  /// Sightings further apart than this restart the velocity estimate [s] (at zero).
   static constexpr double kMaxSightingGap = 0.5;
   using LeafAction::LeafAction;
   static bt::PortsList providedPorts();
@@ -39,9 +42,8 @@ class HoldStandoff final : public LeafAction<HoldStandoff> {
   void updateVelocity(const Eigen::Vector3d& position, bt::Nanoseconds stamp);
 
   int target_ = 0;
-  double standoff_ = 0.0, below_ = 0.0, duration_ = 0.0, max_lost_ = 0.0;
+  double standoff_ = 0.0, below_ = 0.0, lead_ = 0.0, duration_ = 0.0, max_lost_ = 0.0;
   double yaw_ = 0.0;
-  bt::Nanoseconds lost_since_ = -1;
   bt::Nanoseconds last_stamp_ = -1;
   Eigen::Vector3d last_position_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();

@@ -11,6 +11,7 @@ dronebee_library(dronebee_runtime
     sim_setup.cpp
     sim_mission.cpp
     harvest_experiments.cpp
+    servo_experiment.cpp
   PUBLIC_LIBS dronebee_bt dronebee_services
   PRIVATE_LIBS dronebee_actions dronebee_conditions dronebee_control dronebee_estimation
                dronebee_perception dronebee_sim yaml-cpp)

@@ -39,8 +39,9 @@
             <input_port name="target" type="int">instance id of the apple</input_port>
             <input_port name="standoff" type="double" default="0.2">keep the jaw centre this far before the apple centre [m]</input_port>
             <input_port name="below" type="double" default="0">keep the jaw centre this far below the apple centre, e.g. so that the camera sees the apple past the jaw [m]</input_port>
+            <input_port name="lead" type="double" default="0">also extrapolate the apple this far ahead at its estimated velocity, for the lag of its estimate [s]</input_port>
             <input_port name="duration" type="double" default="30">hold this long, then succeed [s]</input_port>
-            <input_port name="max_lost" type="double" default="1">fail when the track has been lost this long [s]</input_port>
+            <input_port name="max_lost" type="double" default="1">fail when the apple has not been seen for this long [s]</input_port>
             <input_port name="timeout" type="double" default="120">give up (vehicle left safe) after this long [s]</input_port>
         </Action>
         <Action ID="Hover" description="hold position at an altitude until stable">

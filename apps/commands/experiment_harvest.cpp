@@ -1,18 +1,72 @@
-// `dronebee experiment harvest`: the paper's Exp-1/2/3, or a campaign of N seeded missions.
+// `dronebee experiment harvest`: the paper's Exp-1/2/3, a campaign of N seeded missions, or
+// (--servo) Exp "servo": an apple on a stick moved in x, y, z while the vehicle holds 0.20 m before it.
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <thread>
 
 #include "apps/command_registry.hpp"
 #include "runtime/harvest_experiments.hpp"
+#include "runtime/servo_experiment.hpp"
 
 namespace dronebee::apps {
 namespace {
 
+void writeJson(const CliArgs& args, const std::string& json) {
+  if (auto path = args.value("json")) {
+    std::ofstream out(*path);
+    if (!out) throw CliError("cannot write " + *path);
+    out << json << "\n";
+  }
+}
+
+int experimentServo(const CliArgs& args, const runtime::MissionConfig& base, int jobs) {
+  runtime::ServoExperimentParams p;
+  p.seed = static_cast<std::uint64_t>(args.integer("seed", 1));
+  p.trials_per_axis = static_cast<int>(args.integer("trials", 3));
+  p.shape = args.valueOr("shape", p.shape);
+  p.amplitude = args.number("amplitude", p.amplitude);
+  p.period = args.number("period", p.period);
+  p.cycles = static_cast<int>(args.integer("cycles", p.cycles));
+  p.below = args.number("below", p.below);
+  p.lead = args.number("lead", p.lead);
+  if (p.trials_per_axis <= 0) throw CliError("--trials must be positive");
+  if (p.shape != "sine" && p.shape != "steps") throw CliError("--shape must be sine or steps");
+  if (!(p.amplitude >= 0) || !(p.period > 0) || p.cycles <= 0)
+    throw CliError("--amplitude must be >= 0, --period and --cycles positive");
+  const bool quiet = args.flag("quiet");
+  const auto trials = runtime::runServoExperiment(
+      base, p, jobs, [quiet](const runtime::ServoTrial& t, std::size_t done, std::size_t total) {
+        if (quiet) return;
+        const Eigen::Vector3d m = 100 * t.stats.mean();
+        char line[200];
+        std::snprintf(line, sizeof line, "[%zu/%zu] moved in %c, seed %llu: ", done, total, t.axis,
+                      static_cast<unsigned long long>(t.seed));
+        std::cout << line;
+        if (!t.error.empty()) {
+          std::cout << "error: " << t.error << "\n" << std::flush;
+          return;
+        }
+        std::snprintf(line, sizeof line, "mean |dev| x %.2f y %.2f z %.2f cm, yaw %.2f deg, track lost %.1f s\n", m.x(),
+                      m.y(), m.z(), t.stats.yawMean() * 180 / M_PI, t.track_lost_s);
+        std::cout << line << std::flush;
+      });
+  const auto groups = runtime::summarizeServo(trials);
+  runtime::printServoSummary(groups, std::cout);
+  writeJson(args, runtime::servoToJson(p, trials, groups));
+  for (const auto& t : trials)
+    if (!t.error.empty()) return 1;
+  return 0;
+}
+
 int experimentHarvest(const CliArgs& args) {
-  args.declare({"config", "trials", "missions", "jobs", "json"}, {"campaign", "quiet"});
+  args.declare({"config", "trials", "missions", "jobs", "json", "seed", "shape", "amplitude", "period", "cycles",
+                "below", "lead"},
+               {"campaign", "servo", "quiet"});
   runtime::MissionConfig base = runtime::loadMissionConfig(args.valueOr("config", "configs/missions/harvest_sim.yaml"));
   const long long jobs = args.integer("jobs", static_cast<long long>(std::max(1u, std::thread::hardware_concurrency())));
+  if (args.flag("servo")) return experimentServo(args, base, static_cast<int>(jobs));
   std::vector<runtime::TrialSpec> trials;
   if (args.flag("campaign")) {
     const long long n = args.integer("missions", 100);
@@ -35,17 +89,15 @@ int experimentHarvest(const CliArgs& args) {
                                     });
   const auto groups = runtime::summarize(results);
   runtime::printSummary(groups, std::cout);
-  if (auto path = args.value("json")) {
-    std::ofstream out(*path);
-    if (!out) throw CliError("cannot write " + *path);
-    out << runtime::trialsToJson(results, groups) << "\n";
-  }
+  writeJson(args, runtime::trialsToJson(results, groups));
   return 0;
 }
 
 DRONEBEE_REGISTER_COMMAND(Command{{"experiment", "harvest"},
-                                  "[--config C] [--trials N] [--campaign --missions N] [--jobs J] [--json OUT] [--quiet]",
-                                  "the paper's harvest experiments, or a seeded campaign, in the simulator",
+                                  "[--config C] [--trials N] [--campaign --missions N] [--servo [--seed S] [--shape sine|steps] "
+                                  "[--amplitude M] [--period S] [--cycles N] [--below M] [--lead S]] [--jobs J] [--json OUT] [--quiet]",
+                                  "the paper's harvest experiments, a seeded campaign, or (--servo) the servoing experiment "
+                                  "(apple on a stick, --trials per axis), in the simulator",
                                   &experimentHarvest});
 
 }  // namespace

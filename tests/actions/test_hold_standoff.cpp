@@ -1,6 +1,6 @@
 // HoldStandoff: the per-axis position setpoint that keeps the JAW (0.84 m ahead) `standoff`
-// before a moving apple, the apple's velocity fed forward, success after the duration, the track
-// lost for too long, the target gone, timeout and halt.
+// before a moving apple, the apple's velocity fed forward, success after the duration, the apple
+// unseen for too long, the target gone, timeout and halt.
 #include "actions/hold_standoff.hpp"
 #include "tests/mocks/leaf_test_fixture.hpp"
 
@@ -28,6 +28,10 @@ class HoldStandoffTest : public LeafTest {
   HoldStandoffTest() {
     ON_CALL(perception, track(4)).WillByDefault(Return(true));
     ON_CALL(flight, setSetpoint(_)).WillByDefault(::testing::DoAll(SaveArg<0>(&last), Return(FlightCommandResult::ok())));
+  }
+  /// An apple resting at `p`, seen in the frame of this very tick.
+  void restingAt(const Eigen::Vector3d& p) {
+    ON_CALL(perception, target()).WillByDefault(::testing::Invoke([this, p] { return appleAt(p, clock->now()); }));
   }
   services::FlightSetpoint last;
   const services::VehicleGeometry geometry;
@@ -84,8 +88,20 @@ TEST_F(HoldStandoffTest, FeedsTheApplesVelocityForwardAndLeadsTheEstimateOverIts
   EXPECT_NEAR(last.y.position, 0.1 * t, 2e-4);  // where the apple is now, not 20 ms ago
 }
 
+TEST_F(HoldStandoffTest, LeadExtrapolatesFurtherAlongTheApplesVelocity) {
+  auto sighting = [&] {
+    const double t = bt::toSeconds(clock->now());
+    return appleAt(Eigen::Vector3d(1.2, 0.1 * t, 1.0), clock->now());
+  };
+  ON_CALL(perception, target()).WillByDefault(::testing::Invoke(sighting));
+  build("<HoldStandoff target=\"4\" lead=\"0.4\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  for (int k = 0; k < 150; ++k) EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
+  EXPECT_NEAR(last.y.position, 0.1 * (bt::toSeconds(clock->now()) + 0.4), 5e-4);
+}
+
 TEST_F(HoldStandoffTest, SucceedsAfterTheDurationThenHoldsAndStopsTracking) {
-  ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.2, 0.0, 1.0}, 0)));
+  restingAt({1.2, 0.0, 1.0});
   build("<HoldStandoff target=\"4\" duration=\"2\"/>");
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
   EXPECT_EQ(tickAfter(1.9), NodeStatus::RUNNING);
@@ -94,34 +110,37 @@ TEST_F(HoldStandoffTest, SucceedsAfterTheDurationThenHoldsAndStopsTracking) {
   EXPECT_EQ(tickAfter(0.1), NodeStatus::SUCCESS);
 }
 
-TEST_F(HoldStandoffTest, RidesOutAShortTrackLossOnTheMapEstimateWithoutFeedForward) {
+TEST_F(HoldStandoffTest, KeepsFollowingTheMapEstimateWhileMappingStillSeesTheApple) {
+  // The colour track is lost, but the map goes on fusing detections: its stamp advances.
+  auto sighting = [&] {
+    const double t = bt::toSeconds(clock->now());
+    return appleAt(Eigen::Vector3d(1.2, 0.1 * t, 1.0), clock->now(), TargetSource::kMap);
+  };
+  ON_CALL(perception, target()).WillByDefault(::testing::Invoke(sighting));
+  build("<HoldStandoff target=\"4\" max_lost=\"0.5\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  for (int k = 0; k < 100; ++k) EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
+  EXPECT_NEAR(last.y.velocity, 0.1, 1e-3);
+}
+
+TEST_F(HoldStandoffTest, AnEstimateThatStopsAdvancingCoastsAtItsLastVelocityThenFails) {
   EXPECT_CALL(perception, target())
       .WillOnce(Return(appleAt({1.2, 0.0, 1.0}, 0)))
       .WillOnce(Return(appleAt({1.2, 0.01, 1.0}, bt::fromMillis(100))))
-      .WillOnce(Return(appleAt({1.2, 0.01, 1.0}, bt::fromMillis(100), TargetSource::kMap)))
-      .WillRepeatedly(Return(appleAt({1.2, 0.02, 1.0}, bt::fromMillis(900))));
+      .WillRepeatedly(Return(appleAt({1.2, 0.01, 1.0}, bt::fromMillis(100), TargetSource::kMap)));
   build("<HoldStandoff target=\"4\" max_lost=\"1.0\"/>");
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
   EXPECT_EQ(tickAfter(0.1), NodeStatus::RUNNING);
   EXPECT_GT(last.y.velocity, 0.0);
-  EXPECT_EQ(tickAfter(0.8), NodeStatus::RUNNING);  // lost, on the map
-  EXPECT_DOUBLE_EQ(last.y.velocity, 0.0);
-  EXPECT_NEAR(last.y.position, 0.01, 1e-12);
-  EXPECT_EQ(tickAfter(0.1), NodeStatus::RUNNING);  // tracked again
-}
-
-TEST_F(HoldStandoffTest, FailsAndHoldsWhenTheTrackIsLostForLongerThanMaxLost) {
-  EXPECT_CALL(perception, target())
-      .WillOnce(Return(appleAt({1.2, 0.0, 1.0}, 0)))
-      .WillRepeatedly(Return(appleAt({1.2, 0.0, 1.0}, 0, TargetSource::kMap)));
-  build("<HoldStandoff target=\"4\" max_lost=\"0.5\"/>");
-  EXPECT_EQ(tick(), NodeStatus::RUNNING);
-  EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);  // lost from here
-  EXPECT_EQ(tickAfter(0.5), NodeStatus::RUNNING);
+  const double v = last.y.velocity;
+  EXPECT_EQ(tickAfter(0.6), NodeStatus::RUNNING);  // 0.6 s unseen: coasts
+  EXPECT_DOUBLE_EQ(last.y.velocity, v);
+  EXPECT_NEAR(last.y.position, 0.01 + v * 0.6, 1e-12);
+  EXPECT_EQ(tickAfter(0.4), NodeStatus::RUNNING);  // 1.0 s unseen: still within max_lost
   EXPECT_CALL(flight, holdPosition()).Times(1);
   EXPECT_CALL(perception, stopTracking()).Times(1);
   EXPECT_EQ(tickAfter(0.02), NodeStatus::FAILURE);
-  EXPECT_THAT(failureReason("HoldStandoff"), HasSubstr("lost for more than 0.5 s"));
+  EXPECT_THAT(failureReason("HoldStandoff"), HasSubstr("not seen for more than 1 s"));
 }
 
 TEST_F(HoldStandoffTest, FailsAndHoldsWhenTheTargetIsGone) {
@@ -145,7 +164,7 @@ TEST_F(HoldStandoffTest, FailsWhenPerceptionCannotTrackTheId) {
 }
 
 TEST_F(HoldStandoffTest, TimesOutBeforeTheDurationAndHolds) {
-  ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.2, 0.0, 1.0}, 0)));
+  restingAt({1.2, 0.0, 1.0});
   build("<HoldStandoff target=\"4\" duration=\"30\" timeout=\"4\"/>");
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
   EXPECT_EQ(tickAfter(3.9), NodeStatus::RUNNING);
@@ -156,7 +175,7 @@ TEST_F(HoldStandoffTest, TimesOutBeforeTheDurationAndHolds) {
 }
 
 TEST_F(HoldStandoffTest, HaltedHoldsAndStopsTracking) {
-  ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.2, 0.0, 1.0}, 0)));
+  restingAt({1.2, 0.0, 1.0});
   build("<HoldStandoff target=\"4\"/>");
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
   EXPECT_CALL(flight, holdPosition()).Times(1);
@@ -165,7 +184,7 @@ TEST_F(HoldStandoffTest, HaltedHoldsAndStopsTracking) {
 }
 
 TEST_F(HoldStandoffTest, FailsAndHoldsWhenTheSetpointIsRefused) {
-  ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.2, 0.0, 1.0}, 0)));
+  restingAt({1.2, 0.0, 1.0});
   EXPECT_CALL(flight, setSetpoint(_)).WillOnce(Return(FlightCommandResult::refused("not flying")));
   EXPECT_CALL(flight, holdPosition()).Times(1);
   build("<HoldStandoff target=\"4\"/>");
