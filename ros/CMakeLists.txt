@@ -69,8 +69,9 @@ dronebee_library(dronebee_ros
     review.cpp
     review_html.cpp
     msg_conversions.cpp
+    telemetry_log.cpp  # what `dronebee run --bag` records of a SimMission (CLI and bench)
   PUBLIC_LIBS dronebee_bt dronebee_services
-  PRIVATE_LIBS dronebee_msgs tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS dronebee_msgs dronebee_runtime tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
 # Lets apps/commands/*.cpp compile their ROS commands only when this library exists.
 target_compile_definitions(dronebee_ros PUBLIC DRONEBEE_HAVE_ROS=1)
 

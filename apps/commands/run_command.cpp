@@ -3,15 +3,14 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "apps/command_registry.hpp"
 #include "bt_core/errors.hpp"
 #include "bt_core/loggers/jsonl_trace_logger.hpp"
-#include "runtime/mission_core.hpp"
 #include "runtime/sim_mission.hpp"
 #ifdef DRONEBEE_HAVE_ROS
 #include "ros/mission_recorder.hpp"
+#include "ros/telemetry_log.hpp"
 #endif
 
 namespace dronebee::apps {
@@ -53,35 +52,9 @@ int runMission(const CliArgs& args) {
     };
   }
 #ifdef DRONEBEE_HAVE_ROS
-  runtime::SimMission* flying = nullptr;  // set once the mission exists
-  bt::Nanoseconds next_map = 0;
-  options.on_telemetry = [&recorder, &flying, &next_map](const runtime::MissionTelemetry& t) {
-    if (!recorder) return;
-    const bt::Nanoseconds stamp = bt::fromSeconds(t.sim_time_s);
-    const Eigen::Vector3d err = t.position_estimate - t.position_truth;
-    recorder->logSample("position_error", stamp, err.norm());
-    recorder->logSample("position_z", stamp, t.position_truth.z());
-    recorder->logSample("thrust_percent", stamp, t.thrust_percent);
-    recorder->logSample("battery_soc", stamp, t.battery_soc);
-    recorder->logSample("battery_voltage", stamp, t.battery_voltage);
-    // The vehicle in standard messages, at the telemetry rate (10 Hz): the topics dronebee_sim
-    // and dronebee_mission publish live (ros/nodes/topics.hpp).
-    recorder->logPose("true_pose", stamp, t.truth.pose);
-    if (t.estimate.health != services::LocalizationHealth::kUninitialized) {
-      recorder->logPose("estimated_pose", stamp, t.estimate.state.pose);
-      recorder->logOdometry(stamp, t.estimate);
-    }
-    recorder->logCommand(stamp, t.command, t.estimate.health != services::LocalizationHealth::kUninitialized,
-                         flying && flying->core().phase() != services::FlightPhase::kDisarmed);
-    recorder->logBattery(stamp, t.battery);
-    if (flying) {
-      for (const auto& d : flying->core().takeDetections())
-        recorder->logDetections(d.stamp, d.detections, flying->core().detectorName());
-      if (stamp >= next_map) {  // 2 Hz: a MarkerArray per instance is the largest record
-        recorder->logFruitMap(stamp, flying->core().fruitMap().instances(true));
-        next_map = stamp + bt::fromSeconds(0.5);
-      }
-    }
+  std::unique_ptr<ros::TelemetryLog> telemetry_log;  // set with the recorder
+  options.on_telemetry = [&telemetry_log](const runtime::MissionTelemetry& t) {
+    if (telemetry_log) telemetry_log->onTelemetry(t);
   };
 #endif
   try {
@@ -104,8 +77,7 @@ int runMission(const CliArgs& args) {
     if (auto bag = args.value("bag")) {
       recorder = ros::makeBagRecorder(mission.tree(), *bag);
       mission.setServiceCallLogger(recorder.get());
-      mission.core().recordDetections(true);
-      flying = &mission;
+      telemetry_log = std::make_unique<ros::TelemetryLog>(*recorder, mission);
     }
 #endif
     const runtime::MissionReport report = mission.run();
@@ -113,10 +85,8 @@ int runMission(const CliArgs& args) {
 #ifdef DRONEBEE_HAVE_ROS
     if (recorder) {
       // The harvest summary as printed, and the JSON report: `dronebee review` prints the former.
-      std::ostringstream summary;
-      report.print(summary);
-      recorder->logReport(bt::fromSeconds(report.sim_time_s), report.outcome, summary.str(), report.toJson());
-      flying = nullptr;
+      telemetry_log->onReport(report);
+      telemetry_log.reset();
       mission.setServiceCallLogger(nullptr);
       recorder->close();
       const auto s = recorder->stats();
