@@ -30,6 +30,13 @@ bool associable(const FruitInstance& i) {
          i.state == FruitState::kFailed;
 }
 
+constexpr double kRestoredRadiusSigma = 0.002;  // m
+
+double radiusWeight(const FruitObservation& o) {
+  const double s = std::max(o.radius_sigma, 1e-4);
+  return 1.0 / (s * s);
+}
+
 }  // namespace
 
 FruitInstanceMap::FruitInstanceMap(FruitMapParams params) : params_(params) {}
@@ -53,7 +60,10 @@ std::vector<int> FruitInstanceMap::update(const std::vector<FruitObservation>& o
       if (dist > params_.gate_max_distance) continue;
       const double walk = params_.random_walk * params_.random_walk *
                           std::max(0.0, seconds(stamp - inst.last_seen));
-      const Eigen::Matrix3d s = inst.covariance + obs.covariance + walk * Eigen::Matrix3d::Identity();
+      // The floor keeps a very sure instance recognising its own apple (the fused covariance
+      // knows nothing of the pose error shared by all its sightings).
+      const double floor2 = params_.min_sigma * params_.min_sigma;
+      const Eigen::Matrix3d s = inst.covariance + obs.covariance + (walk + floor2) * Eigen::Matrix3d::Identity();
       const double m2 = d.dot(s.ldlt().solve(d));
       const bool near = dist < params_.gate_floor_radii * (obs.radius + inst.radius);
       if (m2 > params_.gate_chi2 && !near) continue;
@@ -70,9 +80,26 @@ std::vector<int> FruitInstanceMap::update(const std::vector<FruitObservation>& o
     assigned[o] = instances_[i].id;
     inst_taken[i] = true;
   }
+  // A sighting left over is another piece of an apple already seen in this frame or before (a
+  // leaf split it into two blobs) when its centre lies well inside that instance's sphere (no
+  // other apple's centre, nor any piece of it, can be there: apples do not overlap), or when it
+  // is a piece, smaller than the instance, inside the gate (its covariance says how far a piece
+  // can be off). The rest start instances, the biggest first, so that the pieces of an apple
+  // first seen in this frame join the instance its biggest piece starts.
+  std::vector<std::size_t> left;
   for (std::size_t o = 0; o < observations.size(); ++o) {
-    if (assigned[o] != -1 || !usable[o]) continue;
+    if (assigned[o] == -1 && usable[o]) left.push_back(o);
+  }
+  std::stable_sort(left.begin(), left.end(), [&](std::size_t a, std::size_t b) {
+    return observations[a].radius > observations[b].radius;
+  });
+  for (const std::size_t o : left) {
     const FruitObservation& obs = observations[o];
+    if (FruitInstance* whole = pieceOf(obs)) {
+      fuse(*whole, obs, stamp);
+      assigned[o] = whole->id;
+      continue;
+    }
     FruitInstance inst;
     inst.id = next_id_++;
     inst.position = obs.position;
@@ -81,6 +108,7 @@ std::vector<int> FruitInstanceMap::update(const std::vector<FruitObservation>& o
     inst.observations = 1;
     inst.first_seen = inst.last_seen = stamp;
     inst.confirmed = params_.confirm_observations <= 1;
+    radius_info_[inst.id] = radiusWeight(obs);
     instances_.push_back(inst);
     assigned[o] = inst.id;
   }
@@ -89,21 +117,43 @@ std::vector<int> FruitInstanceMap::update(const std::vector<FruitObservation>& o
   return assigned;
 }
 
+FruitInstance* FruitInstanceMap::pieceOf(const FruitObservation& obs) {
+  FruitInstance* best = nullptr;
+  double best_dist = std::numeric_limits<double>::infinity();
+  for (FruitInstance& inst : instances_) {
+    if (!associable(inst)) continue;
+    const Eigen::Vector3d d = obs.position - inst.position;
+    const double dist = d.norm();
+    bool piece = dist < params_.inside_radii * inst.radius;
+    if (!piece && obs.radius < params_.piece_radii * inst.radius && dist < params_.gate_max_distance) {
+      const Eigen::Matrix3d s = inst.covariance + obs.covariance +
+                                params_.min_sigma * params_.min_sigma * Eigen::Matrix3d::Identity();
+      piece = d.dot(s.ldlt().solve(d)) < params_.gate_chi2;
+    }
+    if (piece && dist < best_dist) {
+      best = &inst;
+      best_dist = dist;
+    }
+  }
+  return best;
+}
+
 void FruitInstanceMap::fuse(FruitInstance& inst, const FruitObservation& obs,
-                            services::Nanoseconds stamp) const {
+                            services::Nanoseconds stamp) {
   const double walk = params_.random_walk * params_.random_walk *
                       std::max(0.0, seconds(stamp - inst.last_seen));
   const Eigen::Matrix3d p = inst.covariance + walk * Eigen::Matrix3d::Identity();
-  const Eigen::Matrix3d k = p * (p + obs.covariance).inverse();
-  inst.position += k * (obs.position - inst.position);
+  const Eigen::Vector3d innovation = obs.position - inst.position;
+  const Eigen::Matrix3d k = robustGain(p, obs.covariance, innovation);
+  inst.position += k * innovation;
   Eigen::Matrix3d pn = (Eigen::Matrix3d::Identity() - k) * p;
-  pn = 0.5 * (pn + pn.transpose());
-  const double floor2 = params_.min_sigma * params_.min_sigma;
-  for (int a = 0; a < 3; ++a) pn(a, a) = std::max(pn(a, a), floor2);
-  inst.covariance = pn;
-  // Radius: running inverse-variance mean, each sighting weighted alike (their sigmas are similar
-  // and a fused radius sigma is not kept).
-  inst.radius += (obs.radius - inst.radius) / static_cast<double>(inst.observations + 1);
+  inst.covariance = 0.5 * (pn + pn.transpose());
+  // Radius: inverse-variance mean, so that pieces of a partly hidden apple (whose radius_sigma
+  // says they are only a lower bound) do not shrink it.
+  double& info = radius_info_[inst.id];
+  const double w = radiusWeight(obs);
+  inst.radius = (info * inst.radius + w * obs.radius) / (info + w);
+  info += w;
   ++inst.observations;
   inst.last_seen = stamp;
   if (inst.observations >= params_.confirm_observations) inst.confirmed = true;
@@ -113,7 +163,9 @@ void FruitInstanceMap::pruneUnconfirmed(services::Nanoseconds stamp) {
   const auto window = static_cast<services::Nanoseconds>(params_.confirm_window * 1e9);
   instances_.erase(std::remove_if(instances_.begin(), instances_.end(),
                                   [&](const FruitInstance& i) {
-                                    return !i.confirmed && stamp - i.last_seen > window;
+                                    const bool drop = !i.confirmed && stamp - i.last_seen > window;
+                                    if (drop) radius_info_.erase(i.id);
+                                    return drop;
                                   }),
                    instances_.end());
 }
@@ -131,17 +183,34 @@ void FruitInstanceMap::mergeDuplicates() {
         ++b;
         continue;
       }
-      const Eigen::Matrix3d k = ia.covariance * (ia.covariance + ib.covariance).inverse();
+      // Robustly, as a sighting: a short track of biased views must not pull a well-seen apple.
+      const Eigen::Matrix3d k = robustGain(ia.covariance, ib.covariance, ib.position - ia.position);
       ia.position += k * (ib.position - ia.position);
-      ia.covariance = (Eigen::Matrix3d::Identity() - k) * ia.covariance;
-      const double wa = ia.observations, wb = ib.observations;
+      const Eigen::Matrix3d pn = (Eigen::Matrix3d::Identity() - k) * ia.covariance;
+      ia.covariance = 0.5 * (pn + pn.transpose());
+      const double wa = radius_info_[ia.id], wb = radius_info_[ib.id];
       ia.radius = (wa * ia.radius + wb * ib.radius) / (wa + wb);
+      radius_info_[ia.id] = wa + wb;
+      radius_info_.erase(ib.id);
       ia.observations += ib.observations;
       ia.first_seen = std::min(ia.first_seen, ib.first_seen);
       ia.last_seen = std::max(ia.last_seen, ib.last_seen);
       instances_.erase(instances_.begin() + static_cast<std::ptrdiff_t>(b));
     }
   }
+}
+
+Eigen::Matrix3d FruitInstanceMap::robustGain(const Eigen::Matrix3d& p, Eigen::Matrix3d r,
+                                             const Eigen::Vector3d& innovation) const {
+  // Robust weighting: a sighting far outside what the two covariances allow (a partly hidden
+  // apple whose disc is a poor guess, a box grown over a neighbour) counts with its covariance
+  // inflated until it sits on the robust threshold (Huber), so a run of them cannot drag the
+  // instance while a genuinely moved apple still pulls it along.
+  const double floor2 = params_.min_sigma * params_.min_sigma;
+  const Eigen::Matrix3d s = p + r + floor2 * Eigen::Matrix3d::Identity();
+  const double m2 = innovation.dot(s.ldlt().solve(innovation));
+  if (m2 > params_.robust_chi2) r *= m2 / params_.robust_chi2;
+  return p * (p + r).inverse();
 }
 
 std::vector<FruitInstance> FruitInstanceMap::confirmed() const {
@@ -176,7 +245,12 @@ bool FruitInstanceMap::markState(int id, FruitState state) {
 void FruitInstanceMap::restore(std::vector<FruitInstance> instances) {
   instances_ = std::move(instances);
   next_id_ = 1;
-  for (const FruitInstance& i : instances_) next_id_ = std::max(next_id_, i.id + 1);
+  radius_info_.clear();
+  for (const FruitInstance& i : instances_) {
+    next_id_ = std::max(next_id_, i.id + 1);
+    // A saved map keeps no radius sigma: each sighting counts as a whole apple's.
+    radius_info_[i.id] = std::max(1, i.observations) / (kRestoredRadiusSigma * kRestoredRadiusSigma);
+  }
 }
 
 }  // namespace dronebee::estimation

@@ -42,6 +42,11 @@ struct DepthCentroidParams {
   double outlier_sigmas = 3.0;
   double center_sigma_px = 0.7;  // disc-centre uncertainty of an unoccluded apple, px
   double radius_sigma_px = 0.7;  // disc-radius uncertainty, px
+  /// Apple-coloured share of the disc of a whole, unhidden apple; less widens both sigmas above.
+  double complete_fill = 0.85;
+  /// m, the smallest apple there is (the paper's 3-6 cm): a smaller sphere fitted to a blob is a
+  /// visible piece of a larger apple, and its sigmas widen by the shortfall.
+  double min_apple_radius = 0.03;
   bool use_color = true;
   AppleColorParams color;
 };

@@ -2,6 +2,7 @@
 // instances, duplicate merging, state marks and the save/load round trip.
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -39,6 +40,7 @@ TEST(FruitInstanceMap, FusionOfRepeatedSightingsBeatsOneAndMatchesTheKalmanBound
   FruitMapParams p;
   p.random_walk = 0.0;
   p.min_sigma = 0.0;
+  p.robust_chi2 = std::numeric_limits<double>::infinity();  // the plain Kalman update
   FruitInstanceMap map(p);
   const double sigma = 0.03;
   for (int f = 0; f < 60; ++f) {
@@ -74,6 +76,74 @@ TEST(FruitInstanceMap, GateKeepsNeighbouringApplesApartAndOneToOnePerFrame) {
   for (const FruitInstance& i : map.confirmed()) {
     EXPECT_LT(std::min((i.position - a).norm(), (i.position - b).norm()), 0.01);
     EXPECT_EQ(i.observations, 30);
+  }
+}
+
+TEST(FruitInstanceMap, FusedEstimateKeepsALongMemoryWithTheDefaultParameters) {
+  // 10 s of 3 cm sightings at 30 Hz: the map must average them all (the pose drift the random
+  // walk stands for is millimetres over such a pass), not just the last few frames.
+  std::mt19937 rng(21);
+  FruitInstanceMap map;
+  const Eigen::Vector3d a(1.8, 0.0, 1.0);
+  double single = 0;
+  const int n = 300;
+  for (int f = 0; f < n; ++f) {
+    const FruitObservation o = observe(a, 0.03, rng, f * kFrame);
+    single += (o.position - a).norm() / n;
+    map.update({o}, f * kFrame);
+  }
+  ASSERT_EQ(map.confirmed().size(), 1u);
+  // A moving average of k frames would leave about single / sqrt(k); all 300 give ~single / 17.
+  EXPECT_LT((map.confirmed()[0].position - a).norm(), single / 6.0);
+}
+
+TEST(FruitInstanceMap, RobustWeightingLimitsTheDragOfARunOfBiasedSightings) {
+  // 5 s of good sightings, then 1 s of sightings 5 cm off that claim 1 cm (an apple sliding
+  // behind the arm: the disc of what shows is a poor guess). With the plain Kalman update they
+  // drag the instance (whose memory is about a second under the default random walk) towards
+  // them; weighted down by how far outside the covariances they fall, markedly less.
+  auto drag = [](double robust_chi2) {
+    std::mt19937 rng(8);
+    FruitMapParams p;
+    p.robust_chi2 = robust_chi2;
+    FruitInstanceMap map(p);
+    const Eigen::Vector3d a(1.8, 0.0, 1.0);
+    int f = 0;
+    for (; f < 150; ++f) map.update({observe(a, 0.01, rng, f * kFrame)}, f * kFrame);
+    for (; f < 180; ++f) map.update({observe(a + Eigen::Vector3d(0, 0.05, 0), 0.01, rng, f * kFrame)}, f * kFrame);
+    EXPECT_EQ(map.confirmed().size(), 1u);
+    return map.confirmed().empty() ? 1.0 : (map.confirmed()[0].position - a).norm();
+  };
+  const double plain = drag(std::numeric_limits<double>::infinity());
+  const double robust = drag(FruitMapParams{}.robust_chi2);
+  EXPECT_GT(plain, 0.025);
+  EXPECT_LT(robust, 0.6 * plain);  // Huber: each weighs chi2_95 / m^2 of a plain sighting
+}
+
+TEST(FruitInstanceMap, SecondPieceOfAnAppleInOneFrameJoinsItsInstance) {
+  // A leaf splits an apple (r 5 cm) into a big blob and a small patch; each frame brings both, and
+  // a neighbouring apple 11 cm away. The patch's sphere (r 1.5 cm) sits 3.5 cm off the centre
+  // with a covariance widened by its shortfall below the smallest apple: it must join its
+  // apple's instance (not start a duplicate) and not shrink its radius; the neighbour stays apart.
+  std::mt19937 rng(13);
+  FruitInstanceMap map;
+  const Eigen::Vector3d a(1.8, 0.0, 1.0), b(1.8, 0.11, 1.0);
+  for (int f = 0; f < 60; ++f) {
+    FruitObservation whole = observe(a, 0.005, rng, f * kFrame, 0.05);
+    whole.radius_sigma = 0.002;
+    FruitObservation patch = observe(a + Eigen::Vector3d(-0.02, -0.025, 0.015), 0.003, rng, f * kFrame, 0.015);
+    patch.covariance = Eigen::Matrix3d::Identity() * 0.02 * 0.02;
+    patch.radius_sigma = 0.017;
+    FruitObservation next = observe(b, 0.005, rng, f * kFrame, 0.05);
+    next.radius_sigma = 0.002;
+    const auto ids = map.update({whole, patch, next}, f * kFrame);
+    EXPECT_EQ(ids[0], ids[1]) << "frame " << f;
+    EXPECT_NE(ids[0], ids[2]) << "frame " << f;
+  }
+  ASSERT_EQ(map.confirmed().size(), 2u);
+  for (const FruitInstance& i : map.confirmed()) {
+    EXPECT_LT(std::min((i.position - a).norm(), (i.position - b).norm()), 0.005);
+    EXPECT_NEAR(i.radius, 0.05, 0.002);
   }
 }
 

@@ -78,6 +78,60 @@ TEST(DepthCentroid, SphereRadiusCorrectionRecoversTheCentreNotTheNearSurface) {
   }
 }
 
+TEST(DepthCentroid, OffAxisSphereHasNoSizeOrDepthBias) {
+  // Far off the optical axis a sphere's image is stretched along the line to the image centre, so
+  // its disc is larger than f tan(alpha); taken as the apple's size that overstates the radius
+  // (and so the centre depth) by several millimetres. Averaged over sub-pixel placements (the
+  // box is quantised to whole pixels) the estimate must be unbiased to a millimetre.
+  const CameraMount m = forwardMount();
+  const DepthCentroid dc(m);
+  for (const Eigen::Vector3d& c0 : {Eigen::Vector3d(0.40, 0.0, 1.3), Eigen::Vector3d(0.30, 0.12, 0.9)}) {
+    const double r = 0.054;
+    Eigen::Vector3d mean_err = Eigen::Vector3d::Zero();
+    double mean_r_err = 0;
+    const int n = 8;
+    for (int k = 0; k < n; ++k) {
+      // Steps of 1/8 px in u and 3/8 px in v, so that the box's quantisation phase varies.
+      const Eigen::Vector3d c = c0 + Eigen::Vector3d(k / 8.0, ((3 * k) % 8) / 8.0, 0) * c0.z() / 307.5;
+      services::FruitDetection det;
+      const auto f = sphereFrame(m.intrinsics, c, r, c.z() + 0.4, 0, nullptr, &det);
+      const auto res = dc.compute(f, det, services::Pose{});
+      ASSERT_TRUE(res);
+      mean_err += (res->center_camera - c) / n;
+      mean_r_err += (res->observation.radius - r) / n;
+    }
+    EXPECT_LT(mean_err.norm(), 0.001) << "centre " << c0.transpose() << " bias " << mean_err.transpose();
+    EXPECT_LT(std::abs(mean_r_err), 0.001) << "centre " << c0.transpose();
+  }
+}
+
+TEST(DepthCentroid, PieceOfAHiddenAppleWidensItsCovariance) {
+  // The same apple, whole and with only a 1 cm-radius patch of it showing (leaves over the rest):
+  // the patch's sphere is too small for any apple, so its centre may be off by the shortfall and
+  // its covariance must say so.
+  const CameraMount m = forwardMount();
+  const DepthCentroid dc(m);
+  const Eigen::Vector3d c(0.05, 0.0, 0.8);
+  services::FruitDetection det;
+  auto f = sphereFrame(m.intrinsics, c, 0.05, 1.2, 0, nullptr, &det);
+  const auto whole = dc.compute(f, det, services::Pose{});
+  ASSERT_TRUE(whole);
+  // A patch 4 px across at the apple's upper left, as the detector would box it.
+  services::FruitDetection piece;
+  piece.x_min = det.x_min + 6, piece.y_min = det.y_min + 6, piece.x_max = piece.x_min + 3, piece.y_max = piece.y_min + 3;
+  piece.center_x = piece.x_min + 1.5, piece.center_y = piece.y_min + 1.5, piece.radius_px = 2.0;
+  piece.confidence = 0.5;
+  const auto part = dc.compute(f, piece, services::Pose{});
+  ASSERT_TRUE(part);
+  EXPECT_LT(part->observation.radius, 0.02);
+  const double err = (part->center_camera - c).norm();
+  const double sigma = std::sqrt(part->covariance_camera.trace());
+  EXPECT_GT(err, 0.02);       // the patch really is a poor view of the apple ...
+  EXPECT_GT(sigma, 0.5 * err);  // ... and the covariance admits it
+  EXPECT_GT(sigma, 3.0 * std::sqrt(whole->covariance_camera.trace()));
+  EXPECT_GT(part->observation.radius_sigma, 0.015);
+}
+
 TEST(DepthCentroid, HolesFlyingPixelsAndBackgroundDoNotPullTheCentre) {
   const CameraMount m = forwardMount();
   const Eigen::Vector3d c(0.0, 0.0, 0.9);
