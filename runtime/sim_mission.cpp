@@ -98,21 +98,16 @@ bt::NodeStatus SimMission::step() {
 
   for (const auto& s : m.simulator.takeImu()) core.addImu(s);
   const double now_s = bt::toSeconds(m.clock->now());
-  // Failure injection (SLAM lost): the sensor's poses never reach the onboard stack.
-  const bool outage = config_.pose_outage_at_s >= 0 && now_s >= config_.pose_outage_at_s &&
-                      now_s < config_.pose_outage_at_s + config_.pose_outage_s;
-  const bool biased = config_.pose_bias_at_s >= 0 && now_s >= config_.pose_bias_at_s;
+  // Failure injection on the sensor link (SLAM lost or drifting, camera link down).
+  const LinkFaults faults = linkFaultsAt(config_, now_s);
   for (auto p : m.simulator.takePoses()) {
-    if (outage) continue;
-    if (biased) p.pose.position.x() += config_.pose_bias_x;  // SLAM drift
+    if (faults.drop_poses) continue;
+    p.pose.position.x() += faults.pose_bias_x;
     core.addPose(p);
   }
   for (const auto& f : m.simulator.takeGripperFeedback()) core.addGripperFeedback(f);
-  // Failure injection (tracker outage): the frames are rendered but never reach perception.
-  auto frames = m.simulator.takeRgbd();
-  const bool camera_out = config_.rgbd_outage_at_s >= 0 && now_s >= config_.rgbd_outage_at_s &&
-                          now_s < config_.rgbd_outage_at_s + config_.rgbd_outage_s;
-  if (!camera_out) core.addRgbd(std::move(frames));
+  auto frames = m.simulator.takeRgbd();  // rendered either way: the simulator's state stays the same
+  if (!faults.drop_frames) core.addRgbd(std::move(frames));
   const auto b = m.simulator.battery();
   m.energy_j += b.voltage * b.current * bt::toSeconds(period);
 

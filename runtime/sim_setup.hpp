@@ -13,6 +13,15 @@ namespace dronebee::runtime {
 /// count, extra wind, turbulence off, stereo on or off; no ground-truth labels).
 sim::SimulatorConfig simulatorConfigFor(const MissionConfig& c);
 
+/// The scenario's failure injection on the sensor link at `now_s` (SimMission and dronebee_sim
+/// apply the same): SLAM lost (poses dropped), SLAM drifting along x, the camera link down.
+struct LinkFaults {
+  bool drop_poses = false;
+  double pose_bias_x = 0.0;  // m, added to every pose's x
+  bool drop_frames = false;
+};
+LinkFaults linkFaultsAt(const MissionConfig& c, double now_s);
+
 OnboardGeometry onboardGeometry(const sim::VehicleParams& vehicle, const sim::SensorParams& sensors);
 
 }  // namespace dronebee::runtime

@@ -100,12 +100,11 @@ int run() {
       pub_imu.publish(dr::toMsg(s));
       ++step.imu;
     }
-    const double now_s = dronebee::bt::toSeconds(t);
-    // Failure injection (SLAM lost): the sensor's poses are not sent.
-    const bool outage = c.pose_outage_at_s >= 0 && now_s >= c.pose_outage_at_s &&
-                        now_s < c.pose_outage_at_s + c.pose_outage_s;
-    for (const auto& p : sim.takePoses()) {
-      if (outage) continue;
+    // Failure injection on the sensor link, as in SimMission (runtime/sim_setup.hpp).
+    const auto faults = dronebee::runtime::linkFaultsAt(c, dronebee::bt::toSeconds(t));
+    for (auto p : sim.takePoses()) {
+      if (faults.drop_poses) continue;
+      p.pose.position.x() += faults.pose_bias_x;
       pub_pose.publish(dr::toMsg(p));
       ++step.poses;
     }
@@ -114,6 +113,7 @@ int run() {
       ++step.gripper_feedback;
     }
     for (const auto& f : sim.takeRgbd()) {
+      if (faults.drop_frames) continue;
       pub_color.publish(dr::toMsg(f.color));
       pub_depth.publish(dr::toMsg(f.depth));
       pub_info.publish(dr::toCameraInfo(intrinsics, f.color.stamp));

@@ -1,7 +1,8 @@
 // dronebee_sim + dronebee_mission over a real master on loopback (CTest's roscore fixture):
 // `roslaunch dronebee_ros harvest.launch apples:=1` flies a one-apple mission in lockstep and ends
 // by itself; a subscriber here sees the mission report, the simulator's truth, and the standard
-// topics on the way. And a simulator with no mission says so and exits instead of hanging.
+// topics on the way; the kill switch topic lands it; and a simulator with no mission says so and
+// exits instead of hanging.
 #include <dronebee_msgs/MissionReport.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/Imu.h>
+#include <std_msgs/Bool.h>
 #include <std_msgs/String.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -84,6 +86,51 @@ TEST(NodePair, OneAppleMissionOverLoopback) {
   EXPECT_LT(std::sqrt(dx * dx + dy * dy + dz * dz), 0.1);
   EXPECT_GT(maps.load(), 10);
   EXPECT_GT(clocks.load(), 1000);
+}
+
+TEST(NodePair, KillSwitchTopicLandsAndDisarms) {
+  // The ground station presses the kill switch (std_msgs/Bool on /dronebee/kill_switch) once the
+  // mission's clock passes 8 s (the first approach): the tree's guard fails, SafeLanding lands.
+  ::ros::NodeHandle nh;
+  auto kill = nh.advertise<std_msgs::Bool>("/dronebee/kill_switch", 1, /*latch=*/true);
+  std::mutex mutex;
+  std::optional<dronebee_msgs::MissionReport> report;
+  geometry_msgs::PoseStamped last_truth;
+  std::atomic<bool> pressed{false};
+  auto s1 = nh.subscribe<dronebee_msgs::MissionReport>("/dronebee/mission_report", 10,
+      [&](const dronebee_msgs::MissionReport::ConstPtr& m) { std::lock_guard<std::mutex> l(mutex); report = *m; });
+  auto s2 = nh.subscribe<geometry_msgs::PoseStamped>("/dronebee/vehicle/true_pose", 10000,
+      [&](const geometry_msgs::PoseStamped::ConstPtr& m) { std::lock_guard<std::mutex> l(mutex); last_truth = *m; });
+  auto s3 = nh.subscribe<rosgraph_msgs::Clock>("/clock", 10000, [&](const rosgraph_msgs::Clock::ConstPtr& m) {
+    if (m->clock.toSec() >= 8.0 && !pressed.exchange(true)) {
+      std_msgs::Bool b;
+      b.data = true;
+      kill.publish(b);
+    }
+  });
+  ::ros::AsyncSpinner spinner(1);
+  spinner.start();
+  test::prepareRosToolEnvironment();
+  const std::string log = test::scratchPath("node_pair_kill.txt");
+  int status = -1;
+  test::capture("timeout 240 roslaunch dronebee_ros harvest.launch apples:=1 >" + log + " 2>&1", &status);
+  const std::string out = test::capture("cat " + log);
+  EXPECT_EQ(status, 0) << out;
+  const ::ros::WallTime deadline = ::ros::WallTime::now() + ::ros::WallDuration(10.0);
+  while (::ros::WallTime::now() < deadline) {
+    {
+      std::lock_guard<std::mutex> l(mutex);
+      if (report) break;
+    }
+    ::ros::WallDuration(0.05).sleep();
+  }
+  ::ros::param::del("/use_sim_time");
+  std::lock_guard<std::mutex> l(mutex);
+  EXPECT_TRUE(pressed.load());
+  ASSERT_TRUE(report.has_value()) << out;
+  EXPECT_EQ(report->outcome, "FAILURE") << report->summary;
+  EXPECT_NE(report->json.find("\"delivered\":0"), std::string::npos) << report->json;
+  EXPECT_LT(last_truth.pose.position.z, 0.45);  // on the ground (the skids' height), disarmed by the tree
 }
 
 TEST(NodePair, SimulatorWithoutMissionReportsAndExits) {
