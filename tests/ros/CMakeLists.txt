@@ -3,9 +3,9 @@
 # private port from a CTest fixture (label ros_master).
 if(NOT TARGET dronebee_ros)
   # ROS 1 was not found: say so in the test list instead of silently having no ROS tests.
-  add_test(NAME test_ros_node_pair COMMAND ${CMAKE_COMMAND} -E echo
-           "SKIPPED: the ROS layer is not built (ROS 1 packages missing; see scripts/install_deps.sh)")
-  set_tests_properties(test_ros_node_pair PROPERTIES LABELS "ros;skipped")
+  add_test(NAME test_ros_node_pair COMMAND sh -c
+           "echo 'SKIPPED: the ROS layer is not built (ROS 1 packages missing; see scripts/install_deps.sh)'; exit 77")
+  set_tests_properties(test_ros_node_pair PROPERTIES LABELS "ros" SKIP_RETURN_CODE 77)
   return()
 endif()
 set(ROS_TEST_DIR ${CMAKE_CURRENT_BINARY_DIR}/scratch)
