@@ -67,7 +67,9 @@ TEST(Review, GraspFailureTimelineAndCause) {
   EXPECT_EQ(r.result, NodeStatus::SUCCESS);
 
   const std::vector<std::string> ids = timelineIds(log, r);
+  // PickFruit tries twice (the second time short of the wood) before it marks the target.
   const std::vector<std::string> first_fruit{"DetectFruit", "SelectTarget", "OpenGripper", "VisualServo", "Grasp",
+                                             "IsGrasped:FAILURE", "Release", "VisualServo", "Grasp",
                                              "IsGrasped:FAILURE", "Release", "MarkTarget", "ReturnToHover"};
   const std::vector<std::string> start{"ArmMotors", "TakeOff", "Hover"};
   ASSERT_GE(ids.size(), 3 + first_fruit.size());
@@ -76,24 +78,33 @@ TEST(Review, GraspFailureTimelineAndCause) {
   EXPECT_EQ(std::vector<std::string>(ids.end() - 4, ids.end()),
             (std::vector<std::string>{"DetectFruit", "SelectTarget:FAILURE", "Land", "Disarm"}));
 
-  ASSERT_EQ(r.failures.size(), 2u);
-  const FailureReport& grasp = r.failures[0];
-  EXPECT_EQ(node(log, grasp.node).id, "IsGrasped");
-  ASSERT_TRUE(grasp.cause.has_value());
-  EXPECT_EQ(grasp.cause->service, "gripper/state");
-  EXPECT_FALSE(grasp.cause->ok);
-  ASSERT_FALSE(grasp.propagated.empty());
-  EXPECT_EQ(node(log, grasp.propagated.front()).name, "grasp_and_deliver");
-  EXPECT_EQ(node(log, r.failures[1].node).id, "SelectTarget");
-  EXPECT_FALSE(r.failures[1].cause.has_value());
+  ASSERT_EQ(r.failures.size(), 3u);  // both tries on the first apple, then "no target left"
+  for (int k = 0; k < 2; ++k) {
+    const FailureReport& grasp = r.failures[static_cast<std::size_t>(k)];
+    EXPECT_EQ(node(log, grasp.node).id, "IsGrasped") << k;
+    ASSERT_TRUE(grasp.cause.has_value()) << k;
+    EXPECT_EQ(grasp.cause->service, "gripper/state");
+    EXPECT_FALSE(grasp.cause->ok);
+    ASSERT_FALSE(grasp.propagated.empty());
+    EXPECT_EQ(node(log, grasp.propagated.front()).name, "grasp_and_deliver");
+  }
+  EXPECT_NE(r.failures[0].node, r.failures[1].node);  // the two tries are two subtree instances
+  EXPECT_EQ(node(log, r.failures[2].node).id, "SelectTarget");
+  EXPECT_FALSE(r.failures[2].cause.has_value());
 
-  // Per-node counts and RUNNING time (mocks: VisualServo runs 3 s on each of the 3 apples).
+  // Per-node counts and RUNNING time (mocks: VisualServo runs 3 s per try: 2 tries on the first
+  // apple, one on each of the other two). Each try is its own node instance in the tree.
+  int servo_runs = 0, servo_successes = 0;
+  bt::Nanoseconds servo_running = 0;
   for (std::size_t i = 0; i < log.tree.nodes.size(); ++i) {
     if (log.tree.nodes[i].id != "VisualServo") continue;
-    EXPECT_EQ(r.stats[i].runs, 3);
-    EXPECT_EQ(r.stats[i].successes, 3);
-    EXPECT_EQ(r.stats[i].running, 3 * 3 * bt::kNanosPerSecond);
+    servo_runs += r.stats[i].runs;
+    servo_successes += r.stats[i].successes;
+    servo_running += r.stats[i].running;
   }
+  EXPECT_EQ(servo_runs, 4);
+  EXPECT_EQ(servo_successes, 4);
+  EXPECT_EQ(servo_running, 4 * 3 * bt::kNanosPerSecond);
   EXPECT_NE(text.str().find("caused by gripper/state(query) -> closed on trellis wood"), std::string::npos);
 }
 
