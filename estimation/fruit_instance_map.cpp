@@ -65,7 +65,7 @@ std::vector<int> FruitInstanceMap::update(const std::vector<FruitObservation>& o
       const double floor2 = params_.min_sigma * params_.min_sigma;
       const Eigen::Matrix3d s = inst.covariance + obs.covariance + (walk + floor2) * Eigen::Matrix3d::Identity();
       const double m2 = d.dot(s.ldlt().solve(d));
-      const bool near = dist < params_.gate_floor_radii * (obs.radius + inst.radius);
+      const bool near = dist < params_.gate_floor_radii * (atLeastAnApple(obs.radius) + atLeastAnApple(inst.radius));
       if (m2 > params_.gate_chi2 && !near) continue;
       // Inside the metric floor, rank by distance alone so a very sure instance is not outbid.
       pairs.emplace_back(near ? std::min(m2, dist * 1e-3) : m2, o, i);
@@ -124,8 +124,9 @@ FruitInstance* FruitInstanceMap::pieceOf(const FruitObservation& obs) {
     if (!associable(inst)) continue;
     const Eigen::Vector3d d = obs.position - inst.position;
     const double dist = d.norm();
-    bool piece = dist < params_.inside_radii * inst.radius;
-    if (!piece && obs.radius < params_.piece_radii * inst.radius && dist < params_.gate_max_distance) {
+    bool piece = dist < params_.inside_radii * atLeastAnApple(inst.radius);
+    if (!piece && obs.radius < params_.piece_radii * atLeastAnApple(inst.radius) &&
+        dist < params_.gate_max_distance) {
       const Eigen::Matrix3d s = inst.covariance + obs.covariance +
                                 params_.min_sigma * params_.min_sigma * Eigen::Matrix3d::Identity();
       piece = d.dot(s.ldlt().solve(d)) < params_.gate_chi2;
@@ -177,7 +178,7 @@ void FruitInstanceMap::mergeDuplicates() {
     for (std::size_t b = a + 1; b < instances_.size();) {
       FruitInstance& ia = instances_[a];
       const FruitInstance& ib = instances_[b];
-      const double limit = params_.merge_radii * (ia.radius + ib.radius);
+      const double limit = params_.merge_radii * (atLeastAnApple(ia.radius) + atLeastAnApple(ib.radius));
       if (!ia.confirmed || !ib.confirmed || !associable(ia) || !associable(ib) ||
           (ia.position - ib.position).norm() >= limit) {
         ++b;
@@ -198,6 +199,12 @@ void FruitInstanceMap::mergeDuplicates() {
       instances_.erase(instances_.begin() + static_cast<std::ptrdiff_t>(b));
     }
   }
+}
+
+double FruitInstanceMap::atLeastAnApple(double radius) const {
+  // Radii fused from pieces of a hidden apple are too small; no apple is smaller than this, so
+  // the distances that tell two apples apart are never shorter than two of the smallest.
+  return std::max(radius, params_.min_apple_radius);
 }
 
 Eigen::Matrix3d FruitInstanceMap::robustGain(const Eigen::Matrix3d& p, Eigen::Matrix3d r,

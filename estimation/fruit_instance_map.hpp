@@ -30,6 +30,7 @@ struct FruitMapParams {
   /// nothing of the pose error shared by all sightings, so a sure instance must still gate its
   /// own apple.
   double min_sigma = 0.005;
+  double min_apple_radius = 0.03;   // m, the smallest apple (paper: 3-6 cm); floors the radii above
   double robust_chi2 = 7.81;        // Mahalanobis^2 (chi^2(3) 95 %) beyond which a sighting is down-weighted
   double merge_radii = 0.9;         // confirmed instances nearer than this x (r_a + r_b) merge
   /// A sighting left without a partner in its frame joins (as another piece of the same apple,
@@ -64,6 +65,7 @@ class FruitInstanceMap {
             services::Nanoseconds stamp);
   /// The instance `obs` is a further piece of (see FruitMapParams::inside_radii), or none.
   services::FruitInstance* pieceOf(const services::FruitObservation& obs);
+  double atLeastAnApple(double radius) const;
   Eigen::Matrix3d robustGain(const Eigen::Matrix3d& p, Eigen::Matrix3d r, const Eigen::Vector3d& innovation) const;
   void pruneUnconfirmed(services::Nanoseconds stamp);
   void mergeDuplicates();

@@ -91,6 +91,7 @@ PerceptionExperimentResult runPerceptionExperiment(const PerceptionExperimentOpt
   std::vector<services::PoseStamped> poses;
   std::map<int, Eigen::Vector3d> truth_sum;
   std::map<int, int> truth_frames;
+  std::map<int, double> truth_sq;
   int frame_index = 0;
 
   auto processFrame = [&](const PendingFrame& pf) {
@@ -162,6 +163,7 @@ PerceptionExperimentResult runPerceptionExperiment(const PerceptionExperimentOpt
       for (const services::AppleTruth& a : pf.apples) {
         if (a.id != g.id) continue;
         truth_sum[a.id] = truth_sum.count(a.id) ? truth_sum[a.id] + a.center : a.center;
+        truth_sq[a.id] += a.center.squaredNorm();
         ++truth_frames[a.id];
       }
     }
@@ -235,12 +237,25 @@ PerceptionExperimentResult runPerceptionExperiment(const PerceptionExperimentOpt
   std::set<int> truth_used;
   std::set<std::size_t> inst_used;
   std::vector<double> map_err;
+  std::vector<Eigen::Vector3d> map_err_vec;
+  double motion_sq = 0;
+  int motion_frames = 0;
   for (const auto& [dist, id, k] : pairs) {
     if (dist > o.map_match_distance || truth_used.count(id) || inst_used.count(k)) continue;
     truth_used.insert(id);
     inst_used.insert(k);
     map_err.push_back(dist);
+    map_err_vec.push_back(inst[k].position - truth[id]);
+    // sum |c|^2 - n |mean|^2 = sum |c - mean|^2
+    motion_sq += std::max(0.0, truth_sq[id] - truth_frames[id] * truth[id].squaredNorm());
+    motion_frames += truth_frames[id];
   }
+  res.apple_motion_rms = motion_frames > 0 ? std::sqrt(motion_sq / motion_frames) : 0.0;
+  for (const Eigen::Vector3d& e : map_err_vec) res.map_common_offset += e / static_cast<double>(map_err_vec.size());
+  std::vector<double> less_offset;
+  for (const Eigen::Vector3d& e : map_err_vec) less_offset.push_back((e - res.map_common_offset).norm());
+  res.map_error_less_offset_mean = mean(less_offset);
+  res.map_error_less_offset_p95 = percentile(less_offset, 0.95);
   res.matched = static_cast<int>(map_err.size());
   res.missed = res.apples_seen - res.matched;
   for (std::size_t k = 0; k < inst.size(); ++k) {

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "perception/experiment/detection_metrics.hpp"
 
 namespace dronebee::perception {
@@ -48,6 +50,13 @@ struct PerceptionExperimentResult {
   int instances = 0;         // confirmed instances
   int matched = 0, duplicates = 0, false_instances = 0, missed = 0;
   double map_error_mean = 0, map_error_p95 = 0, map_error_max = 0;  // m, matched instances
+  /// The error all matched instances share (their mean error vector, m): with the pose sensor,
+  /// mostly its drift, which no fusion of one pass can see; and the error left without it.
+  Eigen::Vector3d map_common_offset = Eigen::Vector3d::Zero();
+  double map_error_less_offset_mean = 0, map_error_less_offset_p95 = 0;
+  /// How far the apples moved while seen (RMS about the mean position the map is scored against,
+  /// m, over the matched apples' frames): whether sway makes that reference ill-defined.
+  double apple_motion_rms = 0;
   std::size_t occupied_voxels = 0;
   std::vector<StageTime> timing;
 };

@@ -33,7 +33,11 @@ void printPerceptionReport(const PerceptionExperimentResult& r, std::ostream& ou
     << r.false_instances << ", missed " << r.missed << "\n";
   s << "  position error: mean " << 100 * r.map_error_mean << " cm, p95 " << 100 * r.map_error_p95
     << " cm, max " << 100 * r.map_error_max << " cm; occupancy " << r.occupied_voxels
-    << " occupied voxels\n\n";
+    << " occupied voxels\n";
+  s << "  shared by all instances (pose drift): [" << 100 * r.map_common_offset.x() << ", "
+    << 100 * r.map_common_offset.y() << ", " << 100 * r.map_common_offset.z() << "] cm; without it: mean "
+    << 100 * r.map_error_less_offset_mean << " cm, p95 " << 100 * r.map_error_less_offset_p95 << " cm\n";
+  s << "  apples moved while seen (RMS about the scored mean position): " << 100 * r.apple_motion_rms << " cm\n\n";
   s << "per-frame time (this machine, one core)  median [ms]  p95 [ms]\n";
   for (const StageTime& t : r.timing) {
     s << "  " << std::left << std::setw(36) << t.stage << std::right << std::setprecision(3)
@@ -70,7 +74,11 @@ void writePerceptionJson(const PerceptionExperimentResult& r, const PerceptionEx
     << ", \"false_instances\": " << r.false_instances << ", \"missed\": " << r.missed
     << ", \"count_error\": " << (r.instances - r.apples_seen) << ", \"position_error_mean_m\": "
     << r.map_error_mean << ", \"position_error_p95_m\": " << r.map_error_p95
-    << ", \"position_error_max_m\": " << r.map_error_max << ", \"occupied_voxels\": " << r.occupied_voxels
+    << ", \"position_error_max_m\": " << r.map_error_max << ", \"common_offset_m\": ["
+    << r.map_common_offset.x() << ", " << r.map_common_offset.y() << ", " << r.map_common_offset.z()
+    << "], \"position_error_less_offset_mean_m\": " << r.map_error_less_offset_mean
+    << ", \"position_error_less_offset_p95_m\": " << r.map_error_less_offset_p95
+    << ", \"apple_motion_rms_m\": " << r.apple_motion_rms << ", \"occupied_voxels\": " << r.occupied_voxels
     << "},\n  \"timing_ms\": {";
   for (std::size_t i = 0; i < r.timing.size(); ++i) {
     f << (i ? ", " : "") << "\"" << r.timing[i].stage << "\": {\"median\": " << r.timing[i].median_ms
