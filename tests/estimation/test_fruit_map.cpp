@@ -147,6 +147,25 @@ TEST(FruitInstanceMap, SecondPieceOfAnAppleInOneFrameJoinsItsInstance) {
   }
 }
 
+TEST(FruitInstanceMap, TwoTracksOfPiecesOfOneHiddenAppleEndAsOne) {
+  // Only pieces of a 4 cm apple ever show (radius estimates 1.2-1.5 cm), first on its left, later
+  // on its right, 4.4 cm apart: their own radii would allow two apples there, but no apple is
+  // smaller than 3 cm, so two instances 4.4 cm apart are one apple.
+  std::mt19937 rng(17);
+  FruitInstanceMap map;
+  const Eigen::Vector3d a(1.8, 0.0, 1.0);
+  auto piece = [&](const Eigen::Vector3d& offset, double radius, int f) {
+    FruitObservation o = observe(a + offset, 0.003, rng, f * kFrame, radius);
+    o.covariance = Eigen::Matrix3d::Identity() * 0.004 * 0.004;  // claims less than it is off
+    o.radius_sigma = 0.015;
+    return o;
+  };
+  int f = 0;
+  for (; f < 20; ++f) map.update({piece({0, -0.022, 0}, 0.012, f)}, f * kFrame);
+  for (; f < 40; ++f) map.update({piece({0, 0.022, 0}, 0.015, f)}, f * kFrame);
+  EXPECT_EQ(map.confirmed().size(), 1u);
+}
+
 TEST(FruitInstanceMap, OutlierBeyondTheGateStartsAnInstanceThatIsPrunedUnconfirmed) {
   std::mt19937 rng(5);
   FruitInstanceMap map;
