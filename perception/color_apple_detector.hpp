@@ -23,7 +23,7 @@ struct ColorDetectorParams {
   double min_confidence = 0.05;
   /// Fragments join when the gap between their boxes is at most this x the union's size and at
   /// least one of them is incomplete (not round on its own).
-  double merge_gap = 0.25;
+  double merge_gap = 0.5;
 };
 
 class ColorAppleDetector : public services::FruitDetector {
