@@ -1,6 +1,7 @@
 #include "actions/hold_standoff.hpp"
 
 #include <cmath>
+#include <optional>
 
 namespace dronebee::actions {
 
@@ -15,6 +16,7 @@ bt::PortsList HoldStandoff::providedPorts() {
                                 "its estimate [s]"),
           bt::InputPort<double>("duration", 30.0, "hold this long, then succeed [s]"),
           bt::InputPort<double>("max_lost", 1.0, "fail when the apple has not been seen for this long [s]"),
+          bt::OutputPort<int>("tracked", "instance id followed last (another when the map split the apple off)"),
           timeoutPort(120.0)};
 }
 
@@ -36,6 +38,7 @@ bt::NodeStatus HoldStandoff::start() {
   velocity_.setZero();
   if (!srv().track(target_)) return fail("target " + std::to_string(target_) + " is not in the map");
   yaw_ = services::yawOf(srv().estimate().state.pose.orientation);
+  setOutput("tracked", target_);
   return update();
 }
 
@@ -55,8 +58,33 @@ void HoldStandoff::updateVelocity(const Eigen::Vector3d& position, bt::Nanosecon
   }
 }
 
+bool HoldStandoff::reacquire(const Eigen::Vector3d& guess) {
+  const bt::Nanoseconds fresh = now() - bt::fromSeconds(kReacquireAfter);
+  std::optional<int> best;
+  double best_d = kReacquireRadius;
+  for (const services::FruitInstance& i : srv().instances()) {
+    if (i.id == target_ || i.last_seen < fresh) continue;
+    if (i.state != services::FruitState::kSeen && i.state != services::FruitState::kTargeted) continue;
+    const double d = (i.position - guess).norm();
+    if (d < best_d) {
+      best_d = d;
+      best = i.id;
+    }
+  }
+  if (!best || !srv().track(*best)) return false;
+  target_ = *best;
+  last_stamp_ = -1;  // the next difference must not span two instances; the velocity carries on
+  setOutput("tracked", target_);
+  return true;
+}
+
 bt::NodeStatus HoldStandoff::update() {
-  const services::TargetEstimate apple = srv().target();
+  services::TargetEstimate apple = srv().target();
+  if (apple.source != services::TargetSource::kNone && apple.stamp >= 0 &&
+      bt::toSeconds(now() - apple.stamp) > kReacquireAfter) {
+    const double age = bt::toSeconds(now() - apple.stamp);
+    if (reacquire(apple.position + velocity_ * age)) apple = srv().target();
+  }
   const std::string id = std::to_string(target_);
   if (apple.source == services::TargetSource::kNone)
     return failSafe("target " + id + " lost: no track and no map estimate");

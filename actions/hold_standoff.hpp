@@ -17,7 +17,11 @@ namespace dronebee::actions {
 /// the starting heading. SUCCESS after `duration` (then it holds position). FAILURE when
 /// perception cannot track the id, when the target is gone (no track and no map estimate), or
 /// when the apple has not been seen (the estimate's stamp) for longer than `max_lost` (until then
-/// it coasts at its last velocity): it holds position. Every exit, halt and timeout
+/// it coasts at its last velocity): it holds position. An instance map built for hanging apples
+/// may leave a moving apple behind (its sightings fall outside the gate and start a new
+/// instance): once the estimate is `kReacquireAfter` old, the leaf follows the confirmed instance
+/// seen since then nearest to where it predicts the apple, within `kReacquireRadius`, and writes
+/// the id it follows to `tracked`. Every exit, halt and timeout
 /// included, stops tracking; halt and timeout hold position.
 class HoldStandoff final : public LeafAction<HoldStandoff> {
  public:
@@ -25,11 +29,16 @@ class HoldStandoff final : public LeafAction<HoldStandoff> {
       "keep the jaw a standoff before a moving tracked apple for a while: position in x, y, z "
       "with the apple's velocity fed forward";
   static constexpr conditions::ServiceSet kServices =
-      conditions::kNeedFlight | conditions::kNeedLocalization | conditions::kNeedPerception;
+      conditions::kNeedFlight | conditions::kNeedLocalization | conditions::kNeedPerception |
+      conditions::kNeedFruitMap;
   /// Time constant of the low-pass on the apple's finite-difference velocity [s].
   static constexpr double kVelocityFilterTau = 0.3;
   /// Sightings further apart than this restart the velocity estimate [s] (at zero).
   static constexpr double kMaxSightingGap = 0.5;
+  /// Estimate age after which another instance may take over [s], and how far from the
+  /// predicted apple it may be [m].
+  static constexpr double kReacquireAfter = 0.2;
+  static constexpr double kReacquireRadius = 0.15;
   using LeafAction::LeafAction;
   static bt::PortsList providedPorts();
 
@@ -40,6 +49,8 @@ class HoldStandoff final : public LeafAction<HoldStandoff> {
 
  private:
   void updateVelocity(const Eigen::Vector3d& position, bt::Nanoseconds stamp);
+  /// Switches to the fresh instance nearest `guess`; false when there is none.
+  bool reacquire(const Eigen::Vector3d& guess);
 
   int target_ = 0;
   double standoff_ = 0.0, below_ = 0.0, lead_ = 0.0, duration_ = 0.0, max_lost_ = 0.0;

@@ -42,6 +42,7 @@
             <input_port name="lead" type="double" default="0">also extrapolate the apple this far ahead at its estimated velocity, for the lag of its estimate [s]</input_port>
             <input_port name="duration" type="double" default="30">hold this long, then succeed [s]</input_port>
             <input_port name="max_lost" type="double" default="1">fail when the apple has not been seen for this long [s]</input_port>
+            <output_port name="tracked" type="int">instance id followed last (another when the map split the apple off)</output_port>
             <input_port name="timeout" type="double" default="120">give up (vehicle left safe) after this long [s]</input_port>
         </Action>
         <Action ID="Hover" description="hold position at an altitude until stable">

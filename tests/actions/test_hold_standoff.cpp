@@ -143,6 +143,51 @@ TEST_F(HoldStandoffTest, AnEstimateThatStopsAdvancingCoastsAtItsLastVelocityThen
   EXPECT_THAT(failureReason("HoldStandoff"), HasSubstr("not seen for more than 1 s"));
 }
 
+TEST_F(HoldStandoffTest, FollowsAFreshInstanceWhenTheMapLeavesTheMovingAppleBehind) {
+  // Instance 4 stopped being updated at t = 0; instance 7, seen just now, is 5 cm further on.
+  bool on_seven = false;
+  ON_CALL(perception, target()).WillByDefault(::testing::Invoke([&] {
+    return on_seven ? appleAt({1.2, 0.05, 1.0}, clock->now()) : appleAt({1.2, 0.0, 1.0}, 0);
+  }));
+  services::FruitInstance seven;
+  seven.id = 7;
+  seven.position = Eigen::Vector3d(1.2, 0.05, 1.0);
+  seven.confirmed = true;
+  ON_CALL(fruit_map, instances(_)).WillByDefault(::testing::Invoke([&](bool) {
+    seven.last_seen = clock->now();
+    return std::vector<services::FruitInstance>{seven};
+  }));
+  EXPECT_CALL(perception, track(4)).WillOnce(Return(true));
+  EXPECT_CALL(perception, track(7)).WillOnce(::testing::DoAll(::testing::Assign(&on_seven, true), Return(true)));
+  build("<HoldStandoff target=\"4\" tracked=\"{followed}\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("followed"), 4);
+  EXPECT_EQ(tickAfter(0.1), NodeStatus::RUNNING);  // 0.1 s old: still instance 4
+  EXPECT_NEAR(last.y.position, 0.0, 1e-12);
+  EXPECT_EQ(tickAfter(0.2), NodeStatus::RUNNING);  // 0.3 s old: instance 7 takes over
+  EXPECT_NEAR(last.y.position, 0.05, 1e-12);
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("followed"), 7);
+}
+
+TEST_F(HoldStandoffTest, DoesNotJumpToAnAppleFarFromThePrediction) {
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.2, 0.0, 1.0}, 0)));
+  services::FruitInstance far;
+  far.id = 7;
+  far.position = Eigen::Vector3d(1.2, 0.30, 1.0);  // another apple, 30 cm away
+  far.confirmed = true;
+  ON_CALL(fruit_map, instances(_)).WillByDefault(::testing::Invoke([&](bool) {
+    far.last_seen = clock->now();
+    return std::vector<services::FruitInstance>{far};
+  }));
+  EXPECT_CALL(perception, track(4)).WillOnce(Return(true));
+  EXPECT_CALL(perception, track(7)).Times(0);
+  build("<HoldStandoff target=\"4\" max_lost=\"1.0\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.5), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.6), NodeStatus::FAILURE);
+  EXPECT_THAT(failureReason("HoldStandoff"), HasSubstr("not seen"));
+}
+
 TEST_F(HoldStandoffTest, FailsAndHoldsWhenTheTargetIsGone) {
   EXPECT_CALL(perception, target())
       .WillOnce(Return(appleAt({1.2, 0.0, 1.0}, 0)))
