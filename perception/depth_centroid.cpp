@@ -143,6 +143,11 @@ std::optional<CentroidResult> DepthCentroid::compute(const services::RgbdFrame& 
   const double dist = sum / inliers;
   const double r = dist * sin_a;
   const double zc = dist * axis.z();
+  if (r > params_.max_apple_radius) {
+    // A red poster far behind the rig, or one box over two apples: no apple is that big.
+    fail(why, "sphere of radius " + std::to_string(r) + " m is too big for an apple");
+    return std::nullopt;
+  }
   // Camera-frame centre and its covariance. Depth: the mean of `inliers` independent pixels, plus
   // the radius uncertainty, which shifts every pixel's correction alike. Lateral: the disc centre,
   // less certain when the blob is not round (partly hidden or cut by the image border).

@@ -47,6 +47,9 @@ struct DepthCentroidParams {
   /// m, the smallest apple there is (the paper's 3-6 cm): a smaller sphere fitted to a blob is a
   /// visible piece of a larger apple, and its sigmas widen by the shortfall.
   double min_apple_radius = 0.03;
+  /// m: a larger sphere is not an apple (the paper's largest is 6 cm; half as much again allows
+  /// for the disc of a large apple seen partly from the side of a neighbour) and gives none.
+  double max_apple_radius = 0.09;
   bool use_color = true;
   AppleColorParams color;
 };

@@ -132,6 +132,20 @@ TEST(DepthCentroid, PieceOfAHiddenAppleWidensItsCovariance) {
   EXPECT_GT(part->observation.radius_sigma, 0.015);
 }
 
+TEST(DepthCentroid, SphereTooBigForAnAppleIsNone) {
+  // A red disc 20 cm across 2.8 m away (a wall poster behind the rig) is no apple.
+  const CameraMount m = forwardMount();
+  const DepthCentroid dc(m);
+  services::FruitDetection det;
+  const auto f = sphereFrame(m.intrinsics, {0.3, 0.1, 2.8}, 0.2, 3.5, 0, nullptr, &det);
+  std::string why;
+  EXPECT_FALSE(dc.compute(f, det, services::Pose{}, nullptr, &why));
+  EXPECT_NE(why.find("too big"), std::string::npos) << why;
+  services::FruitDetection apple;
+  const auto g = sphereFrame(m.intrinsics, {0.3, 0.1, 1.2}, 0.06, 1.6, 0, nullptr, &apple);
+  EXPECT_TRUE(dc.compute(g, apple, services::Pose{}));  // the largest apple still is one
+}
+
 TEST(DepthCentroid, HolesFlyingPixelsAndBackgroundDoNotPullTheCentre) {
   const CameraMount m = forwardMount();
   const Eigen::Vector3d c(0.0, 0.0, 0.9);
