@@ -1,19 +1,26 @@
 // dronebee_sim: the embedded simulator speaking ROS. Publishes /clock (sim time), the IMU, the
-// SLAM-like pose sensor, RGB-D (colour, registered depth, camera info), gripper feedback, battery
-// and the ground-truth pose; takes the attitude/thrust command, arming and the gripper command.
-// Lockstep with dronebee_mission: after each control period it publishes the period's sensor
-// messages and a SimStep saying how many; it steps again only once the mission's ControlStep for
-// that time (and its commands) are in. No answer within ~step_timeout wall seconds: it says so
-// and exits 3 (never hangs). Same config, seed and commands: same run.
+// SLAM-like pose sensor, RGB-D (colour, registered depth, camera info), gripper feedback, battery,
+// the ground-truth pose and, every period, the ground truth the mission's report needs
+// (dronebee_msgs/SimTruth); takes the attitude/thrust command, arming and the gripper command.
+// ~lockstep true: after each control period it publishes the period's sensor messages and a
+// SimStep saying how many; it steps again only once the mission's ControlStep for that time (and
+// its commands) are in. Same config, seed and commands: same run. ~lockstep false (free-running,
+// the default): it steps at ~rate simulated seconds per wall second (1 = real time, 0 = as fast
+// as it can) without waiting for anyone, holding the last command it received, as a vehicle
+// would; it stops on the mission's done ControlStep, a crash, or 5 s of sim time past the time
+// limit. Either way it first waits for a mission to connect (~connect_timeout), and it never
+// hangs: no answer within ~step_timeout wall seconds (lockstep) and it says so and exits 3.
 #include <dronebee_msgs/AttitudeCommand.h>
 #include <dronebee_msgs/ControlStep.h>
 #include <dronebee_msgs/SimStep.h>
+#include <dronebee_msgs/SimTruth.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
 
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <optional>
 
@@ -32,6 +39,7 @@ struct Inbox {
   std::deque<dronebee_msgs::ControlStep> steps;
   std::deque<dronebee_msgs::AttitudeCommand> commands;
   std::deque<double> gripper;
+  bool done = false;  // a ControlStep with done arrived (free-running)
 };
 
 std::string crashOf(const dronebee::services::VehicleState& truth) {
@@ -39,6 +47,48 @@ std::string crashOf(const dronebee::services::VehicleState& truth) {
   if (truth.pose.position.z() < -0.2) return "crash: below the floor";
   if (tilt > 1.3) return "crash: tilted " + std::to_string(static_cast<int>(tilt * 57.3)) + " deg";
   return "";
+}
+
+// The next two are runtime/sim_mission.cpp's (private there): the report's grasp kind and the
+// description of a miss must read the same from both.
+const char* graspName(dronebee::services::GraspKind k) {
+  switch (k) {
+    case dronebee::services::GraspKind::kFull: return "full";
+    case dronebee::services::GraspKind::kPartial: return "partial";
+    case dronebee::services::GraspKind::kTrellis: return "trellis";
+    case dronebee::services::GraspKind::kNone: return "none";
+  }
+  return "none";
+}
+
+std::string describeMiss(const dronebee::sim::Simulator& simulator) {
+  const auto truth = simulator.groundTruth();
+  const Eigen::Vector3d jaw = simulator.gripper().jaw_center;
+  double best = 1e9;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  for (const auto& a : simulator.apples()) {
+    if (a.status != dronebee::services::AppleStatus::kOnStem && a.status != dronebee::services::AppleStatus::kGripped)
+      continue;
+    const double d = (a.center - jaw).norm();
+    if (d < best) {
+      best = d;
+      offset = truth.pose.orientation.conjugate() * (a.center - jaw);
+    }
+  }
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "nearest apple %.3f m from the jaw (x %+.3f, y %+.3f, z %+.3f)", best, offset.x(),
+                offset.y(), offset.z());
+  return buf;
+}
+
+/// Processes callbacks until the wall clock reaches `until` (free-running pace).
+void spinUntilWall(const ::ros::WallTime& until) {
+  while (::ros::ok()) {
+    const ::ros::WallTime now = ::ros::WallTime::now();
+    if (now >= until) return;
+    const ::ros::WallDuration left = until - now;
+    ::ros::getGlobalCallbackQueue()->callAvailable(std::min(left, ::ros::WallDuration(0.002)));
+  }
 }
 
 int run() {
@@ -59,13 +109,18 @@ int run() {
   auto pub_feedback = nh.advertise<dronebee_msgs::GripperFeedback>(dr::topics::kGripperFeedback, 1000);
   auto pub_battery = nh.advertise<sensor_msgs::BatteryState>(dr::topics::kBattery, 1000);
   auto pub_truth = nh.advertise<geometry_msgs::PoseStamped>(dr::topics::kTruePose, 1000);
+  auto pub_period_truth = nh.advertise<dronebee_msgs::SimTruth>(dr::topics::kSimPeriodTruth, 1000);
   auto pub_step = nh.advertise<dronebee_msgs::SimStep>(dr::topics::kSimStep, 1000);
   auto pub_sim_truth = nh.advertise<std_msgs::String>(dr::topics::kSimTruth, 1, /*latch=*/true);
 
   Inbox in;
   const auto hints = ::ros::TransportHints().tcpNoDelay();
   auto sub_step = nh.subscribe<dronebee_msgs::ControlStep>(
-      dr::topics::kControlStep, 1000, [&](const dronebee_msgs::ControlStep::ConstPtr& m) { in.steps.push_back(*m); },
+      dr::topics::kControlStep, 1000,
+      [&](const dronebee_msgs::ControlStep::ConstPtr& m) {
+        in.steps.push_back(*m);
+        in.done = in.done || m->done;
+      },
       ::ros::VoidConstPtr(), hints);
   auto sub_cmd = nh.subscribe<dronebee_msgs::AttitudeCommand>(
       dr::topics::kAttitudeCommand, 1000,
@@ -75,9 +130,10 @@ int run() {
       dr::topics::kGripperCommand, 1000, [&](const std_msgs::Float64::ConstPtr& m) { in.gripper.push_back(m->data); },
       ::ros::VoidConstPtr(), hints);
 
-  // Every sensor topic must reach the mission before the first step, or the counts never match.
-  const std::vector<::ros::Publisher*> sensors{&pub_imu, &pub_pose, &pub_color, &pub_depth, &pub_feedback,
-                                               &pub_battery, &pub_step};
+  // Lockstep: every sensor topic must reach the mission before the first step, or the counts
+  // never match. Free-running: the mission's first seconds are not lost either.
+  std::vector<::ros::Publisher*> sensors{&pub_imu, &pub_pose, &pub_color, &pub_depth, &pub_feedback, &pub_battery};
+  if (nm.lockstep) sensors.push_back(&pub_step);
   auto connected = [&] {
     for (auto* p : sensors)
       if (p->getNumSubscribers() < 1) return false;
@@ -89,10 +145,30 @@ int run() {
     ROS_ERROR("dronebee_sim: no dronebee_mission connected within %.0f s (wall)", connect_timeout);
     return 3;
   }
-  ROS_INFO("dronebee_sim: mission connected; seed %llu, %s", static_cast<unsigned long long>(c.seed),
-           c.world.c_str());
+  ROS_INFO("dronebee_sim: mission connected; seed %llu, %s, %s", static_cast<unsigned long long>(c.seed),
+           c.world.c_str(), nm.lockstep ? "lockstep" : ("free-running at rate " + std::to_string(nm.rate)).c_str());
 
   std::string crash;
+  const double soc0 = sim.battery().state_of_charge;
+  double energy_j = 0;
+  auto truthNow = [&](Nanoseconds t) {
+    dronebee_msgs::SimTruth m;
+    m.stamp = dr::toRosTime(t);
+    const auto g = sim.gripper();
+    m.grasp = graspName(g.grasp);
+    m.grasp_apple = g.apple_id;
+    m.miss = describeMiss(sim);
+    for (const auto& a : sim.apples()) {
+      ++m.apples_in_world;
+      m.delivered += a.status == dronebee::services::AppleStatus::kDelivered;
+      m.dropped += a.status == dronebee::services::AppleStatus::kDropped;
+    }
+    m.energy_wh = energy_j / 3600.0;
+    m.battery_start = soc0;
+    m.battery_end = sim.battery().state_of_charge;
+    m.crash = crash;
+    return m;
+  };
   auto publishPeriod = [&](Nanoseconds t) {
     dronebee_msgs::SimStep step;
     step.stamp = dr::toRosTime(t);
@@ -121,18 +197,38 @@ int run() {
     }
     pub_battery.publish(dr::toMsg(sim.battery()));
     step.battery = 1;
+    pub_period_truth.publish(truthNow(t));
+    step.truth = 1;
     const auto truth = sim.groundTruth();
     pub_truth.publish(dr::toPoseMsg(t, truth.pose));
     rosgraph_msgs::Clock clk;
     clk.clock = dr::toRosTime(t);
     pub_clock.publish(clk);
     step.crash = crash;
-    pub_step.publish(step);
+    if (nm.lockstep) pub_step.publish(step);
+  };
+  // Same order as SimMission: attitude command, gripper target, then arming.
+  auto apply = [&](const dronebee_msgs::AttitudeCommand& cmd, std::uint32_t gripper_commands) {
+    if (cmd.valid) sim.setCommand(dr::fromMsg(cmd));
+    for (std::uint32_t i = 0; i < gripper_commands && !in.gripper.empty(); ++i) {
+      sim.setGripperTarget(in.gripper.front());
+      in.gripper.pop_front();
+    }
+    sim.setArmed(cmd.armed);
+  };
+  auto advance = [&] {
+    sim.step(period);
+    const auto b = sim.battery();
+    energy_j += b.voltage * b.current * dronebee::bt::toSeconds(period);
+    crash = crashOf(sim.groundTruth());
+    publishPeriod(clock->now());
   };
 
   publishPeriod(clock->now());
   int rc = 0;
-  while (::ros::ok()) {
+  const ::ros::WallTime wall0 = ::ros::WallTime::now();
+  std::uint64_t commands_applied = 0;
+  while (::ros::ok() && nm.lockstep) {
     const Nanoseconds t = clock->now();
     // The mission's answer for this period: its ControlStep, the command stamped t, its gripper commands.
     auto answered = [&] {
@@ -143,40 +239,47 @@ int run() {
     };
     if (!dr::spinUntil(answered, nm.step_timeout_s)) {
       if (!::ros::ok()) break;
-      ROS_ERROR("dronebee_sim: no ControlStep/command for t = %.3f s within %.1f s (wall); stopping",
+      ROS_ERROR("dronebee_sim: no ControlStep/command for t = %.3f s within %.1f s (wall); stopping "
+                "(is dronebee_mission in lockstep too? ~lockstep)",
                 dronebee::bt::toSeconds(t), nm.step_timeout_s);
       rc = 3;
       break;
     }
     const dronebee_msgs::ControlStep step = in.steps.front();
     in.steps.pop_front();
-    const dronebee_msgs::AttitudeCommand cmd = in.commands.front();
+    apply(in.commands.front(), step.gripper_commands);
     in.commands.pop_front();
-    // Same order as SimMission: attitude command, gripper target, then arming.
-    if (cmd.valid) sim.setCommand(dr::fromMsg(cmd));
-    for (std::uint32_t i = 0; i < step.gripper_commands; ++i) {
-      sim.setGripperTarget(in.gripper.front());
-      in.gripper.pop_front();
-    }
-    sim.setArmed(cmd.armed);
+    ++commands_applied;
     if (step.done || !crash.empty()) break;
-    sim.step(period);
-    crash = crashOf(sim.groundTruth());
-    publishPeriod(clock->now());
+    advance();
   }
+  while (::ros::ok() && !nm.lockstep) {
+    // Whatever the mission sent by now, in the order it came; the autopilot holds the last one.
+    ::ros::getGlobalCallbackQueue()->callAvailable(::ros::WallDuration(0));
+    for (; !in.commands.empty(); in.commands.pop_front(), ++commands_applied) apply(in.commands.front(), 0);
+    for (; !in.gripper.empty(); in.gripper.pop_front()) sim.setGripperTarget(in.gripper.front());
+    if (in.done || !crash.empty()) break;
+    if (dronebee::bt::toSeconds(clock->now()) > c.time_limit_s + 5.0) {
+      ROS_ERROR("dronebee_sim: %.1f s simulated, past the time limit, and no mission said done; stopping",
+                dronebee::bt::toSeconds(clock->now()));
+      rc = 3;
+      break;
+    }
+    advance();
+    if (nm.rate > 0) spinUntilWall(wall0 + ::ros::WallDuration(dronebee::bt::toSeconds(clock->now()) / nm.rate));
+  }
+  const double wall_s = (::ros::WallTime::now() - wall0).toSec();
 
-  int delivered = 0, dropped = 0, apples = 0;
-  for (const auto& a : sim.apples()) {
-    ++apples;
-    delivered += a.status == dronebee::services::AppleStatus::kDelivered;
-    dropped += a.status == dronebee::services::AppleStatus::kDropped;
-  }
+  const auto end = truthNow(clock->now());
   std_msgs::String truth;
   truth.data = "{\"sim_time_s\":" + std::to_string(dronebee::bt::toSeconds(clock->now())) +
-               ",\"apples_in_world\":" + std::to_string(apples) + ",\"delivered\":" + std::to_string(delivered) +
-               ",\"dropped\":" + std::to_string(dropped) + ",\"crash\":\"" + crash + "\"}";
+               ",\"apples_in_world\":" + std::to_string(end.apples_in_world) +
+               ",\"delivered\":" + std::to_string(end.delivered) + ",\"dropped\":" + std::to_string(end.dropped) +
+               ",\"energy_wh\":" + std::to_string(end.energy_wh) + ",\"crash\":\"" + crash + "\"}";
   pub_sim_truth.publish(truth);
-  ROS_INFO("dronebee_sim: stopped at %.2f s simulated: %s", dronebee::bt::toSeconds(clock->now()), truth.data.c_str());
+  ROS_INFO("dronebee_sim: stopped at %.2f s simulated after %.2f s wall, %llu commands applied: %s",
+           dronebee::bt::toSeconds(clock->now()), wall_s, static_cast<unsigned long long>(commands_applied),
+           truth.data.c_str());
   // Let the latched truth reach its subscribers, and the mission end first (it publishes its
   // report after its last step): wait until its ControlStep publisher is gone, at most 5 s.
   dr::spinUntil([&] { return sub_step.getNumPublishers() == 0; }, 5.0);

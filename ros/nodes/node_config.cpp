@@ -36,6 +36,9 @@ NodeMission loadNodeMission(const ::ros::NodeHandle& nh) {
   if (nh.getParam("time_limit", d)) c.time_limit_s = d;
   if (nh.getParam("kill_switch_at", d)) c.kill_switch_at_s = d;
   nh.getParam("step_timeout", n.step_timeout_s);
+  nh.getParam("lockstep", n.lockstep);
+  nh.getParam("rate", n.rate);
+  if (!(n.rate >= 0)) throw std::runtime_error("~rate must be >= 0 (0: as fast as possible)");
   return n;
 }
 

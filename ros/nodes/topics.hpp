@@ -14,6 +14,7 @@ inline constexpr const char* kBattery = "/dronebee/battery";                 // 
 inline constexpr const char* kTruePose = "/dronebee/vehicle/true_pose";      // geometry_msgs/PoseStamped (ground truth)
 inline constexpr const char* kSimStep = "/dronebee/sim/step";                // dronebee_msgs/SimStep (lockstep)
 inline constexpr const char* kSimTruth = "/dronebee/sim/truth";              // std_msgs/String JSON, latched, at the end
+inline constexpr const char* kSimPeriodTruth = "/dronebee/sim/period_truth"; // dronebee_msgs/SimTruth, every period
 
 // dronebee_mission -> dronebee_sim (commands)
 inline constexpr const char* kAttitudeCommand = "/dronebee/command/attitude";  // dronebee_msgs/AttitudeCommand

@@ -1,8 +1,10 @@
 // dronebee_sim + dronebee_mission over a real master on loopback (CTest's roscore fixture):
 // `roslaunch dronebee_ros harvest.launch apples:=1` flies a one-apple mission in lockstep and ends
-// by itself; a subscriber here sees the mission report, the simulator's truth, and the standard
-// topics on the way; the kill switch topic lands it; and a simulator with no mission says so and
-// exits instead of hanging.
+// by itself, with the report SimMission gives (the simulator's truth merged in: grasp kinds, the
+// rig); a subscriber here sees the mission report, the simulator's truth, and the standard topics
+// on the way; the kill switch topic lands it; free-running (lockstep:=false, the mission on
+// /clock as on the drone) the pair still flies the mission to its end; and a simulator with no
+// mission says so and exits instead of hanging.
 #include <dronebee_msgs/MissionReport.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
@@ -16,7 +18,10 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <future>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
 #include "runtime/sim_mission.hpp"
@@ -24,6 +29,23 @@
 
 namespace dronebee::ros {
 namespace {
+
+/// A number of a flat JSON object ("key":value), NaN when absent.
+double jsonNumber(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\":");
+  if (at == std::string::npos) return std::nan("");
+  return std::strtod(json.c_str() + at + key.size() + 3, nullptr);
+}
+
+/// The harvest summary without its first line (outcome, simulated and wall time) and the flight
+/// line (energy and battery, compared as numbers): what must match between two runs of a mission.
+std::string summaryBody(const std::string& summary) {
+  std::istringstream in(summary);
+  std::string line, body;
+  while (std::getline(in, line))
+    if (line.rfind("outcome", 0) != 0 && line.rfind("flight", 0) != 0) body += line + "\n";
+  return body;
+}
 
 TEST(NodePair, OneAppleMissionOverLoopback) {
   ::ros::NodeHandle nh;
@@ -47,6 +69,14 @@ TEST(NodePair, OneAppleMissionOverLoopback) {
   auto s7 = nh.subscribe<rosgraph_msgs::Clock>("/clock", 10000, [&](const rosgraph_msgs::Clock::ConstPtr&) { ++clocks; });
   ::ros::AsyncSpinner spinner(1);
   spinner.start();
+
+  // The same mission in one process (what `dronebee run --apples 1` flies), meanwhile.
+  auto in_process = std::async(std::launch::async, [] {
+    auto config = runtime::loadMissionConfig(std::string(DRONEBEE_SOURCE_DIR) + "/configs/missions/harvest_sim.yaml");
+    config.apple_count = 1;
+    runtime::SimMission mission(config);
+    return mission.run();
+  });
 
   test::prepareRosToolEnvironment();
   const std::string log = test::scratchPath("node_pair_launch.txt");
@@ -86,6 +116,22 @@ TEST(NodePair, OneAppleMissionOverLoopback) {
   EXPECT_LT(std::sqrt(dx * dx + dy * dy + dz * dz), 0.1);
   EXPECT_GT(maps.load(), 10);
   EXPECT_GT(clocks.load(), 1000);
+
+  // Lockstep with the simulator's truth merged in, the pair's report is SimMission's: the rig,
+  // detections, attempts with their times, grasp kinds and misses, delivered, dropped, the
+  // localization notes; flight time exact, energy to one period's draw (the simulator steps once
+  // more after the last control period in one process).
+  const runtime::MissionReport ref = in_process.get();
+  std::ostringstream ref_summary;
+  ref.print(ref_summary);
+  EXPECT_EQ(report->outcome, ref.outcome);
+  EXPECT_EQ(summaryBody(report->summary), summaryBody(ref_summary.str())) << report->summary << ref_summary.str();
+  EXPECT_NE(report->summary.find("1 in the rig"), std::string::npos) << report->summary;
+  ASSERT_GE(ref.attempts.size(), 1u);
+  EXPECT_NE(ref.attempts.front().grasp, "");
+  EXPECT_NEAR(jsonNumber(report->json, "flight_time_s"), ref.flight_time_s, 1e-9);
+  EXPECT_NEAR(jsonNumber(report->json, "energy_wh"), ref.energy_wh, 0.01);
+  EXPECT_NEAR(jsonNumber(report->json, "battery_end"), ref.battery_end, 1e-3);
 }
 
 TEST(NodePair, KillSwitchTopicLandsAndDisarms) {
@@ -131,6 +177,65 @@ TEST(NodePair, KillSwitchTopicLandsAndDisarms) {
   EXPECT_EQ(report->outcome, "FAILURE") << report->summary;
   EXPECT_NE(report->json.find("\"delivered\":0"), std::string::npos) << report->json;
   EXPECT_LT(last_truth.pose.position.z, 0.45);  // on the ground (the skids' height), disarmed by the tree
+}
+
+TEST(NodePair, FreeRunningPairFliesTheMissionToItsEnd) {
+  // lockstep:=false: the simulator steps at real time whatever the mission does, holding its last
+  // command; the mission runs a control period every 10 ms of /clock on whatever has arrived.
+  // Not deterministic (it depends on scheduling), so the outcome is checked loosely: the tree ends
+  // by itself (no time limit, no crash, no lost clock), the vehicle flew and ends on the ground,
+  // and the report carries the simulator's truth (the rig, every attempt's grasp kind, delivered
+  // and dropped as the simulator's final truth has them).
+  ::ros::NodeHandle nh;
+  std::mutex mutex;
+  std::optional<dronebee_msgs::MissionReport> report;
+  std::optional<std::string> truth;
+  geometry_msgs::PoseStamped last_truth;
+  double max_z = 0;
+  auto s1 = nh.subscribe<dronebee_msgs::MissionReport>("/dronebee/mission_report", 10,
+      [&](const dronebee_msgs::MissionReport::ConstPtr& m) { std::lock_guard<std::mutex> l(mutex); report = *m; });
+  auto s2 = nh.subscribe<std_msgs::String>("/dronebee/sim/truth", 10,
+      [&](const std_msgs::String::ConstPtr& m) { std::lock_guard<std::mutex> l(mutex); truth = m->data; });
+  auto s3 = nh.subscribe<geometry_msgs::PoseStamped>("/dronebee/vehicle/true_pose", 10000,
+      [&](const geometry_msgs::PoseStamped::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(mutex);
+        last_truth = *m;
+        max_z = std::max(max_z, m->pose.position.z);
+      });
+  ::ros::AsyncSpinner spinner(1);
+  spinner.start();
+  test::prepareRosToolEnvironment();
+  const std::string log = test::scratchPath("node_pair_free.txt");
+  int status = -1;
+  test::capture("timeout 240 roslaunch dronebee_ros harvest.launch apples:=1 lockstep:=false >" + log + " 2>&1",
+                &status);
+  const std::string out = test::capture("cat " + log);
+  EXPECT_EQ(status, 0) << out;
+  const ::ros::WallTime deadline = ::ros::WallTime::now() + ::ros::WallDuration(10.0);
+  while (::ros::WallTime::now() < deadline) {
+    {
+      std::lock_guard<std::mutex> l(mutex);
+      if (report && truth) break;
+    }
+    ::ros::WallDuration(0.05).sleep();
+  }
+  ::ros::param::del("/use_sim_time");
+  std::lock_guard<std::mutex> l(mutex);
+  EXPECT_NE(out.find("free-running on /clock time"), std::string::npos) << out;
+  ASSERT_TRUE(report.has_value()) << out;
+  EXPECT_TRUE(report->outcome == "SUCCESS" || report->outcome == "FAILURE") << report->summary;
+  EXPECT_NE(report->summary.find("1 in the rig"), std::string::npos) << report->summary;
+  EXPECT_GE(jsonNumber(report->json, "attempted"), 1) << report->summary;
+  EXPECT_EQ(report->json.find("\"grasp\":\"\""), std::string::npos) << report->summary;  // every kind known
+  EXPECT_GT(jsonNumber(report->json, "flight_time_s"), 5.0) << report->summary;
+  EXPECT_GT(jsonNumber(report->json, "energy_wh"), 0.5) << report->summary;
+  ASSERT_TRUE(truth.has_value()) << out;
+  EXPECT_NE(truth->find("\"crash\":\"\""), std::string::npos) << *truth;
+  EXPECT_EQ(jsonNumber(*truth, "delivered"), jsonNumber(report->json, "delivered")) << *truth << report->json;
+  EXPECT_EQ(jsonNumber(*truth, "dropped"), jsonNumber(report->json, "dropped")) << *truth << report->json;
+  EXPECT_GT(max_z, 0.8);                        // it flew
+  EXPECT_LT(last_truth.pose.position.z, 0.45);  // and landed
+  std::printf("free-running pair: %s\n%s\n", report->summary.c_str(), truth->c_str());
 }
 
 TEST(NodePair, SimulatorWithoutMissionReportsAndExits) {

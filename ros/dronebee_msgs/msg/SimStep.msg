@@ -7,4 +7,5 @@ uint32 poses             # geometry_msgs/PoseWithCovarianceStamped of the SLAM-l
 uint32 gripper_feedback  # dronebee_msgs/GripperFeedback
 uint32 rgbd              # frames: one sensor_msgs/Image each on color and depth
 uint32 battery           # sensor_msgs/BatteryState
+uint32 truth             # dronebee_msgs/SimTruth (ground truth for the report)
 string crash             # non-empty: the vehicle crashed ("crash: ..."), the simulator stops
