@@ -35,6 +35,7 @@ bt::NodeStatus HoldStandoff::start() {
   duration_ = *duration;
   max_lost_ = *max_lost;
   last_stamp_ = -1;
+  seen_stamp_ = -1;
   velocity_.setZero();
   if (!srv().track(target_)) return fail("target " + std::to_string(target_) + " is not in the map");
   yaw_ = services::yawOf(srv().estimate().state.pose.orientation);
@@ -80,10 +81,16 @@ bool HoldStandoff::reacquire(const Eigen::Vector3d& guess) {
 
 bt::NodeStatus HoldStandoff::update() {
   services::TargetEstimate apple = srv().target();
-  if (apple.source != services::TargetSource::kNone && apple.stamp >= 0 &&
-      bt::toSeconds(now() - apple.stamp) > kReacquireAfter) {
-    const double age = bt::toSeconds(now() - apple.stamp);
-    if (reacquire(apple.position + velocity_ * age)) apple = srv().target();
+  // Stale, or gone from the map (merged into another instance, say): look for the apple where
+  // the last sighting and its velocity put it now.
+  const bool gone = apple.source == services::TargetSource::kNone;
+  if ((gone || (apple.stamp >= 0 && bt::toSeconds(now() - apple.stamp) > kReacquireAfter)) && seen_stamp_ >= 0) {
+    const Eigen::Vector3d guess = seen_position_ + velocity_ * bt::toSeconds(now() - seen_stamp_);
+    if (reacquire(guess)) apple = srv().target();
+  }
+  if (apple.source != services::TargetSource::kNone && apple.stamp >= 0) {
+    seen_position_ = apple.position;
+    seen_stamp_ = apple.stamp;
   }
   const std::string id = std::to_string(target_);
   if (apple.source == services::TargetSource::kNone)

@@ -19,7 +19,8 @@ namespace dronebee::actions {
 /// when the apple has not been seen (the estimate's stamp) for longer than `max_lost` (until then
 /// it coasts at its last velocity): it holds position. An instance map built for hanging apples
 /// may leave a moving apple behind (its sightings fall outside the gate and start a new
-/// instance): once the estimate is `kReacquireAfter` old, the leaf follows the confirmed instance
+/// instance, which may later merge away): once the estimate is `kReacquireAfter` old, or gone,
+/// the leaf follows the confirmed instance
 /// seen since then nearest to where it predicts the apple, within `kReacquireRadius`, and writes
 /// the id it follows to `tracked`. Every exit, halt and timeout
 /// included, stops tracking; halt and timeout hold position.
@@ -58,6 +59,8 @@ class HoldStandoff final : public LeafAction<HoldStandoff> {
   bt::Nanoseconds last_stamp_ = -1;
   Eigen::Vector3d last_position_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();
+  bt::Nanoseconds seen_stamp_ = -1;  // the last sighting, whichever instance it came from
+  Eigen::Vector3d seen_position_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace dronebee::actions

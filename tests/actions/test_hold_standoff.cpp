@@ -169,6 +169,29 @@ TEST_F(HoldStandoffTest, FollowsAFreshInstanceWhenTheMapLeavesTheMovingAppleBehi
   EXPECT_EQ(tree.rootBlackboard()->get<int>("followed"), 7);
 }
 
+TEST_F(HoldStandoffTest, FollowsAFreshInstanceWhenItsOwnIsGoneFromTheMap) {
+  bool on_seven = false;
+  EXPECT_CALL(perception, target())
+      .WillOnce(Return(appleAt({1.2, 0.0, 1.0}, 0)))
+      .WillOnce(Return(services::TargetEstimate{}))  // merged away
+      .WillRepeatedly(::testing::Invoke([&] { return appleAt({1.2, 0.02, 1.0}, clock->now()); }));
+  services::FruitInstance seven;
+  seven.id = 7;
+  seven.position = Eigen::Vector3d(1.2, 0.02, 1.0);
+  seven.confirmed = true;
+  ON_CALL(fruit_map, instances(_)).WillByDefault(::testing::Invoke([&](bool) {
+    seven.last_seen = clock->now();
+    return std::vector<services::FruitInstance>{seven};
+  }));
+  EXPECT_CALL(perception, track(4)).WillOnce(Return(true));
+  EXPECT_CALL(perception, track(7)).WillOnce(::testing::DoAll(::testing::Assign(&on_seven, true), Return(true)));
+  build("<HoldStandoff target=\"4\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
+  EXPECT_TRUE(on_seven);
+  EXPECT_NEAR(last.y.position, 0.02, 1e-12);
+}
+
 TEST_F(HoldStandoffTest, DoesNotJumpToAnAppleFarFromThePrediction) {
   ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.2, 0.0, 1.0}, 0)));
   services::FruitInstance far;
