@@ -239,6 +239,33 @@ void statsJson(std::ostream& j, const DeviationStats& s) {
 }
 }  // namespace
 
+std::string servoToCsv(const std::vector<ServoTrial>& trials, const std::vector<ServoGroup>& groups) {
+  std::ostringstream c;
+  c << "row,axis,seed,trials,failed,samples,x_mean_cm,x_std_cm,x_max_cm,y_mean_cm,y_std_cm,y_max_cm,z_mean_cm,z_std_cm,"
+       "z_max_cm,yaw_mean_deg,yaw_std_deg,yaw_max_deg,track_lost_s,error\n";
+  auto figures = [&c](const DeviationStats& s) {
+    const Eigen::Vector3d m = 100 * s.mean(), d = 100 * s.stdev(), mx = 100 * s.max;
+    c << s.n;
+    for (int i = 0; i < 3; ++i) c << "," << m[i] << "," << d[i] << "," << mx[i];
+    c << "," << s.yawMean() * 180 / M_PI << "," << s.yawStdev() * 180 / M_PI << "," << s.yaw_max * 180 / M_PI;
+  };
+  for (const auto& t : trials) {
+    c << "trial," << t.axis << "," << t.seed << ",1," << (t.error.empty() ? 0 : 1) << ",";
+    figures(t.stats);
+    std::string why = t.error;
+    for (char& ch : why)
+      if (ch == ',' || ch == '"' || ch == '\n') ch = ' ';
+    c << "," << t.track_lost_s << "," << why << "\n";
+  }
+  for (const auto& g : groups) {
+    c << "group," << (g.group == "all" ? std::string("all") : g.group.substr(g.group.size() - 1)) << ",," << g.trials
+      << "," << g.failed << ",";
+    figures(g.stats);
+    c << ",,\n";
+  }
+  return c.str();
+}
+
 std::string servoToJson(const ServoExperimentParams& p, const std::vector<ServoTrial>& trials,
                         const std::vector<ServoGroup>& groups) {
   std::ostringstream j;

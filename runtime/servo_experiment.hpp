@@ -81,6 +81,8 @@ std::vector<ServoTrial> runServoExperiment(const MissionConfig& base, const Serv
                                            const std::function<void(const ServoTrial&, std::size_t, std::size_t)>& on_done);
 std::vector<ServoGroup> summarizeServo(const std::vector<ServoTrial>& trials);
 void printServoSummary(const std::vector<ServoGroup>& groups, std::ostream& out);
+/// One row per trial, then one per group: the figures of the JSON, in cm and degrees.
+std::string servoToCsv(const std::vector<ServoTrial>& trials, const std::vector<ServoGroup>& groups);
 std::string servoToJson(const ServoExperimentParams& params, const std::vector<ServoTrial>& trials,
                         const std::vector<ServoGroup>& groups);
 

@@ -55,6 +55,11 @@ int experimentServo(const CliArgs& args, const runtime::MissionConfig& base, int
   const auto groups = runtime::summarizeServo(trials);
   runtime::printServoSummary(groups, std::cout);
   writeJson(args, runtime::servoToJson(p, trials, groups));
+  if (auto path = args.value("csv")) {
+    std::ofstream out(*path);
+    if (!out) throw CliError("cannot write " + *path);
+    out << runtime::servoToCsv(trials, groups);
+  }
   for (const auto& t : trials)
     if (!t.error.empty()) return 1;
   return 0;
@@ -62,7 +67,7 @@ int experimentServo(const CliArgs& args, const runtime::MissionConfig& base, int
 
 int experimentHarvest(const CliArgs& args) {
   args.declare({"config", "trials", "missions", "jobs", "json", "seed", "shape", "amplitude", "period", "cycles",
-                "below", "lead"},
+                "below", "lead", "csv"},
                {"campaign", "servo", "quiet"});
   runtime::MissionConfig base = runtime::loadMissionConfig(args.valueOr("config", "configs/missions/harvest_sim.yaml"));
   const long long jobs = args.integer("jobs", static_cast<long long>(std::max(1u, std::thread::hardware_concurrency())));
@@ -95,7 +100,7 @@ int experimentHarvest(const CliArgs& args) {
 
 DRONEBEE_REGISTER_COMMAND(Command{{"experiment", "harvest"},
                                   "[--config C] [--trials N] [--campaign --missions N] [--servo [--seed S] [--shape sine|steps] "
-                                  "[--amplitude M] [--period S] [--cycles N] [--below M] [--lead S]] [--jobs J] [--json OUT] [--quiet]",
+                                  "[--amplitude M] [--period S] [--cycles N] [--below M] [--lead S] [--csv OUT]] [--jobs J] [--json OUT] [--quiet]",
                                   "the paper's harvest experiments, a seeded campaign, or (--servo) the servoing experiment "
                                   "(apple on a stick, --trials per axis), in the simulator",
                                   &experimentHarvest});

@@ -34,6 +34,10 @@ TEST(ServoExperiment, TheJawFollowsTheAppleMovedSideways) {
   printServoSummary(groups, table);
   EXPECT_NE(table.str().find("moved in y"), std::string::npos);
   EXPECT_NE(servoToJson(p, {t}, groups).find("\"y_mean_cm\""), std::string::npos);
+  const std::string csv = servoToCsv({t}, groups);
+  EXPECT_EQ(csv.rfind("row,axis,seed", 0), 0u);
+  EXPECT_NE(csv.find("\ntrial,y,12,1,0,"), std::string::npos);
+  EXPECT_NE(csv.find("\ngroup,all,,1,0,"), std::string::npos);
 }
 
 }  // namespace
