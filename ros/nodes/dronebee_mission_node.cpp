@@ -248,10 +248,19 @@ int run() {
   }
 
   const ::ros::Duration period(1.0 / c.control_hz);
+  const ::ros::Duration kImuWait(0.1);  // half the controller's max_state_age (0.2 s)
   ::ros::Time next = ::ros::Time::now(), last;
-  std::uint64_t periods = 0, skipped = 0, frames_dropped = 0;
+  std::uint64_t periods = 0, skipped = 0, frames_dropped = 0, imu_silent = 0;
   while (::ros::ok() && !nm.lockstep) {
-    if (!dr::spinUntil([&] { return ::ros::Time::now() >= next; }, nm.step_timeout_s)) {
+    // Due at `next`, once a new IMU sample is in too (on a busy machine delivery trails /clock,
+    // and without a new state the control law has nothing to act on: the autopilot holds the
+    // last command); an IMU silent for kImuWait runs the period on ROS time, so the estimate ages.
+    auto fresh_imu = [&] { return !in.imu.empty() && in.imu.back().header.stamp > last; };
+    auto due = [&] {
+      const ::ros::Time t = ::ros::Time::now();
+      return t >= next && (fresh_imu() || t >= next + kImuWait);
+    };
+    if (!dr::spinUntil(due, nm.step_timeout_s)) {
       if (!::ros::ok()) break;
       ROS_ERROR("dronebee_mission: ROS time stopped at %.3f s for %.1f s (wall): the simulator's /clock is gone",
                 ::ros::Time::now().toSec(), nm.step_timeout_s);
@@ -262,6 +271,14 @@ int run() {
     // Late, spinUntil returned at once: take in what arrived meanwhile, or the inputs go stale.
     ::ros::getGlobalCallbackQueue()->callAvailable(::ros::WallDuration(0));
     ::ros::Time now = ::ros::Time::now();
+    // The period runs at the newest IMU sample's time when one came in (delivery may lag ROS
+    // time on a busy machine), at ROS time otherwise (a silent IMU must age the estimate). That
+    // keeps the clock and the estimate's stamp together as in simulation, which control/ relies
+    // on: SetpointMonitor::reached() with hold_time 0 judges only tracking records stamped >= now
+    // and, finding none when the newest is older than now, says "reached" (on ROS time alone
+    // Retreat, Deliver and ReturnToHover ended at once and the apple fell beside the basket).
+    if (fresh_imu() && (in.imu.back().header.stamp - now) < period) now = in.imu.back().header.stamp;
+    else ++imu_silent;
     if (now <= last) now = last + ::ros::Duration(0, 1);  // the core's clock never goes back
     last = now;
     for (; !in.imu.empty(); in.imu.pop_front()) core.addImu(dr::fromMsg(in.imu.front()));
@@ -287,9 +304,10 @@ int run() {
     }
   }
   if (!nm.lockstep)
-    ROS_INFO("dronebee_mission: free-running: %llu control periods, %llu skipped (late), %llu images dropped (stale)",
+    ROS_INFO("dronebee_mission: free-running: %llu control periods, %llu skipped (late), %llu on ROS time (no new "
+             "IMU sample), %llu images dropped (stale)",
              static_cast<unsigned long long>(periods), static_cast<unsigned long long>(skipped),
-             static_cast<unsigned long long>(frames_dropped));
+             static_cast<unsigned long long>(imu_silent), static_cast<unsigned long long>(frames_dropped));
   core.halt();
   rt::MissionReport report = core.report(outcome.empty() ? "interrupted" : outcome);
   report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
