@@ -277,8 +277,9 @@ int run() {
     // on: SetpointMonitor::reached() with hold_time 0 judges only tracking records stamped >= now
     // and, finding none when the newest is older than now, says "reached" (on ROS time alone
     // Retreat, Deliver and ReturnToHover ended at once and the apple fell beside the basket).
-    if (fresh_imu() && (in.imu.back().header.stamp - now) < period) now = in.imu.back().header.stamp;
-    else ++imu_silent;
+    if (!fresh_imu()) ++imu_silent;
+    else if ((in.imu.back().header.stamp - now) < period) now = in.imu.back().header.stamp;
+    // else: the sample is ahead of /clock (its update trails): ROS time, behind the state's stamp
     if (now <= last) now = last + ::ros::Duration(0, 1);  // the core's clock never goes back
     last = now;
     for (; !in.imu.empty(); in.imu.pop_front()) core.addImu(dr::fromMsg(in.imu.front()));
