@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace dronebee::perception {
@@ -23,10 +24,27 @@ void requireRgb(const services::Image& rgb, const char* who) {
 namespace {
 
 struct Blob {
-  int x0, y0, x1, y1;  // inclusive
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // inclusive
   int area = 0;
   int strong = 0;
+  bool seeded = false;  // holds enough strong red to start an apple
   double contrast_sum = 0;  // sum of (R - max(G, B)) / R over the blob
+  // The first and last pixel of each of its rows: their convex hull is the blob's.
+  std::vector<cv::Point> outline;
+  int row = -1, row_x0 = 0, row_x1 = 0;  // the row being scanned
+  void add(int x, int y) {
+    if (y != row) {
+      flushRow();
+      row = y;
+      row_x0 = x;
+    }
+    row_x1 = x;
+  }
+  void flushRow() {
+    if (row < 0) return;
+    outline.emplace_back(row_x0, row);
+    if (row_x1 != row_x0) outline.emplace_back(row_x1, row);
+  }
   int w() const { return x1 - x0 + 1; }
   int h() const { return y1 - y0 + 1; }
 };
@@ -73,7 +91,8 @@ bool complete(const Blob& b) {
   return aspect > 0.8 && b.area > 0.55 * M_PI * r * r;
 }
 
-Blob unite(const Blob& a, const Blob& b) {
+// The union of two blobs; its outline only when asked (the join test needs the box alone).
+Blob unite(const Blob& a, const Blob& b, bool with_outline = true) {
   Blob u;
   u.x0 = std::min(a.x0, b.x0);
   u.y0 = std::min(a.y0, b.y0);
@@ -82,24 +101,117 @@ Blob unite(const Blob& a, const Blob& b) {
   u.area = a.area + b.area;
   u.strong = a.strong + b.strong;
   u.contrast_sum = a.contrast_sum + b.contrast_sum;
+  if (with_outline) {
+    u.outline = a.outline;
+    u.outline.insert(u.outline.end(), b.outline.begin(), b.outline.end());
+  }
   return u;
 }
 
-bool shouldJoin(const Blob& a, const Blob& b, double max_gap) {
+struct CircleFit {
+  double cx = 0, cy = 0, r = 0;
+  bool good = false;  // the points lie on it within about a pixel (or 6 % of r)
+};
+
+// The convex hull of a blob (or blobs) without the vertices on the image border: where the
+// border cuts a blob its hull follows the border, not the apple's outline (two apples cut by one
+// border share that straight edge).
+std::vector<cv::Point> outlineHull(const std::vector<cv::Point>& points, int width, int height) {
+  std::vector<cv::Point> hull;
+  cv::convexHull(points, hull);
+  hull.erase(std::remove_if(hull.begin(), hull.end(),
+                            [&](const cv::Point& p) {
+                              return p.x <= 0 || p.y <= 0 || p.x >= width - 1 || p.y >= height - 1;
+                            }),
+             hull.end());
+  return hull;
+}
+
+// Algebraic (Kasa) fit: x^2 + y^2 + D x + E y + F = 0 in least squares, centred for conditioning.
+CircleFit fitCircleTo(const std::vector<cv::Point>& pts) {
+  CircleFit c;
+  if (pts.size() < 5) return c;  // too few points to tell a circle from any other outline
+  double mx = 0, my = 0;
+  for (const cv::Point& p : pts) mx += p.x, my += p.y;
+  mx /= pts.size(), my /= pts.size();
+  cv::Matx33d A = cv::Matx33d::zeros();
+  cv::Vec3d rhs(0, 0, 0);
+  for (const cv::Point& p : pts) {
+    const double x = p.x - mx, y = p.y - my, z = x * x + y * y;
+    const cv::Vec3d row(x, y, 1.0);
+    A += row * row.t();
+    rhs += -z * row;
+  }
+  cv::Vec3d sol;
+  if (!cv::solve(A, rhs, sol, cv::DECOMP_CHOLESKY)) return c;
+  const double ox = -0.5 * sol[0], oy = -0.5 * sol[1], r2 = ox * ox + oy * oy - sol[2];
+  if (r2 <= 0) return c;
+  c.cx = mx + ox, c.cy = my + oy;
+  c.r = std::sqrt(r2);  // through pixel centres: about half a pixel inside the outline
+  double ss = 0, worst = 0;
+  for (const cv::Point& p : pts) {
+    const double e = std::abs(std::hypot(p.x - c.cx, p.y - c.cy) - c.r);
+    ss += e * e;
+    worst = std::max(worst, e);
+  }
+  c.good = std::sqrt(ss / pts.size()) <= std::max(0.8, 0.06 * c.r) && worst <= std::max(1.6, 0.12 * c.r);
+  return c;
+}
+
+// Fragments that lie on one circle: slivers of an apple seen on both sides of a leaf (or around
+// a stem) are each a circular segment of the same disc, so the vertices of the convex hull of
+// their union (the outer arcs and the corners where the leaf cuts them) all lie on the apple's
+// outline, and so do those of each piece alone (a segment's chord ends on its arc). Two apples
+// side by side, or an apple and a poster patch, make a hull no circle fits; two small apples
+// that a larger circle happens to pass near each fit a circle of their own, much smaller.
+// The box rule below misses such slivers: each is much narrower than the apple it belongs to.
+bool onOneCircle(const Blob& a, const Blob& b, const Blob& u, int width, int height) {
+  std::vector<cv::Point> points = a.outline;
+  points.insert(points.end(), b.outline.begin(), b.outline.end());
+  const std::vector<cv::Point> hull = outlineHull(points, width, height);
+  if (hull.size() < 8) return false;
+  const CircleFit c = fitCircleTo(hull);
+  if (!c.good) return false;
+  const double tol = std::max(1.6, 0.12 * c.r);
+  // Both pieces inside that disc (along the border the hull above says nothing).
+  for (const cv::Point& p : points) {
+    if (std::hypot(p.x - c.cx, p.y - c.cy) > c.r + tol) return false;
+  }
+  for (const Blob* piece : {&a, &b}) {
+    const CircleFit own = fitCircleTo(outlineHull(piece->outline, width, height));
+    if (own.good && own.r < 0.75 * c.r) return false;  // round on its own, and smaller: an apple
+  }
+  // A plausible apple: the pieces span most of the disc in one direction (a disc much larger than
+  // everything seen would be a guess, not a fit) and cover a fair share of it.
+  const double size = std::max(u.w(), u.h());
+  if (2.0 * c.r + 1.0 > 1.3 * size) return false;
+  if (u.area < 0.12 * M_PI * (c.r + 0.5) * (c.r + 0.5)) return false;
+  // Each piece must be a real part of that outline, not a speck that happens to touch it.
+  return std::min(a.area, b.area) >= 0.03 * M_PI * c.r * c.r;
+}
+
+bool shouldJoin(const Blob& a, const Blob& b, double max_gap, int width, int height) {
+  if (!a.seeded && !b.seeded) return false;  // weak skin alone starts no apple
   if (complete(a) && complete(b)) return false;  // two round blobs are two apples
-  const Blob u = unite(a, b);
+  const Blob u = unite(a, b, false);
   const int size = std::max(u.w(), u.h());
   const int gap_x = std::max(0, std::max(a.x0, b.x0) - std::min(a.x1, b.x1) - 1);
   const int gap_y = std::max(0, std::max(a.y0, b.y0) - std::min(a.y1, b.y1) - 1);
-  if (std::max(gap_x, gap_y) > max_gap * size) return false;
-  // A piece cut off by a leaf still spans the apple's diameter in at least one direction, so the
-  // bigger piece's longer side bounds the union; two apples side by side fail this.
-  const int piece = std::max({a.w(), a.h(), b.w(), b.h()});
-  if (size > 1.15 * piece + 1) return false;
-  // The union must still look like one apple: near square and reasonably filled by its disc.
+  const bool near = std::max(gap_x, gap_y) <= max_gap * size;
+  // A piece cut off by a leaf across it still spans the apple's diameter in at least one
+  // direction, so the bigger piece's longer side bounds the union (two apples side by side fail
+  // this), and the union must still look like one apple: near square and reasonably filled by
+  // its disc. Failing that, slivers on both sides of a leaf join when they lie on one circle.
   const double aspect = static_cast<double>(std::min(u.w(), u.h())) / size;
   const double r = 0.5 * size;
-  return aspect > 0.7 && u.area > 0.3 * M_PI * r * r;
+  const int piece = std::max({a.w(), a.h(), b.w(), b.h()});
+  if (near && a.seeded && b.seeded && size <= 1.15 * piece + 1 && aspect > 0.7 &&
+      u.area > 0.3 * M_PI * r * r) {
+    return true;
+  }
+  // Slivers on one circle may lie further apart (a leaf over most of the apple): the circle test
+  // bounds them, and a union box far from square spans no single disc.
+  return aspect > 0.5 && onOneCircle(a, b, u, width, height);
 }
 
 }  // namespace
@@ -143,7 +255,7 @@ std::vector<FruitDetection> ColorAppleDetector::detect(const services::Image& rg
   cv::Mat labels;
   const int n = cv::connectedComponents(core, labels, 8, CV_32S);
   std::vector<Blob> blobs(static_cast<std::size_t>(n));
-  for (Blob& b : blobs) b = Blob{w, h, -1, -1};
+  for (Blob& b : blobs) b.x0 = w, b.y0 = h, b.x1 = -1, b.y1 = -1;
   for (int y = 0; y < h; ++y) {
     int* lrow = labels.ptr<int>(y);
     const std::uint8_t* wrow = weak.ptr<std::uint8_t>(y);
@@ -170,15 +282,21 @@ std::vector<FruitDetection> ColorAppleDetector::detect(const services::Image& rg
       b.x1 = std::max(b.x1, x);
       b.y1 = std::max(b.y1, y);
       ++b.area;
+      b.add(x, y);
       b.strong += strong[static_cast<std::size_t>(y * w + x)];
       b.contrast_sum += crow[x];
     }
   }
-  // Hysteresis: only blobs seeded by strong red survive.
+  // Hysteresis: only blobs seeded by strong red survive, and pieces of weak skin that join one
+  // (the yellow top of a bicoloured apple cut off from its red side by a leaf or the arm). Such a
+  // piece joins only by lying on one circle with a seeded blob, never by the box rule, so a
+  // yellow or brown poster does not grow an apple's box.
   std::vector<Blob> kept;
   for (int i = 1; i < n; ++i) {
-    const Blob& b = blobs[static_cast<std::size_t>(i)];
-    if (b.strong >= params_.min_strong_pixels) kept.push_back(b);
+    Blob& b = blobs[static_cast<std::size_t>(i)];
+    b.flushRow();
+    b.seeded = b.strong >= params_.min_strong_pixels;
+    if (b.seeded || b.area >= params_.min_area) kept.push_back(std::move(b));
   }
   // Rejoin fragments of one apple (a leaf or stem across it), biggest first, until stable.
   std::sort(kept.begin(), kept.end(), [](const Blob& a, const Blob& b) { return a.area > b.area; });
@@ -186,8 +304,10 @@ std::vector<FruitDetection> ColorAppleDetector::detect(const services::Image& rg
     joined = false;
     for (std::size_t a = 0; a < kept.size() && !joined; ++a) {
       for (std::size_t b = a + 1; b < kept.size() && !joined; ++b) {
-        if (shouldJoin(kept[a], kept[b], params_.merge_gap)) {
+        if (shouldJoin(kept[a], kept[b], params_.merge_gap, w, h)) {
+          const bool seeded = kept[a].seeded || kept[b].seeded;
           kept[a] = unite(kept[a], kept[b]);
+          kept[a].seeded = seeded;
           kept.erase(kept.begin() + static_cast<std::ptrdiff_t>(b));
           joined = true;
         }
@@ -196,7 +316,7 @@ std::vector<FruitDetection> ColorAppleDetector::detect(const services::Image& rg
   }
   std::vector<FruitDetection> out;
   for (const Blob& b : kept) {
-    if (b.area < params_.min_area) continue;
+    if (!b.seeded || b.area < params_.min_area) continue;
     FruitDetection d;
     d.x_min = b.x0;
     d.y_min = b.y0;

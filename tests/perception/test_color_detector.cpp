@@ -1,6 +1,7 @@
 // The colour-and-shape detector on rendered frames with known apples: none, one, many, partly
 // occluded, cut by the image border, under other lighting; and bad input.
 #include <algorithm>
+#include <functional>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -91,6 +92,69 @@ TEST(ColorDetector, PartlyOccludedApplesAreFound) {
   EXPECT_EQ(d.size(), 2u);
   EXPECT_GT(bestIou(d, band), 0.7);   // the two halves were joined again
   EXPECT_GT(bestIou(d, cover), 0.7);
+}
+
+// The box of the pixels of apple `g` that are still apple-coloured after leaves were painted on.
+services::AppleBox visibleBox(const services::RgbdFrame& f, const services::AppleBox& g,
+                              const std::function<bool(int, int)>& covered) {
+  services::AppleBox v = g;
+  v.x_min = v.y_min = 1 << 20;
+  v.x_max = v.y_max = -1;
+  for (int y = 0; y < f.labels.height; ++y) {
+    for (int x = 0; x < f.labels.width; ++x) {
+      if (f.labels.instance_mask[static_cast<std::size_t>(y * f.labels.width + x)] != g.id + 1) continue;
+      if (covered(x, y)) continue;
+      v.x_min = std::min(v.x_min, x), v.x_max = std::max(v.x_max, x);
+      v.y_min = std::min(v.y_min, y), v.y_max = std::max(v.y_max, y);
+    }
+  }
+  return v;
+}
+
+TEST(ColorDetector, SliversOnBothSidesOfALeafAreOneApple) {
+  // A leaf over the middle 60 % of an apple leaves two thin crescents, each far narrower than the
+  // apple (the box rule cannot join them); they lie on one circle, so they are one apple.
+  RigScene scene;
+  scene.hideApples();
+  scene.placeInView(0, {0.0, 0.0, 0.5});
+  auto f = scene.render();
+  ASSERT_EQ(f.labels.boxes.size(), 1u);
+  const services::AppleBox g = f.labels.boxes[0];
+  const int w = g.x_max - g.x_min + 1;
+  const int lx0 = g.x_min + w / 5, lx1 = g.x_max - w / 5;
+  auto covered = [&](int x, int y) { return x >= lx0 && x <= lx1 && y >= g.y_min - 3 && y <= g.y_max + 3; };
+  for (int y = 0; y < f.color.height; ++y) {
+    for (int x = 0; x < f.color.width; ++x) {
+      if (!covered(x, y)) continue;
+      std::uint8_t* p = &f.color.data[static_cast<std::size_t>(3 * (y * f.color.width + x))];
+      p[0] = 55, p[1] = 120, p[2] = 40;
+    }
+  }
+  const services::AppleBox seen = visibleBox(f, g, covered);
+  ASSERT_EQ(seen.x_max - seen.x_min + 1, w);  // the crescents still span the apple's width
+  ColorAppleDetector det;
+  const auto d = det.detect(f.color);
+  int overlapping = 0;
+  for (const auto& x : d) overlapping += iou(x, seen) > 0.05;
+  EXPECT_EQ(overlapping, 1) << "the two crescents were reported apart";
+  EXPECT_GT(bestIou(d, seen), 0.8);
+}
+
+TEST(ColorDetector, TwoApplesCutByOneBorderStayTwo) {
+  // Two apples cut by the left border, one above the other: their hull shares the border's
+  // straight edge and a large circle passes near both outer arcs, but each is round on its own.
+  RigScene scene;
+  scene.hideApples();
+  const auto& k = scene.config.sensors.rgbd.color.intrinsics;
+  const double z = 0.6;
+  scene.placeInView(0, {(3.0 - k.cx) / k.fx * z, -0.06, z});
+  scene.placeInView(1, {(3.0 - k.cx) / k.fx * z, 0.04, z});
+  const auto f = scene.render();
+  ASSERT_EQ(f.labels.boxes.size(), 2u);
+  ColorAppleDetector det;
+  const auto d = confident(det.detect(f.color), 0.2);
+  EXPECT_EQ(d.size(), 2u);
+  for (const auto& g : f.labels.boxes) EXPECT_GT(bestIou(d, g), 0.7) << "apple " << g.id;
 }
 
 TEST(ColorDetector, AppleCutByTheImageBorder) {
