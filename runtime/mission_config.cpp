@@ -61,6 +61,7 @@ MissionConfig loadMissionConfig(const std::string& path) {
   yaml.read("rgbd_outage_s", c.rgbd_outage_s);
   yaml.read("pose_bias_at_s", c.pose_bias_at_s);
   yaml.read("pose_bias_x", c.pose_bias_x);
+  yaml.read("fruit_map_random_walk", c.fruit_map_random_walk);
   return c;
 }
 

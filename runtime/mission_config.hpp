@@ -33,6 +33,10 @@ struct MissionConfig {
   /// much along world x (m), as when SLAM drifts after the map of the fruit was made.
   double pose_bias_at_s = -1.0;
   double pose_bias_x = 0.0;
+  /// The fruit map's motion prior (estimation::FruitMapParams::random_walk, m/sqrt(s)); negative
+  /// keeps the map's default, which is tuned for apples hanging still (sway fuses away). An
+  /// experiment that moves an apple on purpose (Exp "servo") says so here.
+  double fruit_map_random_walk = -1.0;
 };
 
 /// Reads a mission YAML; relative paths resolve against the working directory, then against the

@@ -113,6 +113,12 @@ class ServiceCallLoggerSlot final : public services::ServiceCallLogger {
   services::ServiceCallLogger* target_ = &services::nullServiceCallLogger();
 };
 
+estimation::FruitMapParams fruitMapParams(const MissionConfig& c) {
+  estimation::FruitMapParams p;
+  if (c.fruit_map_random_walk >= 0) p.random_walk = c.fruit_map_random_walk;
+  return p;
+}
+
 }  // namespace
 
 struct MissionCore::Impl {
@@ -120,6 +126,7 @@ struct MissionCore::Impl {
       : clock(std::move(clk)),
         controller(control::loadFlightControllerConfig(c.controller), *clock),
         localization(estimation::loadEkfConfig(c.estimator), *clock),
+        fruit_map(fruitMapParams(c)),
         tracker(detector),
         tap(detector),
         pipeline(tap, tracker,

@@ -95,6 +95,7 @@ ServoTrial runServoTrial(const MissionConfig& base, const ServoExperimentParams&
     MissionConfig c = base;
     c.seed = seed;
     c.apple_count = 0;  // the stick apple is the only one
+    c.fruit_map_random_walk = p.map_random_walk;
     RunOptions options;
     options.tree_override = resolveConfigPath(p.tree, base.source, "tree");
     SimMission mission(c, options);
@@ -198,7 +199,9 @@ std::vector<ServoTrial> runServoExperiment(const MissionConfig& base, const Serv
 }
 
 std::vector<ServoGroup> summarizeServo(const std::vector<ServoTrial>& trials) {
-  std::vector<ServoGroup> groups{{"moved in x"}, {"moved in y"}, {"moved in z"}, {"all"}};
+  std::vector<ServoGroup> groups(4);
+  const char* names[] = {"moved in x", "moved in y", "moved in z", "all"};
+  for (std::size_t i = 0; i < groups.size(); ++i) groups[i].group = names[i];
   for (const ServoTrial& t : trials) {
     for (ServoGroup* g : {&groups[static_cast<std::size_t>(axisIndex(t.axis))], &groups[3]}) {
       ++g->trials;
@@ -271,7 +274,7 @@ std::string servoToJson(const ServoExperimentParams& p, const std::vector<ServoT
   std::ostringstream j;
   j << "{\"experiment\":\"servo\",\"params\":{\"seed\":" << p.seed << ",\"trials_per_axis\":" << p.trials_per_axis
     << ",\"shape\":" << bt::jsonQuote(p.shape) << ",\"amplitude_m\":" << p.amplitude << ",\"period_s\":" << p.period
-    << ",\"cycles\":" << p.cycles << ",\"settle_s\":" << p.settle_s << ",\"standoff_m\":" << p.standoff << ",\"below_m\":" << p.below << ",\"lead_s\":" << p.lead
+    << ",\"cycles\":" << p.cycles << ",\"settle_s\":" << p.settle_s << ",\"standoff_m\":" << p.standoff << ",\"below_m\":" << p.below << ",\"lead_s\":" << p.lead << ",\"map_random_walk\":" << p.map_random_walk
     << ",\"apple\":[" << p.apple.x() << "," << p.apple.y() << "," << p.apple.z() << "]},\"groups\":[";
   for (std::size_t i = 0; i < groups.size(); ++i) {
     j << (i ? "," : "") << "{\"group\":" << bt::jsonQuote(groups[i].group) << ",\"trials\":" << groups[i].trials

@@ -29,10 +29,19 @@ struct ServoExperimentParams {
   // m, jaw centre below the apple centre. With the simulator's RGB-D mount (configs/sensors:
   // 2 cm under the arm root, looking along the arm) the open jaw hides 88 % of an apple held
   // level with it at 0.20 m, and the colour track is lost within a second; 6 cm lower, 74 % of
-  // the apple shows above the jaw. 0 flies the paper's level pose (docs/mission/servo.md).
-  double below = 0.06;
+  // the apple shows above the jaw, but in z motion the vehicle's lag brings the jaw back over the
+  // apple and every z trial loses it; 10 cm lower all three axes hold (docs/mission/servo.md).
+  // 0 flies the paper's level pose.
+  double below = 0.10;
   /// s, HoldStandoff's lead: how far ahead it extrapolates the apple's estimate at its velocity.
   double lead = 0.0;
+  /// m/sqrt(s), the fruit map's motion prior for this experiment (MissionConfig::
+  /// fruit_map_random_walk). The map's default (2 mm/sqrt(s), the pose sensor's drift) is for
+  /// apples that hang still; with it the fused estimate trails the stick's apple by about a
+  /// second. A walk q lets the estimate keep up when its growth per frame, q sqrt(dt), exceeds
+  /// the apple's motion per frame, v_max dt: q >= v_max sqrt(dt) = 6.3 cm/s x sqrt(1/30 s) =
+  /// 1.15 cm/sqrt(s) for the default motion (2 pi A / T); 2 cm/sqrt(s) clears it.
+  double map_random_walk = 0.02;
   // m, world, the stick's rest position: 0.25 m above the hover altitude (1 m), so that the
   // camera sees it over the vehicle's own open jaw when the target is selected (level with the
   // jaw, the jaw sits on the line of sight and the map's sight check rejects the apple).

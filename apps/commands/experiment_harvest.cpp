@@ -31,7 +31,9 @@ int experimentServo(const CliArgs& args, const runtime::MissionConfig& base, int
   p.cycles = static_cast<int>(args.integer("cycles", p.cycles));
   p.below = args.number("below", p.below);
   p.lead = args.number("lead", p.lead);
+  p.map_random_walk = args.number("map-walk", p.map_random_walk);
   if (p.trials_per_axis <= 0) throw CliError("--trials must be positive");
+  if (!(p.map_random_walk >= 0)) throw CliError("--map-walk must be >= 0 (m/sqrt(s))");
   if (p.shape != "sine" && p.shape != "steps") throw CliError("--shape must be sine or steps");
   if (!(p.amplitude >= 0) || !(p.period > 0) || p.cycles <= 0)
     throw CliError("--amplitude must be >= 0, --period and --cycles positive");
@@ -67,7 +69,7 @@ int experimentServo(const CliArgs& args, const runtime::MissionConfig& base, int
 
 int experimentHarvest(const CliArgs& args) {
   args.declare({"config", "trials", "missions", "jobs", "json", "seed", "shape", "amplitude", "period", "cycles",
-                "below", "lead", "csv"},
+                "below", "lead", "map-walk", "csv"},
                {"campaign", "servo", "quiet"});
   runtime::MissionConfig base = runtime::loadMissionConfig(args.valueOr("config", "configs/missions/harvest_sim.yaml"));
   const long long jobs = args.integer("jobs", static_cast<long long>(std::max(1u, std::thread::hardware_concurrency())));
@@ -100,7 +102,7 @@ int experimentHarvest(const CliArgs& args) {
 
 DRONEBEE_REGISTER_COMMAND(Command{{"experiment", "harvest"},
                                   "[--config C] [--trials N] [--campaign --missions N] [--servo [--seed S] [--shape sine|steps] "
-                                  "[--amplitude M] [--period S] [--cycles N] [--below M] [--lead S] [--csv OUT]] [--jobs J] [--json OUT] [--quiet]",
+                                  "[--amplitude M] [--period S] [--cycles N] [--below M] [--lead S] [--map-walk M] [--csv OUT]] [--jobs J] [--json OUT] [--quiet]",
                                   "the paper's harvest experiments, a seeded campaign, or (--servo) the servoing experiment "
                                   "(apple on a stick, --trials per axis), in the simulator",
                                   &experimentHarvest});
