@@ -24,9 +24,9 @@ class SetpointMonitor {
   /// A new setpoint: earlier errors were against another target and no longer count.
   void restart(bt::Nanoseconds stamp);
   void record(const TrackingError& error);
-  /// True when every record in (now - hold_time, now] is within tolerance, the records reach
-  /// back to at least now - hold_time since the restart, and the newest is not older than
-  /// `max_age` (a controller that stopped stepping has reached nothing).
+  /// True when every record in [now - hold_time, now], and at least the newest record, is within
+  /// tolerance, the records reach back to at least now - hold_time since the restart, and the
+  /// newest is not older than `max_age` (a controller that stopped stepping has reached nothing).
   bool reached(const services::SetpointTolerance& tolerance, bt::Nanoseconds now,
                bt::Nanoseconds max_age) const;
 

@@ -8,6 +8,7 @@ dronebee_gtest(test_control
     test_flight_controller.cpp
     test_horizontal_lag.cpp
     test_control_config.cpp
+    test_setpoint_monitor.cpp
   LIBS dronebee_control
   LABELS unit)
 
