@@ -9,6 +9,7 @@ dronebee_library(dronebee_runtime
     perception_pipeline.cpp
     mission_core.cpp
     sim_setup.cpp
+    sim_truth.cpp
     sim_mission.cpp
     harvest_experiments.cpp
     servo_experiment.cpp

@@ -7,52 +7,10 @@
 
 #include "runtime/mission_core.hpp"
 #include "runtime/sim_setup.hpp"
+#include "runtime/sim_truth.hpp"
 #include "sim/simulator.hpp"
 
 namespace dronebee::runtime {
-
-namespace {
-
-const char* graspName(services::GraspKind k) {
-  switch (k) {
-    case services::GraspKind::kFull: return "full";
-    case services::GraspKind::kPartial: return "partial";
-    case services::GraspKind::kTrellis: return "trellis";
-    case services::GraspKind::kNone: return "none";
-  }
-  return "none";
-}
-
-// Where the jaw really was against the nearest hanging apple, in the body frame (x forward): what
-// a reader needs to see why a grasp closed on nothing.
-std::string describeMiss(const sim::Simulator& simulator) {
-  const auto truth = simulator.groundTruth();
-  const Eigen::Vector3d jaw = simulator.gripper().jaw_center;
-  double best = 1e9;
-  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-  for (const auto& a : simulator.apples()) {
-    if (a.status != services::AppleStatus::kOnStem && a.status != services::AppleStatus::kGripped) continue;
-    const double d = (a.center - jaw).norm();
-    if (d < best) {
-      best = d;
-      offset = truth.pose.orientation.conjugate() * (a.center - jaw);
-    }
-  }
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "nearest apple %.3f m from the jaw (x %+.3f, y %+.3f, z %+.3f)", best, offset.x(),
-                offset.y(), offset.z());
-  return buf;
-}
-
-// A crash ends the run: upside down, or through the floor (the latest cause wins).
-std::string crashOf(const services::VehicleState& truth, std::string crash) {
-  const double tilt = std::acos(std::clamp((truth.pose.orientation * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
-  if (tilt > 1.3) crash = "crash: tilted " + std::to_string(static_cast<int>(tilt * 57.3)) + " deg";
-  if (truth.pose.position.z() < -0.2) crash = "crash: below the floor";
-  return crash;
-}
-
-}  // namespace
 
 struct SimMission::Impl {
   Impl(const MissionConfig& c, const RunOptions& o)
@@ -111,7 +69,7 @@ bt::NodeStatus SimMission::step() {
   const auto b = m.simulator.battery();
   m.energy_j += b.voltage * b.current * bt::toSeconds(period);
 
-  m.crash = crashOf(m.simulator.groundTruth(), m.crash);
+  if (std::string c = crashCause(m.simulator.groundTruth()); !c.empty()) m.crash = c;  // latest cause wins
   return out.status;
 }
 

@@ -29,6 +29,7 @@
 #include "ros/nodes/node_config.hpp"
 #include "ros/nodes/topics.hpp"
 #include "runtime/sim_setup.hpp"
+#include "runtime/sim_truth.hpp"
 
 namespace dr = dronebee::ros;
 using dronebee::bt::Nanoseconds;
@@ -41,45 +42,6 @@ struct Inbox {
   std::deque<double> gripper;
   bool done = false;  // a ControlStep with done arrived (free-running)
 };
-
-std::string crashOf(const dronebee::services::VehicleState& truth) {
-  const double tilt = std::acos(std::clamp((truth.pose.orientation * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
-  if (truth.pose.position.z() < -0.2) return "crash: below the floor";
-  if (tilt > 1.3) return "crash: tilted " + std::to_string(static_cast<int>(tilt * 57.3)) + " deg";
-  return "";
-}
-
-// The next two are runtime/sim_mission.cpp's (private there): the report's grasp kind and the
-// description of a miss must read the same from both.
-const char* graspName(dronebee::services::GraspKind k) {
-  switch (k) {
-    case dronebee::services::GraspKind::kFull: return "full";
-    case dronebee::services::GraspKind::kPartial: return "partial";
-    case dronebee::services::GraspKind::kTrellis: return "trellis";
-    case dronebee::services::GraspKind::kNone: return "none";
-  }
-  return "none";
-}
-
-std::string describeMiss(const dronebee::sim::Simulator& simulator) {
-  const auto truth = simulator.groundTruth();
-  const Eigen::Vector3d jaw = simulator.gripper().jaw_center;
-  double best = 1e9;
-  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-  for (const auto& a : simulator.apples()) {
-    if (a.status != dronebee::services::AppleStatus::kOnStem && a.status != dronebee::services::AppleStatus::kGripped)
-      continue;
-    const double d = (a.center - jaw).norm();
-    if (d < best) {
-      best = d;
-      offset = truth.pose.orientation.conjugate() * (a.center - jaw);
-    }
-  }
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "nearest apple %.3f m from the jaw (x %+.3f, y %+.3f, z %+.3f)", best, offset.x(),
-                offset.y(), offset.z());
-  return buf;
-}
 
 /// Processes callbacks until the wall clock reaches `until` (free-running pace).
 void spinUntilWall(const ::ros::WallTime& until) {
@@ -155,9 +117,9 @@ int run() {
     dronebee_msgs::SimTruth m;
     m.stamp = dr::toRosTime(t);
     const auto g = sim.gripper();
-    m.grasp = graspName(g.grasp);
+    m.grasp = dronebee::runtime::graspName(g.grasp);
     m.grasp_apple = g.apple_id;
-    m.miss = describeMiss(sim);
+    m.miss = dronebee::runtime::describeMiss(sim);
     for (const auto& a : sim.apples()) {
       ++m.apples_in_world;
       m.delivered += a.status == dronebee::services::AppleStatus::kDelivered;
@@ -220,7 +182,7 @@ int run() {
     sim.step(period);
     const auto b = sim.battery();
     energy_j += b.voltage * b.current * dronebee::bt::toSeconds(period);
-    crash = crashOf(sim.groundTruth());
+    crash = dronebee::runtime::crashCause(sim.groundTruth());
     publishPeriod(clock->now());
   };
 
