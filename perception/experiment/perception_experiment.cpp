@@ -101,10 +101,22 @@ PerceptionExperimentResult runPerceptionExperiment(const PerceptionExperimentOpt
     // frame's stamp with the vehicle's velocity (the EKF would do this), or the truth.
     services::Pose pose = pf.truth_pose;
     Eigen::Matrix<double, 6, 6> pose_cov = Eigen::Matrix<double, 6, 6>::Zero();
+    bool pose_known = true;
     if (o.pose_from_sensor && !poses.empty()) {
       const auto best = std::min_element(poses.begin(), poses.end(), [&](const auto& a, const auto& b) {
         return std::llabs(a.stamp - stamp) < std::llabs(b.stamp - stamp);
       });
+      // The scripted pass jumps to the next row between frames and the pose sensor's next reading
+      // comes up to ~0.4 s later: carrying the last row's pose over that gap put whole frames
+      // 0.5 m off (two false instances on nominal seed 5). Such a frame updates no map.
+      // Known: the readings on either side of the frame (or the nearest, at a row's end) are no
+      // further apart than max_pose_gap.
+      const auto after = std::lower_bound(poses.begin(), poses.end(), stamp,
+                                          [](const auto& p, bt::Nanoseconds t) { return p.stamp < t; });
+      const bt::Nanoseconds span = after != poses.end() && after != poses.begin()
+                                       ? after->stamp - std::prev(after)->stamp
+                                       : std::llabs(best->stamp - stamp);
+      pose_known = static_cast<double>(span) * 1e-9 <= o.max_pose_gap;
       pose = best->pose;
       pose.position += pf.velocity * (static_cast<double>(stamp - best->stamp) * 1e-9);
       pose_cov = best->covariance;
@@ -145,14 +157,18 @@ PerceptionExperimentResult runPerceptionExperiment(const PerceptionExperimentOpt
       const Eigen::Vector3d truth_cam = cam_truth.orientation.conjugate() * (it->center - cam_truth.position);
       err_cam.push_back((c->center_camera - truth_cam).norm());
       depth_of_err.push_back(truth_cam.z());
-      const auto cw = centroid.compute(f, d, pose);
+      const auto cw = pose_known ? centroid.compute(f, d, pose) : std::nullopt;
       if (cw) err_world.push_back((cw->observation.position - it->center).norm());
     }
 
+    if (!pose_known) {
+      ++res.frames_without_pose;
+      obs.clear();
+    }
     t0 = Clock::now();
     map.update(obs, stamp);
     t_map.push_back(msSince(t0));
-    if (o.occupancy_every > 0 && frame_index % o.occupancy_every == 0) {
+    if (pose_known && o.occupancy_every > 0 && frame_index % o.occupancy_every == 0) {
       t0 = Clock::now();
       map.integrateDepth(f.depth, mount.intrinsics, mount.cameraPose(pose));
       t_occupancy.push_back(msSince(t0));

@@ -24,6 +24,9 @@ struct PerceptionExperimentOptions {
   int occupancy_every = 10;      // frames between depth insertions into the OctoMap
   int min_visible_pixels = 25;   // ground truth with fewer visible pixels is ignored
   double map_match_distance = 0.05;  // m, instance within this of an apple counts as that apple
+  /// s, a frame whose nearest pose reading is further than this in time updates no map (the
+  /// stack knows no pose for it; the pose sensor runs at ~15 Hz).
+  double max_pose_gap = 0.15;
 };
 
 struct DepthBinError {
@@ -41,6 +44,7 @@ struct PerceptionExperimentResult {
   std::string world;
   int frames = 0;
   int ignored_boxes = 0;
+  int frames_without_pose = 0;  // frames with no pose reading within max_pose_gap: not mapped
   std::vector<DetectionScores> detection;  // by size range
   std::vector<DepthBinError> centroid;     // camera frame, against depth, true pose
   DepthBinError centroid_all;

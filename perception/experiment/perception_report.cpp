@@ -12,7 +12,8 @@ void printPerceptionReport(const PerceptionExperimentResult& r, std::ostream& ou
   std::ostringstream s;
   s << std::fixed << std::setprecision(3);
   s << "perception experiment, world '" << r.world << "': " << r.frames << " RGB-D frames, "
-    << r.ignored_boxes << " ground-truth boxes ignored (too few visible pixels)\n\n";
+    << r.ignored_boxes << " ground-truth boxes ignored (too few visible pixels), " << r.frames_without_pose
+    << " frames with no pose reading near them (not mapped)\n\n";
   s << "detector       gt   dets  precision  recall   AP50   AP50:95\n";
   for (const DetectionScores& d : r.detection) {
     s << std::left << std::setw(12) << d.range << std::right << std::setw(6) << d.ground_truth
@@ -54,7 +55,7 @@ void writePerceptionJson(const PerceptionExperimentResult& r, const PerceptionEx
   f << "{\n  \"world\": \"" << r.world << "\", \"world_yaml\": \"" << o.world_yaml << "\", \"seed\": "
     << o.seed << ", \"frames\": " << r.frames << ", \"pose\": \"" << (o.pose_from_sensor ? "sensor" : "truth")
     << "\", \"depth_noise\": " << (o.depth_noise ? "true" : "false") << ",\n  \"ignored_boxes\": "
-    << r.ignored_boxes << ",\n  \"detection\": {";
+    << r.ignored_boxes << ", \"frames_without_pose\": " << r.frames_without_pose << ",\n  \"detection\": {";
   for (std::size_t i = 0; i < r.detection.size(); ++i) {
     const DetectionScores& d = r.detection[i];
     f << (i ? ", " : "") << "\"" << d.range << "\": {\"ground_truth\": " << d.ground_truth
