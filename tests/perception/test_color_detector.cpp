@@ -140,6 +140,37 @@ TEST(ColorDetector, SliversOnBothSidesOfALeafAreOneApple) {
   EXPECT_GT(bestIou(d, seen), 0.8);
 }
 
+TEST(ColorDetector, YellowTopCutOffByALeafStaysWithItsApple) {
+  // A bicoloured apple: its top is golden (weak skin only, no strong red to start a blob of its
+  // own) and a leaf across the middle cuts it off from the red bottom. The top lies on the same
+  // circle as the bottom, so the box is the whole visible apple, not its red bottom alone.
+  RigScene scene;
+  scene.hideApples();
+  scene.placeInView(0, {0.0, 0.0, 0.5});
+  auto f = scene.render();
+  ASSERT_EQ(f.labels.boxes.size(), 1u);
+  const services::AppleBox g = f.labels.boxes[0];
+  const int h = g.y_max - g.y_min + 1;
+  const int ly0 = g.y_min + 9 * h / 20, ly1 = g.y_min + 3 * h / 5;
+  auto covered = [&](int x, int y) { return y >= ly0 && y <= ly1 && x >= g.x_min - 3 && x <= g.x_max + 3; };
+  for (int y = 0; y < f.color.height; ++y) {
+    for (int x = 0; x < f.color.width; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y * f.color.width + x);
+      std::uint8_t* p = &f.color.data[3 * i];
+      if (covered(x, y)) {
+        p[0] = 55, p[1] = 120, p[2] = 40;
+      } else if (y < ly0 && f.labels.instance_mask[i] == g.id + 1) {
+        p[0] = 200, p[1] = 160, p[2] = 60;  // golden: (R - B) / R = 0.7, (R - G) / R = 0.2
+      }
+    }
+  }
+  ASSERT_EQ(classifySkin(200, 160, 60, AppleColorParams{}), SkinClass::kWeak);
+  const services::AppleBox seen = visibleBox(f, g, covered);
+  ColorAppleDetector det;
+  const auto d = det.detect(f.color);
+  EXPECT_GT(bestIou(d, seen), 0.8);
+}
+
 TEST(ColorDetector, TwoApplesCutByOneBorderStayTwo) {
   // Two apples cut by the left border, one above the other: their hull shares the border's
   // straight edge and a large circle passes near both outer arcs, but each is round on its own.
