@@ -144,6 +144,7 @@ FlightCommandResult FlightController::land() {
   sp.z = AxisSetpoint::moveAt(-config_.landing_speed);
   phase_ = FlightPhase::kLanding;
   touchdown_since_ = -1.0;
+  stalled_since_ = -1.0;
   startSetpoint(sp);
   return FlightCommandResult::ok();
 }
@@ -212,7 +213,13 @@ void FlightController::advancePhase(bool on_ground, double dt) {
   } else if (phase_ == FlightPhase::kLanding) {
     const bool settled = on_ground && std::abs(state_.velocity.z()) < 0.15;
     touchdown_since_ = settled ? std::max(0.0, touchdown_since_) + dt : -1.0;
-    if (touchdown_since_ >= config_.touchdown_time) phase_ = FlightPhase::kIdle;
+    // Commanded down yet not descending, near the take-off height: the ground holds it, even when
+    // the drifted altitude estimate says it is a few centimetres up (see touchdown_stall_time).
+    const bool stalled = std::abs(state_.velocity.z()) < config_.touchdown_stall_speed &&
+                         state_.pose.position.z() - ground_z_ < config_.touchdown_stall_height;
+    stalled_since_ = stalled ? std::max(0.0, stalled_since_) + dt : -1.0;
+    if (touchdown_since_ >= config_.touchdown_time || stalled_since_ >= config_.touchdown_stall_time)
+      phase_ = FlightPhase::kIdle;
   }
 }
 

@@ -75,6 +75,7 @@ class FlightController final : public services::FlightControl {
   double ground_z_ = 0.0;        // take-off point altitude
   double takeoff_target_z_ = 0.0;
   double touchdown_since_ = -1.0;  // s on the ground while landing, <0 when not
+  double stalled_since_ = -1.0;    // s of stalled descent near the ground while landing, <0 when not
   Eigen::Vector3d accel_desired_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_filtered_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d force_ = Eigen::Vector3d::Zero();

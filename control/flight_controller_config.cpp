@@ -67,6 +67,9 @@ FlightControllerConfig loadFlightControllerConfig(const std::string& path) {
   yaml.readInRange("landing_speed", c.landing_speed, 0.01, 5.0);
   yaml.readInRange("ground_height", c.ground_height, 0.0, 1.0);
   yaml.readInRange("touchdown_time", c.touchdown_time, 0.0, 10.0);
+  yaml.readInRange("touchdown_stall_time", c.touchdown_stall_time, 0.0, 30.0);
+  yaml.readInRange("touchdown_stall_speed", c.touchdown_stall_speed, 0.0, 1.0);
+  yaml.readInRange("touchdown_stall_height", c.touchdown_stall_height, 0.0, 5.0);
   yaml.readInRange("nominal_period", c.nominal_period, 1e-4, 1.0);
   yaml.readInRange("monitor_window", c.monitor_window, 0.1, 600.0);
   yaml.readInRange("max_state_age", c.max_state_age, 1e-3, 10.0);

@@ -28,6 +28,13 @@ struct FlightControllerConfig {
   double landing_speed = 0.3;         // m/s
   double ground_height = 0.05;        // m above the take-off point still counted as "on ground"
   double touchdown_time = 0.5;        // s on the ground (low, slow) before landing ends
+  // The height test trusts the estimate's altitude, which drifts with the pose source (the
+  // SLAM-like sensor's 2 mm/sqrt(s) is 4 cm after a 7-minute mission, beside ground_height's
+  // 5 cm). A descent commanded but stalled this long, this near the take-off height, is the
+  // ground too (what autopilots' land detectors look for).
+  double touchdown_stall_time = 1.5;     // s with |vz| under touchdown_stall_speed
+  double touchdown_stall_speed = 0.05;   // m/s
+  double touchdown_stall_height = 0.30;  // m above the take-off point, at most
   double nominal_period = 0.01;       // s, assumed for the first step
   double monitor_window = 10.0;       // s of tracking history kept for setpointReached()
   double max_state_age = 0.2;         // s: older state means "not reached"

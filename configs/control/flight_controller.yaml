@@ -51,6 +51,9 @@ takeoff_speed: 0.5
 landing_speed: 0.3
 ground_height: 0.05
 touchdown_time: 0.5
+touchdown_stall_time: 1.5     # a stalled descent this long near the take-off height is the ground too
+touchdown_stall_speed: 0.05   # m/s   (the height test alone trusts an altitude that drifts)
+touchdown_stall_height: 0.30  # m
 nominal_period: 0.01        # 100 Hz
 monitor_window: 10.0
 max_state_age: 0.2

@@ -65,6 +65,27 @@ TEST_F(FlightControllerLoop, ArmTakeOffHoverLandDisarm) {
   EXPECT_EQ(controller_.phase(), FlightPhase::kDisarmed);
 }
 
+// After a long mission the pose source's altitude has drifted: the estimate says 8 cm up while the
+// vehicle sits on the floor (ground_height is 5 cm). The stalled descent still ends the landing;
+// before, Land ran into its timeout and the mission ended FAILURE (campaign seed 14).
+TEST_F(FlightControllerLoop, LandsWhenTheAltitudeEstimateHasDriftedUp) {
+  flyTo1m();
+  ASSERT_TRUE(controller_.land());
+  int steps = 0;
+  for (; steps < 1500 && controller_.phase() == FlightPhase::kLanding; ++steps) {
+    services::VehicleState drifted = plant_.state();
+    drifted.pose.position.z() += 0.08;
+    const services::AttitudeCommand cmd = controller_.update(drifted);
+    for (int i = 0; i < 10; ++i) plant_.step(cmd, 0.001);
+    clock_.set(plant_.stamp);
+  }
+  EXPECT_EQ(controller_.phase(), FlightPhase::kIdle);
+  EXPECT_NEAR(plant_.position.z(), 0.0, 1e-9);
+  // 1 m at 0.3 m/s, then the stall time: well before a 15 s budget.
+  EXPECT_LT(steps, 800);
+  EXPECT_GT(steps, 330);
+}
+
 TEST_F(FlightControllerLoop, ReachedAndStableUsesTheInjectedClock) {
   flyTo1m();
   const services::SetpointTolerance tol{0.05, 0.1, 0.05, 1.0};
