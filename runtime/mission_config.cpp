@@ -62,6 +62,11 @@ MissionConfig loadMissionConfig(const std::string& path) {
   yaml.read("pose_bias_at_s", c.pose_bias_at_s);
   yaml.read("pose_bias_x", c.pose_bias_x);
   yaml.read("fruit_map_random_walk", c.fruit_map_random_walk);
+  // Scenario overrides (what a campaign varies), so that any campaign mission can be re-flown
+  // alone from a config file.
+  yaml.read("apple_count", c.apple_count);
+  yaml.readInRange("mean_wind_x", c.mean_wind_x, -5.0, 5.0);
+  yaml.read("turbulence", c.turbulence);
   return c;
 }
 
