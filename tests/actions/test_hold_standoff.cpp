@@ -2,7 +2,7 @@
 // before a moving apple, the apple's velocity fed forward, success after the duration, the apple
 // unseen for too long, the target gone, timeout and halt.
 #include "actions/hold_standoff.hpp"
-#include "tests/mocks/leaf_test_fixture.hpp"
+#include "tests/actions/servo_leaf_test.hpp"
 
 namespace dronebee::testing {
 namespace {
@@ -11,30 +11,13 @@ using services::AxisMode;
 using services::FlightCommandResult;
 using services::TargetSource;
 using ::testing::HasSubstr;
-using ::testing::SaveArg;
 
-services::TargetEstimate appleAt(const Eigen::Vector3d& p, bt::Nanoseconds stamp,
-                                 TargetSource source = TargetSource::kTrack) {
-  services::TargetEstimate t;
-  t.source = source;
-  t.position = p;
-  t.radius = 0.04;
-  t.stamp = stamp;
-  return t;
-}
-
-class HoldStandoffTest : public LeafTest {
+class HoldStandoffTest : public ServoLeafTest {
  protected:
-  HoldStandoffTest() {
-    ON_CALL(perception, track(4)).WillByDefault(Return(true));
-    ON_CALL(flight, setSetpoint(_)).WillByDefault(::testing::DoAll(SaveArg<0>(&last), Return(FlightCommandResult::ok())));
-  }
   /// An apple resting at `p`, seen in the frame of this very tick.
   void restingAt(const Eigen::Vector3d& p) {
     ON_CALL(perception, target()).WillByDefault(::testing::Invoke([this, p] { return appleAt(p, clock->now()); }));
   }
-  services::FlightSetpoint last;
-  const services::VehicleGeometry geometry;
 };
 
 TEST_F(HoldStandoffTest, HoldsTheJawTheStandoffBeforeTheAppleOnEveryAxisInPositionMode) {

@@ -1,7 +1,7 @@
 // VisualServo: the per-axis setpoint that brings the JAW (0.84 m ahead) to the apple, success when
 // within tolerance and stable, the map fallback, target gone, timeout and halt.
 #include "actions/visual_servo.hpp"
-#include "tests/mocks/leaf_test_fixture.hpp"
+#include "tests/actions/servo_leaf_test.hpp"
 
 namespace dronebee::testing {
 namespace {
@@ -10,25 +10,8 @@ using services::AxisMode;
 using services::FlightCommandResult;
 using services::TargetSource;
 using ::testing::HasSubstr;
-using ::testing::SaveArg;
 
-services::TargetEstimate appleAt(const Eigen::Vector3d& p, TargetSource source = TargetSource::kTrack) {
-  services::TargetEstimate t;
-  t.source = source;
-  t.position = p;
-  t.radius = 0.04;
-  return t;
-}
-
-class VisualServoTest : public LeafTest {
- protected:
-  VisualServoTest() {
-    ON_CALL(perception, track(4)).WillByDefault(Return(true));
-    ON_CALL(flight, setSetpoint(_)).WillByDefault(::testing::DoAll(SaveArg<0>(&last), Return(FlightCommandResult::ok())));
-  }
-  services::FlightSetpoint last;
-  const services::VehicleGeometry geometry;
-};
+using VisualServoTest = ServoLeafTest;
 
 TEST_F(VisualServoTest, FliesVelocityInXAndPositionInYZThatAlignTheJaw) {
   // Vehicle at the origin facing +x; the jaw is at (0.84, 0, 0.95); the apple 0.5 m further on,
@@ -121,7 +104,7 @@ TEST_F(VisualServoTest, LeavingTheToleranceRestartsTheStableTime) {
 }
 
 TEST_F(VisualServoTest, KeepsServoingOnTheMapEstimateWhileTheTrackIsLost) {
-  ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.5, 0.0, 1.0}, TargetSource::kMap)));
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.5, 0.0, 1.0}, -1, TargetSource::kMap)));
   build("<VisualServo target=\"4\"/>");
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
   EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
