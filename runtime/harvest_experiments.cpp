@@ -139,13 +139,16 @@ std::string trialsToJson(const std::vector<TrialResult>& results, const std::vec
       << ",\"time_per_fruit_mean_s\":" << g.time_per_fruit_mean << ",\"time_per_fruit_std_s\":" << g.time_per_fruit_std << "}";
   }
   j << "],\"trials\":[";
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const auto& r = results[i];
-    j << (i ? "," : "") << "{\"group\":" << bt::jsonQuote(r.spec.group) << ",\"world\":" << bt::jsonQuote(r.spec.world)
-      << ",\"apples\":" << r.spec.apples << ",\"seed\":" << r.spec.seed << ",\"battery\":" << r.spec.battery
-      << ",\"wind\":" << r.spec.wind << ",\"error\":" << bt::jsonQuote(r.error) << ",\"report\":" << r.report.toJson() << "}";
-  }
+  for (std::size_t i = 0; i < results.size(); ++i) j << (i ? "," : "") << trialToJson(results[i]);
   j << "]}";
+  return j.str();
+}
+
+std::string trialToJson(const TrialResult& r) {
+  std::ostringstream j;
+  j << "{\"group\":" << bt::jsonQuote(r.spec.group) << ",\"world\":" << bt::jsonQuote(r.spec.world)
+    << ",\"apples\":" << r.spec.apples << ",\"seed\":" << r.spec.seed << ",\"battery\":" << r.spec.battery
+    << ",\"wind\":" << r.spec.wind << ",\"error\":" << bt::jsonQuote(r.error) << ",\"report\":" << r.report.toJson() << "}";
   return j.str();
 }
 

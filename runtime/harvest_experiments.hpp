@@ -44,5 +44,8 @@ struct GroupSummary {
 std::vector<GroupSummary> summarize(const std::vector<TrialResult>& results);
 void printSummary(const std::vector<GroupSummary>& groups, std::ostream& out);
 std::string trialsToJson(const std::vector<TrialResult>& results, const std::vector<GroupSummary>& groups);
+/// One trial as one line of JSON (no newline inside): the element of trialsToJson's "trials", and
+/// what `experiment harvest --jsonl` appends as each mission finishes.
+std::string trialToJson(const TrialResult& result);
 
 }  // namespace dronebee::runtime

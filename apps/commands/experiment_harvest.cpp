@@ -69,7 +69,7 @@ int experimentServo(const CliArgs& args, const runtime::MissionConfig& base, int
 
 int experimentHarvest(const CliArgs& args) {
   args.declare({"config", "trials", "missions", "jobs", "json", "seed", "shape", "amplitude", "period", "cycles",
-                "below", "lead", "map-walk", "csv"},
+                "below", "lead", "map-walk", "csv", "jsonl"},
                {"campaign", "servo", "quiet"});
   runtime::MissionConfig base = runtime::loadMissionConfig(args.valueOr("config", "configs/missions/harvest_sim.yaml"));
   const long long jobs = args.integer("jobs", static_cast<long long>(std::max(1u, std::thread::hardware_concurrency())));
@@ -85,8 +85,16 @@ int experimentHarvest(const CliArgs& args) {
     trials = runtime::paperExperiments(base, static_cast<int>(n));
   }
   const bool quiet = args.flag("quiet");
+  // --jsonl: every finished mission at once, one line each, so a long campaign cut short keeps
+  // what it flew (--json is written only at the end, with the group summaries).
+  std::ofstream jsonl;
+  if (auto path = args.value("jsonl")) {
+    jsonl.open(*path);
+    if (!jsonl) throw CliError("cannot write " + *path);
+  }
   auto results = runtime::runTrials(base, trials, static_cast<int>(jobs),
-                                    [quiet](const runtime::TrialResult& r, std::size_t done, std::size_t total) {
+                                    [quiet, &jsonl](const runtime::TrialResult& r, std::size_t done, std::size_t total) {
+                                      if (jsonl.is_open()) jsonl << runtime::trialToJson(r) << "\n" << std::flush;
                                       if (quiet) return;
                                       std::cout << "[" << done << "/" << total << "] " << r.spec.group << " seed "
                                                 << r.spec.seed << ": "
@@ -102,7 +110,7 @@ int experimentHarvest(const CliArgs& args) {
 
 DRONEBEE_REGISTER_COMMAND(Command{{"experiment", "harvest"},
                                   "[--config C] [--trials N] [--campaign --missions N] [--servo [--seed S] [--shape sine|steps] "
-                                  "[--amplitude M] [--period S] [--cycles N] [--below M] [--lead S] [--map-walk M] [--csv OUT]] [--jobs J] [--json OUT] [--quiet]",
+                                  "[--amplitude M] [--period S] [--cycles N] [--below M] [--lead S] [--map-walk M] [--csv OUT]] [--jobs J] [--json OUT] [--jsonl OUT] [--quiet]",
                                   "the paper's harvest experiments, a seeded campaign, or (--servo) the servoing experiment "
                                   "(apple on a stick, --trials per axis), in the simulator",
                                   &experimentHarvest});
