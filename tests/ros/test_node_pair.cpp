@@ -19,6 +19,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <future>
 #include <mutex>
 #include <sstream>
@@ -45,6 +46,29 @@ std::string summaryBody(const std::string& summary) {
   while (std::getline(in, line))
     if (line.rfind("outcome", 0) != 0 && line.rfind("flight", 0) != 0) body += line + "\n";
   return body;
+}
+
+/// What one `roslaunch dronebee_ros harvest.launch` of the pair left: its exit status and output.
+struct LaunchResult {
+  int status = -1;
+  std::string out;
+};
+
+/// Launches the pair (`args` after harvest.launch), logging to `log_name` in the scratch folder; the
+/// nodes are required="true", so the launch ends when the mission does (the timeout only guards a
+/// hang). Then waits up to 10 s of wall time for `arrived()` (latched topics reach a late
+/// subscriber too, roscpp needs a moment) and clears the /use_sim_time the launch set on the shared
+/// master.
+LaunchResult launchPair(const std::string& args, const std::string& log_name, const std::function<bool()>& arrived) {
+  test::prepareRosToolEnvironment();
+  const std::string log = test::scratchPath(log_name);
+  LaunchResult r;
+  test::capture("timeout 240 roslaunch dronebee_ros harvest.launch " + args + " >" + log + " 2>&1", &r.status);
+  r.out = test::capture("cat " + log);
+  const ::ros::WallTime deadline = ::ros::WallTime::now() + ::ros::WallDuration(10.0);
+  while (::ros::WallTime::now() < deadline && !arrived()) ::ros::WallDuration(0.05).sleep();
+  ::ros::param::del("/use_sim_time");
+  return r;
 }
 
 TEST(NodePair, OneAppleMissionOverLoopback) {
@@ -78,23 +102,11 @@ TEST(NodePair, OneAppleMissionOverLoopback) {
     return mission.run();
   });
 
-  test::prepareRosToolEnvironment();
-  const std::string log = test::scratchPath("node_pair_launch.txt");
-  int status = -1;
-  // required="true" nodes: the launch ends when the mission does. The timeout only guards a hang.
-  test::capture("timeout 240 roslaunch dronebee_ros harvest.launch apples:=1 >" + log + " 2>&1", &status);
-  const std::string out = test::capture("cat " + log);
+  const auto [status, out] = launchPair("apples:=1", "node_pair_launch.txt", [&] {
+    std::lock_guard<std::mutex> l(mutex);
+    return report && truth;
+  });
   EXPECT_EQ(status, 0) << out;
-  // Latched topics reach a late subscriber too; give roscpp a moment to deliver.
-  const ::ros::WallTime deadline = ::ros::WallTime::now() + ::ros::WallDuration(10.0);
-  while (::ros::WallTime::now() < deadline) {
-    {
-      std::lock_guard<std::mutex> l(mutex);
-      if (report && truth) break;
-    }
-    ::ros::WallDuration(0.05).sleep();
-  }
-  ::ros::param::del("/use_sim_time");  // the launch set it on the shared master
   std::lock_guard<std::mutex> l(mutex);
   ASSERT_TRUE(report.has_value()) << out;
   EXPECT_EQ(report->outcome, "SUCCESS") << report->summary;
@@ -156,21 +168,11 @@ TEST(NodePair, KillSwitchTopicLandsAndDisarms) {
   });
   ::ros::AsyncSpinner spinner(1);
   spinner.start();
-  test::prepareRosToolEnvironment();
-  const std::string log = test::scratchPath("node_pair_kill.txt");
-  int status = -1;
-  test::capture("timeout 240 roslaunch dronebee_ros harvest.launch apples:=1 >" + log + " 2>&1", &status);
-  const std::string out = test::capture("cat " + log);
+  const auto [status, out] = launchPair("apples:=1", "node_pair_kill.txt", [&] {
+    std::lock_guard<std::mutex> l(mutex);
+    return report.has_value();
+  });
   EXPECT_EQ(status, 0) << out;
-  const ::ros::WallTime deadline = ::ros::WallTime::now() + ::ros::WallDuration(10.0);
-  while (::ros::WallTime::now() < deadline) {
-    {
-      std::lock_guard<std::mutex> l(mutex);
-      if (report) break;
-    }
-    ::ros::WallDuration(0.05).sleep();
-  }
-  ::ros::param::del("/use_sim_time");
   std::lock_guard<std::mutex> l(mutex);
   EXPECT_TRUE(pressed.load());
   ASSERT_TRUE(report.has_value()) << out;
@@ -204,22 +206,11 @@ TEST(NodePair, FreeRunningPairFliesTheMissionToItsEnd) {
       });
   ::ros::AsyncSpinner spinner(1);
   spinner.start();
-  test::prepareRosToolEnvironment();
-  const std::string log = test::scratchPath("node_pair_free.txt");
-  int status = -1;
-  test::capture("timeout 240 roslaunch dronebee_ros harvest.launch apples:=1 lockstep:=false >" + log + " 2>&1",
-                &status);
-  const std::string out = test::capture("cat " + log);
+  const auto [status, out] = launchPair("apples:=1 lockstep:=false", "node_pair_free.txt", [&] {
+    std::lock_guard<std::mutex> l(mutex);
+    return report && truth;
+  });
   EXPECT_EQ(status, 0) << out;
-  const ::ros::WallTime deadline = ::ros::WallTime::now() + ::ros::WallDuration(10.0);
-  while (::ros::WallTime::now() < deadline) {
-    {
-      std::lock_guard<std::mutex> l(mutex);
-      if (report && truth) break;
-    }
-    ::ros::WallDuration(0.05).sleep();
-  }
-  ::ros::param::del("/use_sim_time");
   std::lock_guard<std::mutex> l(mutex);
   EXPECT_NE(out.find("free-running on /clock time"), std::string::npos) << out;
   ASSERT_TRUE(report.has_value()) << out;
