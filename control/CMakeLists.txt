@@ -8,6 +8,7 @@ dronebee_library(dronebee_control
     da_style_thrust.cpp
     lee_attitude.cpp
     axis_controller.cpp
+    straight_line_trajectory.cpp
     setpoint_monitor.cpp
     flight_controller_config.cpp
     flight_controller.cpp

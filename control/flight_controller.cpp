@@ -16,6 +16,8 @@ using services::FlightSetpoint;
 
 namespace {
 
+constexpr double kStillSpeed = 0.05;  // m/s: below this a goTo() starts its line from rest
+
 std::unique_ptr<ThrustLaw> makeThrustLaw(const FlightControllerConfig& config) {
   if (config.thrust_law == ThrustLawKind::kDaStyle) {
     return std::make_unique<DaStyleThrust>(config.da_style);
@@ -58,6 +60,7 @@ services::FlightSetpoint FlightController::holdHere() const {
 
 void FlightController::startSetpoint(const FlightSetpoint& setpoint) {
   setpoint_ = setpoint;
+  on_trajectory_ = false;  // goTo() plans its line after this
   monitor_.restart(clock_.now());
 }
 
@@ -121,8 +124,17 @@ FlightCommandResult FlightController::holdPosition() {
 }
 
 FlightCommandResult FlightController::goTo(const Eigen::Vector3d& position, double yaw) {
-  return setSetpoint({AxisSetpoint::holdAt(position.x()), AxisSetpoint::holdAt(position.y()),
-                      AxisSetpoint::holdAt(position.z()), AxisSetpoint::holdAt(yaw)});
+  FlightCommandResult r =
+      setSetpoint({AxisSetpoint::holdAt(position.x()), AxisSetpoint::holdAt(position.y()),
+                   AxisSetpoint::holdAt(position.z()), AxisSetpoint::holdAt(yaw)});
+  if (!r || !config_.trajectory.enabled()) return r;
+  // Moving already (one leaf handing over to the next): keep that velocity and let it fade.
+  const Eigen::Vector3d v0 =
+      state_.velocity.norm() > kStillSpeed ? state_.velocity : Eigen::Vector3d::Zero().eval();
+  trajectory_ = StraightLineTrajectory(state_.pose.position, position, config_.trajectory, v0);
+  trajectory_start_ = std::max(state_.stamp, clock_.now());
+  on_trajectory_ = trajectory_.duration() > 0.0;
+  return r;
 }
 
 FlightCommandResult FlightController::setSetpoint(const FlightSetpoint& setpoint) {
@@ -170,6 +182,21 @@ bool FlightController::onGround() const {
 
 services::FlightSetpoint FlightController::phaseSetpoint() {
   FlightSetpoint sp = setpoint_;
+  if (on_trajectory_ && phase_ == FlightPhase::kFlying) {
+    const double t = bt::toSeconds(state_.stamp - trajectory_start_);
+    if (t >= trajectory_.duration()) {
+      on_trajectory_ = false;  // at the goal: setpoint_ holds it
+    } else {
+      const TrajectorySample r = trajectory_.at(t);
+      // The thrust law integrates toward a* and the autopilot then tilts: the acceleration
+      // arrives ~0.15 s after it is asked for, so ask for it that much earlier.
+      const TrajectorySample ahead = trajectory_.at(t + config_.trajectory.acceleration_lead);
+      for (int i = 0; i < 3; ++i) {
+        AxisSetpoint& axis = i == 0 ? sp.x : i == 1 ? sp.y : sp.z;
+        axis = {AxisMode::kPosition, r.position[i], r.velocity[i], ahead.acceleration[i]};
+      }
+    }
+  }
   if (phase_ == FlightPhase::kTakingOff) {
     // Climb at the take-off speed, then let position mode take over where its own reference
     // velocity would fall below that speed; the axis controller makes the switch bumpless.

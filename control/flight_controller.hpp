@@ -9,6 +9,7 @@
 #include "bt_core/clock.hpp"
 #include "control/flight_controller_config.hpp"
 #include "control/setpoint_monitor.hpp"
+#include "control/straight_line_trajectory.hpp"
 #include "services/attitude_command.hpp"
 #include "services/flight_control.hpp"
 #include "services/geometry.hpp"
@@ -42,6 +43,9 @@ class FlightController final : public services::FlightControl {
   bool setpointReached(const services::SetpointTolerance& tolerance) const override;
   services::SaturationReport saturation() const override { return saturation_; }
 
+  /// The line the last goTo() flies (duration 0 when it was a step or none is active).
+  const StraightLineTrajectory* activeTrajectory() const { return on_trajectory_ ? &trajectory_ : nullptr; }
+
   /// Diagnostics of the last step.
   const Eigen::Vector3d& desiredAcceleration() const { return accel_desired_; }
   const Eigen::Vector3d& filteredAcceleration() const { return accel_filtered_; }
@@ -70,6 +74,11 @@ class FlightController final : public services::FlightControl {
 
   services::FlightPhase phase_ = services::FlightPhase::kDisarmed;
   services::FlightSetpoint setpoint_;
+  // The line goTo() flies; the reference follows it from `trajectory_start_` (state stamps) while
+  // setpoint_ holds the goal, which setpoint() reports and setpointReached() judges against.
+  bool on_trajectory_ = false;
+  StraightLineTrajectory trajectory_;
+  bt::Nanoseconds trajectory_start_ = 0;
   bool has_state_ = false;
   services::VehicleState state_;
   double ground_z_ = 0.0;        // take-off point altitude

@@ -57,6 +57,12 @@ FlightControllerConfig loadFlightControllerConfig(const std::string& path) {
   yaml.readInRange("da_style.newtons_per_percent", c.da_style.newtons_per_percent, 1e-4, 100.0);
   yaml.readInRange("da_style.k_a", c.da_style.k_a, 1e-6, 1000.0);
 
+  yaml.readInRange("trajectory.max_speed_horizontal", c.trajectory.max_speed_horizontal, 0.0, 10.0);
+  yaml.readInRange("trajectory.max_speed_vertical", c.trajectory.max_speed_vertical, 0.0, 10.0);
+  yaml.readInRange("trajectory.max_accel_horizontal", c.trajectory.max_accel_horizontal, 0.0, 20.0);
+  yaml.readInRange("trajectory.max_accel_vertical", c.trajectory.max_accel_vertical, 0.0, 20.0);
+  yaml.readInRange("trajectory.acceleration_lead", c.trajectory.acceleration_lead, 0.0, 1.0);
+
   readAxis(yaml, "outer_loop.horizontal", c.horizontal);
   readAxis(yaml, "outer_loop.vertical", c.vertical);
 

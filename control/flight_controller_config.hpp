@@ -4,6 +4,7 @@
 
 #include "control/axis_controller.hpp"
 #include "control/da_style_thrust.hpp"
+#include "control/straight_line_trajectory.hpp"
 #include "control/tmaf.hpp"
 #include "services/so3.hpp"
 
@@ -16,10 +17,13 @@ struct FlightControllerConfig {
   TmafParams tmaf;
   DaStyleParams da_style;
   ForceLimits limits;  // copied into both laws' params by loadFlightControllerConfig
-  AxisGains horizontal;
+  AxisGains horizontal{1.2, 2.5, 2.0, 0.5};
   AxisGains vertical{1.5, 3.0, 0.8, 0.5};
   double max_accel_horizontal = 4.0;  // m/s^2, norm of the commanded horizontal acceleration
   double max_accel_vertical = 3.0;    // m/s^2, |a*_z|
+  // goTo() flies a straight line within these (see straight_line_trajectory.hpp); speeds <= 0
+  // turn that off (goTo() is then a step of the position setpoint).
+  TrajectoryLimits trajectory;
   double max_yaw_rate = services::degToRad(150.0);  // rad/s, the autopilot's limit
   double hover_thrust_percent = 50.0; // initial TMAF state and DA-style bumpless start
   double idle_thrust_percent = 5.0;   // armed on the ground

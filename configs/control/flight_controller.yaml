@@ -40,8 +40,22 @@ da_style:
   newtons_per_percent: 0.667
   k_a: 20.0
 
+# goTo() (Hover, Retreat, Deliver, ReturnToHover) flies a straight line at rest-to-rest with
+# these limits instead of stepping the position setpoint (control/straight_line_trajectory.hpp);
+# the outer loop then tracks position with the line's velocity and acceleration fed forward.
+# 2.5 m/s^2 is 14 deg of tilt, well inside the 35 deg limit and the 4 m/s^2 outer-loop clip, so
+# the loop keeps authority to correct while it follows. Speeds 0 turn it off.
+trajectory:
+  max_speed_horizontal: 1.5
+  max_speed_vertical: 0.7
+  max_accel_horizontal: 2.5
+  max_accel_vertical: 1.5
+  acceleration_lead: 0.15   # s: a* asked this early (TMAF integrates, then the autopilot tilts)
+
 outer_loop:
-  horizontal: {kp: 1.2, kv: 2.5, max_velocity: 1.0, bumpless_tau: 0.5}
+  # max_velocity clips v_ff + kp e: above the trajectory's 1.5 m/s so that a line is followed
+  # with room to correct
+  horizontal: {kp: 1.2, kv: 2.5, max_velocity: 2.0, bumpless_tau: 0.5}
   vertical:   {kp: 1.5, kv: 3.0, max_velocity: 0.8, bumpless_tau: 0.5}
 
 hover_thrust_percent: 50.0  # TMAF's initial state; a guess is enough, TMAF finds the rest

@@ -5,6 +5,7 @@ dronebee_gtest(test_control
     test_da_style_thrust.cpp
     test_lee_attitude.cpp
     test_axis_controller.cpp
+    test_straight_line_trajectory.cpp
     test_flight_controller.cpp
     test_horizontal_lag.cpp
     test_control_config.cpp

@@ -106,6 +106,74 @@ TEST_F(FlightControllerLoop, ReachedAndStableUsesTheInjectedClock) {
   EXPECT_FALSE(controller_.setpointReached(tol));
 }
 
+TEST_F(FlightControllerLoop, GoToFliesAStraightLine) {
+  flyTo1m();
+  const Eigen::Vector3d start = plant_.position;
+  const Eigen::Vector3d goal(1.5, -1.0, 1.3);
+  ASSERT_TRUE(controller_.goTo(goal, 0.0));
+  ASSERT_NE(controller_.activeTrajectory(), nullptr);
+  const double line = controller_.activeTrajectory()->duration();
+  // The reported setpoint is the goal, not the moving reference.
+  EXPECT_DOUBLE_EQ(controller_.setpoint().x.position, 1.5);
+  const Eigen::Vector3d u = (goal - start).normalized();
+  double off_line = 0.0, speed = 0.0;
+  double arrived = -1.0;
+  const services::SetpointTolerance tol{0.05, 0.1, 0.05, 0.0};
+  for (int k = 0; k < 600 && arrived < 0; ++k) {
+    run(0.01);
+    const Eigen::Vector3d d = plant_.position - start;
+    off_line = std::max(off_line, (d - d.dot(u) * u).norm());
+    speed = std::max(speed, plant_.velocity.head<2>().norm());
+    if (controller_.setpointReached(tol)) arrived = 0.01 * (k + 1);
+  }
+  ASSERT_GT(arrived, 0.0);
+  EXPECT_LT(off_line, 0.03);          // no dog-leg: the axes move together
+  EXPECT_LE(speed, 1.5 * 1.05);       // the line's speed limit, tracked
+  EXPECT_LT(arrived, line + 1.0);     // arrives within a second of the line's end
+
+  // The same move as a step of the position setpoint (trajectory off): each axis saturates on
+  // its own and the path bends (x has further to go than y).
+  FlightControllerConfig step_config = config();
+  step_config.trajectory.max_speed_horizontal = 0.0;
+  bt::SimClock clock;
+  PointMassPlant plant;
+  FlightController step(step_config, clock);
+  step.update(plant.state());
+  ASSERT_TRUE(step.arm());
+  ASSERT_TRUE(step.takeOff(1.0));
+  auto fly = [&](double seconds) {
+    for (int k = 0; k < static_cast<int>(std::lround(seconds * 100)); ++k) {
+      const services::AttitudeCommand cmd = step.update(plant.state());
+      for (int i = 0; i < 10; ++i) plant.step(cmd, 0.001);
+      clock.set(plant.stamp);
+    }
+  };
+  fly(8.0);
+  const Eigen::Vector3d step_start = plant.position;
+  ASSERT_TRUE(step.goTo(goal, 0.0));
+  EXPECT_EQ(step.activeTrajectory(), nullptr);
+  const Eigen::Vector3d w = (goal - step_start).normalized();
+  double step_off_line = 0.0;
+  for (int k = 0; k < 600; ++k) {
+    fly(0.01);
+    const Eigen::Vector3d d = plant.position - step_start;
+    step_off_line = std::max(step_off_line, (d - d.dot(w) * w).norm());
+  }
+  EXPECT_GT(step_off_line, 3 * off_line);
+}
+
+TEST_F(FlightControllerLoop, AnotherCommandEndsTheLine) {
+  flyTo1m();
+  ASSERT_TRUE(controller_.goTo(Eigen::Vector3d(2.0, 0.0, 1.0), 0.0));
+  run(0.6);
+  ASSERT_NE(controller_.activeTrajectory(), nullptr);
+  ASSERT_TRUE(controller_.holdPosition());
+  EXPECT_EQ(controller_.activeTrajectory(), nullptr);
+  const double held = controller_.setpoint().x.position;
+  run(4.0);
+  EXPECT_NEAR(plant_.position.x(), held, 0.15);  // it stops near where it was told to hold
+}
+
 TEST_F(FlightControllerLoop, PerAxisVelocityInXWhileHoldingYAndZ) {
   flyTo1m();
   services::FlightSetpoint sp;
