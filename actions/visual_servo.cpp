@@ -1,10 +1,14 @@
 #include "actions/visual_servo.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "conditions/jaw_alignment.hpp"
 
 namespace dronebee::actions {
+namespace {
+constexpr double kNearMargin = 0.02;  // m: a jaw this much beyond approach_distance counts as near
+}  // namespace
 
 bt::PortsList VisualServo::providedPorts() {
   return {bt::InputPort<int>("target", "instance id of the apple"),
@@ -17,6 +21,10 @@ bt::PortsList VisualServo::providedPorts() {
           bt::InputPort<double>("tip_clearance", -1.0,
                                 "keep the fingertips this far short of the apple's far side [m]; < 0: off"),
           bt::InputPort<double>("max_standoff", 0.025, "largest standoff tip_clearance may ask for [m]"),
+          bt::InputPort<double>("approach_distance", -1.0,
+                                "fly a straight line to this far short of the goal first, then servo [m]; < 0: servo all the way"),
+          bt::InputPort<double>("replan_distance", 0.03, "re-plan that line when the target estimate moves this far [m]"),
+          bt::InputPort<double>("handover", 0.04, "servo once the airframe is this close to the line's end [m]"),
           timeoutPort(20.0)};
 }
 
@@ -30,9 +38,17 @@ bt::NodeStatus VisualServo::start() {
   const auto reach = input<double>("finger_reach");
   const auto clearance = input<double>("tip_clearance");
   const auto max_standoff = input<double>("max_standoff");
+  const auto approach = input<double>("approach_distance");
+  const auto replan = input<double>("replan_distance");
+  const auto handover = input<double>("handover");
   if (!target || !standoff || !speed || !tolerance || !stable_time || !gain || !reach || !clearance ||
-      !max_standoff)
+      !max_standoff || !approach || !replan || !handover)
     return bt::NodeStatus::FAILURE;
+  approach_distance_ = *approach;
+  replan_distance_ = *replan;
+  handover_ = *handover;
+  approaching_ = approach_distance_ >= 0.0;
+  line_planned_ = false;
   gain_ = *gain;
   finger_reach_ = *reach;
   tip_clearance_ = *clearance;
@@ -58,6 +74,24 @@ bt::NodeStatus VisualServo::update() {
     standoff = std::max(standoff, std::min(max_standoff_, finger_reach_ + tip_clearance_ - apple.radius));
   const conditions::JawAlignment a = conditions::jawAlignment(srv().geometry(), pose, apple.position, standoff);
 
+  if (approaching_) {
+    const Eigen::Vector3d heading(std::cos(yaw_), std::sin(yaw_), 0.0);
+    const Eigen::Vector3d pregrasp = a.airframe_goal - approach_distance_ * heading;
+    // Already this close along the heading (a retry, say): the servo alone finishes the approach.
+    const bool near = a.error.dot(heading) <= approach_distance_ + kNearMargin;
+    if (near || (pose.position - pregrasp).norm() <= handover_) {
+      approaching_ = false;
+    } else {
+      if (!line_planned_ || (pregrasp - line_goal_).norm() > replan_distance_) {
+        const services::FlightCommandResult r = srv().goTo(pregrasp, yaw_);
+        if (!r) return failSafe("approach refused: " + r.reason);
+        line_goal_ = pregrasp;
+        line_planned_ = true;
+      }
+      return bt::NodeStatus::RUNNING;
+    }
+  }
+
   if (a.within(tolerance_)) {
     if (within_since_ < 0) within_since_ = now();
     if (bt::toSeconds(now() - within_since_) >= stable_time_) {
@@ -75,7 +109,13 @@ bt::NodeStatus VisualServo::update() {
   // feeding that deceleration forward keeps the vehicle (whose velocity loop lags ~0.4 s) on the
   // profile instead of overshooting the apple by centimetres, and brakes early and gently, so the
   // jaw 0.84 m ahead does not swing up as the vehicle pitches back at the last moment.
-  if (std::abs(gain_ * a.error.x()) < speed_) sp.x.acceleration = -gain_ * vx;
+  // The profile's deceleration is gain x the speed the vehicle HAS (not the one asked for): a
+  // vehicle that starts the servo at rest, near the goal, must not be braked away from it.
+  if (std::abs(gain_ * a.error.x()) < speed_) {
+    const double moving = srv().estimate().state.velocity.x();
+    const double on_profile = vx > 0.0 ? std::clamp(moving, 0.0, vx) : std::clamp(moving, vx, 0.0);
+    sp.x.acceleration = -gain_ * on_profile;
+  }
   sp.y = services::AxisSetpoint::holdAt(a.airframe_goal.y());
   sp.z = services::AxisSetpoint::holdAt(a.airframe_goal.z());
   sp.yaw = services::AxisSetpoint::holdAt(yaw_);

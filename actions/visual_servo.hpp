@@ -4,7 +4,12 @@
 namespace dronebee::actions {
 
 /// Approaches apple `target` so that the JAW centre (0.84 m ahead of the airframe) comes to the
-/// apple centre, `standoff` short of it along the heading. Every tick it reads the target from
+/// apple centre, `standoff` short of it along the heading, in two stages:
+///  - far away (the jaw more than `approach_distance` + 2 cm short of its goal) it flies a
+///    straight line (FlightControl::goTo, bounded speed and acceleration) to the pre-grasp point
+///    `approach_distance` short of the goal along the heading, re-planned when the target's
+///    estimate moves more than `replan_distance`; within `handover` of that point it servos:
+///  - every tick it reads the target from
 /// perception (the colour track, or the instance map's fused estimate while the track is lost)
 /// and flies a per-axis setpoint: x in velocity mode toward the goal (speed proportional to the
 /// jaw's x error, at most `approach_speed`), y and z in position mode where they align the jaw,
@@ -41,6 +46,10 @@ class VisualServo final : public LeafAction<VisualServo> {
   double finger_reach_ = 0.0, tip_clearance_ = -1.0, max_standoff_ = 0.0;
   double yaw_ = 0.0;
   bt::Nanoseconds within_since_ = -1;
+  // first stage: the line to the pre-grasp point
+  double approach_distance_ = 0.0, replan_distance_ = 0.0, handover_ = 0.0;
+  bool approaching_ = false, line_planned_ = false;
+  Eigen::Vector3d line_goal_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace dronebee::actions

@@ -113,6 +113,9 @@
             <input_port name="finger_reach" type="double" default="0.04">how far the fingers reach past the jaw centre [m]</input_port>
             <input_port name="tip_clearance" type="double" default="-1">keep the fingertips this far short of the apple's far side [m]; &lt; 0: off</input_port>
             <input_port name="max_standoff" type="double" default="0.025">largest standoff tip_clearance may ask for [m]</input_port>
+            <input_port name="approach_distance" type="double" default="-1">fly a straight line to this far short of the goal first, then servo [m]; &lt; 0: servo all the way</input_port>
+            <input_port name="replan_distance" type="double" default="0.03">re-plan that line when the target estimate moves this far [m]</input_port>
+            <input_port name="handover" type="double" default="0.04">servo once the airframe is this close to the line's end [m]</input_port>
             <input_port name="timeout" type="double" default="20">give up (vehicle left safe) after this long [s]</input_port>
         </Action>
     </TreeNodesModel>

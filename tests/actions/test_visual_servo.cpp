@@ -1,5 +1,7 @@
 // VisualServo: the per-axis setpoint that brings the JAW (0.84 m ahead) to the apple, success when
 // within tolerance and stable, the map fallback, target gone, timeout and halt.
+#include <vector>
+
 #include "actions/visual_servo.hpp"
 #include "tests/actions/servo_leaf_test.hpp"
 
@@ -69,6 +71,9 @@ TEST_F(VisualServoTest, FeedsTheSlowDownForwardInsideTheSlowDownZoneOnly) {
   EXPECT_CALL(perception, target())
       .WillOnce(Return(appleAt(jaw + Eigen::Vector3d(0.60, 0, 0))))
       .WillOnce(Return(appleAt(jaw + Eigen::Vector3d(0.10, 0, 0))));
+  services::LocalizationEstimate moving = estimateAt({0.0, 0.0, 1.0});
+  moving.state.velocity = Eigen::Vector3d(0.2, 0, 0);  // on the profile
+  ON_CALL(localization, estimate()).WillByDefault(Return(moving));
   build("<VisualServo target=\"4\" approach_speed=\"0.5\" gain=\"2.0\"/>");
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
   EXPECT_DOUBLE_EQ(last.x.velocity, 0.5);  // cruising: capped, no feed-forward
@@ -76,6 +81,89 @@ TEST_F(VisualServoTest, FeedsTheSlowDownForwardInsideTheSlowDownZoneOnly) {
   EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
   EXPECT_NEAR(last.x.velocity, 0.2, 1e-12);       // gain x error
   EXPECT_NEAR(last.x.acceleration, -0.4, 1e-12);  // d/dt (gain x error) = -gain x speed
+}
+
+TEST_F(VisualServoTest, TheSlowDownFeedForwardUsesTheSpeedTheVehicleHas) {
+  // At rest 10 cm short of the goal (after the approach line): no braking, only the pull of
+  // gain x error; moving at 0.05 m/s, braking for 0.05 m/s; faster than the profile, its speed.
+  const Eigen::Vector3d jaw = geometry.jawInWorld({0.0, 0.0, 1.0}, Eigen::Quaterniond::Identity());
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt(jaw + Eigen::Vector3d(0.10, 0, 0))));
+  services::LocalizationEstimate e = estimateAt({0.0, 0.0, 1.0});
+  EXPECT_CALL(localization, estimate()).WillRepeatedly([&] { return e; });
+  build("<VisualServo target=\"4\" approach_speed=\"0.5\" gain=\"2.0\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_NEAR(last.x.velocity, 0.2, 1e-12);
+  EXPECT_DOUBLE_EQ(last.x.acceleration, 0.0);
+  e.state.velocity.x() = 0.05;
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
+  EXPECT_NEAR(last.x.acceleration, -0.1, 1e-12);
+  e.state.velocity.x() = 0.6;
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
+  EXPECT_NEAR(last.x.acceleration, -0.4, 1e-12);  // clamped to the commanded 0.2 m/s
+}
+
+TEST_F(VisualServoTest, FarAwayItFliesALineToThePreGraspPointFirst) {
+  // Jaw at (0.84, 0, 0.95); apple 0.6 m ahead, 0.3 m left: the line ends with the jaw 6 cm
+  // short of the apple along the heading, then the servo takes over.
+  const Eigen::Vector3d apple(1.44, 0.30, 1.10);
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt(apple)));
+  const Eigen::Vector3d airframe_goal = apple - geometry.jaw_center_body;
+  const Eigen::Vector3d pregrasp = airframe_goal - Eigen::Vector3d(0.06, 0, 0);
+  Eigen::Vector3d sent = Eigen::Vector3d::Zero();
+  EXPECT_CALL(flight, goTo(_, 0.0))
+      .WillOnce(::testing::DoAll(::testing::SaveArg<0>(&sent), Return(FlightCommandResult::ok())));
+  EXPECT_CALL(flight, setSetpoint(_)).Times(0);
+  build("<VisualServo target=\"4\" approach_distance=\"0.06\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_TRUE(sent.isApprox(pregrasp, 1e-12)) << sent.transpose();
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);  // same estimate: no new line
+  ::testing::Mock::VerifyAndClearExpectations(&flight);
+
+  // The vehicle arrives within `handover` (4 cm) of the line's end: the servo flies from here.
+  ON_CALL(flight, setSetpoint(_))
+      .WillByDefault(::testing::DoAll(::testing::SaveArg<0>(&last), Return(FlightCommandResult::ok())));
+  EXPECT_CALL(flight, goTo(_, _)).Times(0);
+  ON_CALL(localization, estimate()).WillByDefault(Return(estimateAt(pregrasp + Eigen::Vector3d(-0.03, 0, 0))));
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
+  EXPECT_EQ(last.x.mode, AxisMode::kVelocity);
+  EXPECT_NEAR(last.y.position, airframe_goal.y(), 1e-12);
+}
+
+TEST_F(VisualServoTest, TheApproachLineIsReplannedWhenTheTargetMoves) {
+  Eigen::Vector3d apple(1.44, 0.30, 1.10);
+  EXPECT_CALL(perception, target()).WillRepeatedly([&] { return appleAt(apple); });
+  std::vector<Eigen::Vector3d> lines;
+  EXPECT_CALL(flight, goTo(_, _)).WillRepeatedly([&](const Eigen::Vector3d& p, double) {
+    lines.push_back(p);
+    return FlightCommandResult::ok();
+  });
+  build("<VisualServo target=\"4\" approach_distance=\"0.06\" replan_distance=\"0.03\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  apple.y() += 0.02;  // within replan_distance of the planned line's end
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
+  EXPECT_EQ(lines.size(), 1u);
+  apple.y() += 0.02;  // now 4 cm off
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_NEAR(lines[1].y(), 0.34, 1e-12);
+}
+
+TEST_F(VisualServoTest, AlreadyCloseItServosAtOnce) {
+  // A retry starts with the jaw 5 cm short of the apple: no line, the servo finishes.
+  const Eigen::Vector3d jaw = geometry.jawInWorld({0.0, 0.0, 1.0}, Eigen::Quaterniond::Identity());
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt(jaw + Eigen::Vector3d(0.05, 0.01, 0))));
+  EXPECT_CALL(flight, goTo(_, _)).Times(0);
+  build("<VisualServo target=\"4\" approach_distance=\"0.06\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(last.x.mode, AxisMode::kVelocity);
+}
+
+TEST_F(VisualServoTest, ARefusedApproachLineFailsAndHolds) {
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.44, 0.30, 1.10})));
+  EXPECT_CALL(flight, goTo(_, _)).WillOnce(Return(FlightCommandResult::refused("not flying")));
+  EXPECT_CALL(flight, holdPosition()).Times(::testing::AtLeast(1));
+  build("<VisualServo target=\"4\" approach_distance=\"0.06\"/>");
+  EXPECT_EQ(tick(), NodeStatus::FAILURE);
 }
 
 TEST_F(VisualServoTest, SucceedsWhenTheJawStaysWithinToleranceForTheStableTimeThenHolds) {

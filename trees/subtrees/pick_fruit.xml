@@ -41,7 +41,7 @@
        its stem, fly to the nearest edge of the basket and let go as soon as the fingers opened. -->
   <BehaviorTree ID="GraspAndDeliver">
     <Sequence name="grasp_and_deliver">
-      <VisualServo target="{target}" standoff="0.0" approach_speed="0.50" gain="2.0" tolerance="0.02"
+      <VisualServo target="{target}" standoff="0.0" approach_distance="0.06" approach_speed="0.50" gain="2.0" tolerance="0.02"
                    tip_clearance="{clearance}"/>
       <Grasp timeout="5"/>
       <IsGrasped/>
