@@ -16,6 +16,7 @@
         <Action ID="Deliver" description="fly to the delivery spot">
             <input_port name="spot" type="std::vector&lt;double&gt;" default="-0.5;-1.0;1.0">x;y;z [m], world</input_port>
             <input_port name="radius" type="double" default="0">stop this far short of the spot, horizontally [m]</input_port>
+            <input_port name="arrival_speed" type="double" default="0.1">arrived once slower than this [m/s]</input_port>
             <input_port name="tolerance" type="double" default="0.1">arrival position tolerance [m]</input_port>
             <input_port name="timeout" type="double" default="30">give up (vehicle left safe) after this long [s]</input_port>
         </Action>

@@ -117,6 +117,19 @@ TEST_F(FlyToLeaves, DeliverFliesToTheSpotKeepingTheHeading) {
   EXPECT_EQ(tickAfter(0.02), NodeStatus::SUCCESS);
 }
 
+TEST_F(FlyToLeaves, DeliverArrivesBelowItsArrivalSpeed) {
+  ON_CALL(localization, estimate()).WillByDefault(Return(estimateAt({0.5, 0.0, 1.0})));
+  ON_CALL(flight, goTo(_, _)).WillByDefault(Return(FlightCommandResult::ok()));
+  EXPECT_CALL(flight, setpointReached(::testing::AllOf(Field(&services::SetpointTolerance::position, 0.10),
+                                                       Field(&services::SetpointTolerance::velocity, 0.25))))
+      .WillOnce(Return(false))
+      .WillOnce(Return(true));
+  build("<Deliver arrival_speed=\"0.25\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::SUCCESS);
+}
+
 TEST_F(FlyToLeaves, DeliverWithARadiusStopsAtTheNearEdgeOfTheBasket) {
   // From (0.5, 0, 1) to the spot (-0.5, -1): 0.2 m short of it along the way there.
   ON_CALL(localization, estimate()).WillByDefault(Return(estimateAt({0.5, 0.0, 1.0})));
