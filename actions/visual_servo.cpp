@@ -25,6 +25,7 @@ bt::PortsList VisualServo::providedPorts() {
                                 "fly a straight line to this far short of the goal first, then servo [m]; < 0: servo all the way"),
           bt::InputPort<double>("replan_distance", 0.03, "re-plan that line when the target estimate moves this far [m]"),
           bt::InputPort<double>("handover", 0.04, "servo once the airframe is this close to the line's end [m]"),
+          bt::InputPort<double>("handover_speed", 0.15, "... and slower than this [m/s]"),
           timeoutPort(20.0)};
 }
 
@@ -41,12 +42,14 @@ bt::NodeStatus VisualServo::start() {
   const auto approach = input<double>("approach_distance");
   const auto replan = input<double>("replan_distance");
   const auto handover = input<double>("handover");
+  const auto handover_speed = input<double>("handover_speed");
   if (!target || !standoff || !speed || !tolerance || !stable_time || !gain || !reach || !clearance ||
-      !max_standoff || !approach || !replan || !handover)
+      !max_standoff || !approach || !replan || !handover || !handover_speed)
     return bt::NodeStatus::FAILURE;
   approach_distance_ = *approach;
   replan_distance_ = *replan;
   handover_ = *handover;
+  handover_speed_ = *handover_speed;
   approaching_ = approach_distance_ >= 0.0;
   line_planned_ = false;
   gain_ = *gain;
@@ -68,7 +71,8 @@ bt::NodeStatus VisualServo::update() {
   const services::TargetEstimate apple = srv().target();
   if (apple.source == services::TargetSource::kNone)
     return failSafe("target " + std::to_string(target_) + " lost: no track and no map estimate");
-  const services::Pose pose = srv().estimate().state.pose;
+  const services::VehicleState state = srv().estimate().state;
+  const services::Pose& pose = state.pose;
   double standoff = standoff_;
   if (tip_clearance_ >= 0.0 && apple.radius > 0.0)
     standoff = std::max(standoff, std::min(max_standoff_, finger_reach_ + tip_clearance_ - apple.radius));
@@ -79,7 +83,11 @@ bt::NodeStatus VisualServo::update() {
     const Eigen::Vector3d pregrasp = a.airframe_goal - approach_distance_ * heading;
     // Already this close along the heading (a retry, say): the servo alone finishes the approach.
     const bool near = a.error.dot(heading) <= approach_distance_ + kNearMargin;
-    if (near || (pose.position - pregrasp).norm() <= handover_) {
+    // Hand over at rest: the servo's x runs in velocity mode, and the controller's bumpless
+    // switch would carry the line's last reference speed into it (overshooting the apple by
+    // centimetres when the vehicle, lagging the line, arrives still moving).
+    const bool slow = state.velocity.norm() <= handover_speed_;
+    if (slow && (near || (pose.position - pregrasp).norm() <= handover_)) {
       approaching_ = false;
     } else {
       if (!line_planned_ || (pregrasp - line_goal_).norm() > replan_distance_) {
@@ -112,7 +120,7 @@ bt::NodeStatus VisualServo::update() {
   // The profile's deceleration is gain x the speed the vehicle HAS (not the one asked for): a
   // vehicle that starts the servo at rest, near the goal, must not be braked away from it.
   if (std::abs(gain_ * a.error.x()) < speed_) {
-    const double moving = srv().estimate().state.velocity.x();
+    const double moving = state.velocity.x();
     const double on_profile = vx > 0.0 ? std::clamp(moving, 0.0, vx) : std::clamp(moving, vx, 0.0);
     sp.x.acceleration = -gain_ * on_profile;
   }

@@ -8,7 +8,8 @@ namespace dronebee::actions {
 ///  - far away (the jaw more than `approach_distance` + 2 cm short of its goal) it flies a
 ///    straight line (FlightControl::goTo, bounded speed and acceleration) to the pre-grasp point
 ///    `approach_distance` short of the goal along the heading, re-planned when the target's
-///    estimate moves more than `replan_distance`; within `handover` of that point it servos:
+///    estimate moves more than `replan_distance`; within `handover` of that point and slower than
+///    `handover_speed` it servos:
 ///  - every tick it reads the target from
 /// perception (the colour track, or the instance map's fused estimate while the track is lost)
 /// and flies a per-axis setpoint: x in velocity mode toward the goal (speed proportional to the
@@ -47,7 +48,7 @@ class VisualServo final : public LeafAction<VisualServo> {
   double yaw_ = 0.0;
   bt::Nanoseconds within_since_ = -1;
   // first stage: the line to the pre-grasp point
-  double approach_distance_ = 0.0, replan_distance_ = 0.0, handover_ = 0.0;
+  double approach_distance_ = 0.0, replan_distance_ = 0.0, handover_ = 0.0, handover_speed_ = 0.0;
   bool approaching_ = false, line_planned_ = false;
   Eigen::Vector3d line_goal_ = Eigen::Vector3d::Zero();
 };

@@ -117,6 +117,7 @@
             <input_port name="approach_distance" type="double" default="-1">fly a straight line to this far short of the goal first, then servo [m]; &lt; 0: servo all the way</input_port>
             <input_port name="replan_distance" type="double" default="0.03">re-plan that line when the target estimate moves this far [m]</input_port>
             <input_port name="handover" type="double" default="0.04">servo once the airframe is this close to the line's end [m]</input_port>
+            <input_port name="handover_speed" type="double" default="0.15">... and slower than this [m/s]</input_port>
             <input_port name="timeout" type="double" default="20">give up (vehicle left safe) after this long [s]</input_port>
         </Action>
     </TreeNodesModel>

@@ -129,6 +129,28 @@ TEST_F(VisualServoTest, FarAwayItFliesALineToThePreGraspPointFirst) {
   EXPECT_NEAR(last.y.position, airframe_goal.y(), 1e-12);
 }
 
+TEST_F(VisualServoTest, TheServoTakesOverOnlyOnceTheVehicleIsSlow) {
+  // At the line's end but still moving at 0.3 m/s (the vehicle lags its line): the controller's
+  // bumpless switch would carry that speed into the servo, so the line keeps flying.
+  const Eigen::Vector3d apple(1.44, 0.30, 1.10);
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt(apple)));
+  const Eigen::Vector3d pregrasp = apple - geometry.jaw_center_body;  // approach_distance 0
+  ON_CALL(flight, goTo(_, _)).WillByDefault(Return(FlightCommandResult::ok()));
+  services::LocalizationEstimate e = estimateAt({0.0, 0.0, 1.0});
+  EXPECT_CALL(localization, estimate()).WillRepeatedly([&] { return e; });
+  build("<VisualServo target=\"4\" approach_distance=\"0.0\" handover_speed=\"0.15\"/>");
+  EXPECT_CALL(flight, setSetpoint(_)).Times(0);
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  e = estimateAt(pregrasp + Eigen::Vector3d(-0.01, 0, 0));
+  e.state.velocity = Eigen::Vector3d(0.3, 0, 0);
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
+  ::testing::Mock::VerifyAndClearExpectations(&flight);
+  e.state.velocity = Eigen::Vector3d(0.1, 0, 0);
+  EXPECT_CALL(flight, setSetpoint(_)).WillOnce(::testing::DoAll(::testing::SaveArg<0>(&last), Return(FlightCommandResult::ok())));
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
+  EXPECT_EQ(last.x.mode, AxisMode::kVelocity);
+}
+
 TEST_F(VisualServoTest, TheApproachLineIsReplannedWhenTheTargetMoves) {
   Eigen::Vector3d apple(1.44, 0.30, 1.10);
   EXPECT_CALL(perception, target()).WillRepeatedly([&] { return appleAt(apple); });
