@@ -37,18 +37,22 @@
     </Sequence>
   </BehaviorTree>
 
-  <!-- Servo (fast far away, slowing near the apple), grasp, confirm by stroke, pull the apple off
-       its stem, fly to the nearest edge of the basket and let go as soon as the fingers opened. -->
+  <!-- Fly a straight line to where the jaw takes the apple (approach_distance 0: the line ends at
+       the grasp point; the servo takes over once the vehicle is there and slow, and finishes on
+       the live estimate), grasp, confirm by stroke, pull the apple off its stem, fly to the
+       nearest edge of the basket (arrived below 0.25 m/s: the apple keeps that speed as it falls,
+       ~11 cm from 0.9 m, inside the basket) and let go as soon as the fingers opened 10 mm (the
+       apple is free 5 mm past the contact stroke). -->
   <BehaviorTree ID="GraspAndDeliver">
     <Sequence name="grasp_and_deliver">
-      <VisualServo target="{target}" standoff="0.0" approach_distance="0.06" approach_speed="0.50" gain="2.0" tolerance="0.02"
+      <VisualServo target="{target}" standoff="0.0" approach_distance="0.0" approach_speed="0.50" gain="2.0" tolerance="0.02"
                    tip_clearance="{clearance}"/>
       <Grasp timeout="5"/>
       <IsGrasped/>
       <!-- pull toward 0.25 m back, done 7 cm back (the stem lets go after ~4 cm) -->
       <Retreat distance="0.25" tolerance="0.18"/>
-      <Deliver spot="-0.84;-1.5;0.9" radius="0.2"/>
-      <Release timeout="5" opened_by="0.015"/>
+      <Deliver spot="-0.84;-1.5;0.9" radius="0.2" arrival_speed="0.25"/>
+      <Release timeout="5" opened_by="0.010"/>
       <MarkTarget target="{target}" state="delivered"/>
       <Script code="harvested += 1"/>
     </Sequence>
