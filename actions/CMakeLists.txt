@@ -11,6 +11,7 @@ dronebee_library(dronebee_actions
     detect_fruit.cpp
     select_target.cpp
     open_gripper.cpp
+    preshape_jaw.cpp
     visual_servo.cpp
     hold_standoff.cpp
     grasp.cpp

@@ -10,6 +10,7 @@
 #include "actions/land.hpp"
 #include "actions/mark_target.hpp"
 #include "actions/open_gripper.hpp"
+#include "actions/preshape_jaw.hpp"
 #include "actions/release.hpp"
 #include "actions/retreat.hpp"
 #include "actions/return_to_hover.hpp"
@@ -31,6 +32,7 @@ std::vector<conditions::LeafSpec> registerHarvestNodesWithSpecs(bt::BehaviorTree
       registerLeaf<DetectFruit>(f, "DetectFruit", s),
       registerLeaf<SelectTarget>(f, "SelectTarget", s),
       registerLeaf<OpenGripper>(f, "OpenGripper", s),
+      registerLeaf<PreshapeJaw>(f, "PreshapeJaw", s),
       registerLeaf<VisualServo>(f, "VisualServo", s),
       registerLeaf<Grasp>(f, "Grasp", s),
       registerLeaf<Retreat>(f, "Retreat", s),

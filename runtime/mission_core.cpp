@@ -159,6 +159,9 @@ struct MissionCore::Impl {
     services.logger = &logger_slot;
     services.geometry.jaw_center_body = g.jaw_center_body;
     services.geometry.camera_body = g.camera_position_body;
+    services.geometry.jaw_open_radius = g.jaw_open_radius;
+    services.geometry.jaw_closed_radius = g.jaw_closed_radius;
+    services.geometry.jaw_stroke_max = g.stroke_max;
   }
 
   std::shared_ptr<const bt::Clock> clock;

@@ -44,6 +44,8 @@ struct OnboardGeometry {
   double depth_noise_coeff = 0.03;  // 1/m, sigma_z = coeff * z^2
   Eigen::Vector3d jaw_center_body = Eigen::Vector3d(0.84, 0, 0);
   double stroke_max = 0.10;  // m
+  double jaw_open_radius = 0.09;     // m, fingertip circle at stroke 0
+  double jaw_closed_radius = 0.012;  // m, at stroke_max
 };
 
 /// Reads the geometry from the vehicle and sensor YAML files of a mission configuration.

@@ -31,6 +31,8 @@ OnboardGeometry onboardGeometry(const sim::VehicleParams& vehicle, const sim::Se
   g.depth_noise_coeff = sensors.rgbd.depth.coeff;
   g.jaw_center_body = vehicle.jaw.jaw_center;
   g.stroke_max = vehicle.jaw.stroke_max;
+  g.jaw_open_radius = vehicle.jaw.jaw_open_radius;
+  g.jaw_closed_radius = vehicle.jaw.jaw_closed_radius;
   return g;
 }
 

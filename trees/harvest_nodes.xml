@@ -73,6 +73,11 @@
         <Action ID="OpenGripper" description="open the jaw fully (confirmed by stroke feedback)">
             <input_port name="timeout" type="double" default="5">give up (vehicle left safe) after this long [s]</input_port>
         </Action>
+        <Action ID="PreshapeJaw" description="open the jaw to fit the target apple (radius + margin)">
+            <input_port name="target" type="int">instance id of the apple to fit</input_port>
+            <input_port name="margin" type="double" default="0.03">fingertip circle radius beyond the apple's [m]</input_port>
+            <input_port name="timeout" type="double" default="5">give up (vehicle left safe) after this long [s]</input_port>
+        </Action>
         <Action ID="Release" description="open the jaw and let the apple go">
             <input_port name="opened_by" type="double" default="0">succeed once the stroke opened this much [m]; 0: when fully open</input_port>
             <input_port name="timeout" type="double" default="5">give up (vehicle left safe) after this long [s]</input_port>

@@ -4,6 +4,7 @@ dronebee_gtest(test_actions
     test_flight_leaves.cpp
     test_fly_to_leaves.cpp
     test_gripper_leaves.cpp
+    test_preshape_jaw.cpp
     test_fruit_leaves.cpp
     test_visual_servo.cpp
     test_hold_standoff.cpp

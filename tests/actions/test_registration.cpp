@@ -27,12 +27,12 @@ TEST_F(Registration, RegistersEveryHarvestingLeafWithTheServicesItNeeds) {
     EXPECT_NE(s.services, 0u) << s.id;
     EXPECT_NE(f.manifest(s.id), nullptr) << s.id;
   }
-  for (const char* id : {"ArmMotors", "TakeOff", "Hover", "DetectFruit", "SelectTarget", "OpenGripper",
+  for (const char* id : {"ArmMotors", "TakeOff", "Hover", "DetectFruit", "SelectTarget", "OpenGripper", "PreshapeJaw",
                          "VisualServo", "Grasp", "Retreat", "Deliver", "Release", "ReturnToHover", "Land",
                          "Disarm", "MarkTarget", "HoldStandoff", "IsHoverStable", "HasTarget", "TargetReached", "IsGrasped",
                          "BatteryAbove", "KillSwitchReleased", "LocalizationHealthy"})
     EXPECT_TRUE(ids.count(id)) << id;
-  EXPECT_EQ(ids.size(), 23u);
+  EXPECT_EQ(ids.size(), 24u);
 }
 
 TEST_F(Registration, EveryAsynchronousLeafHasATimeoutAndEveryPortADescription) {

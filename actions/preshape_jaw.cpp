@@ -1,0 +1,35 @@
+#include "actions/preshape_jaw.hpp"
+
+#include <cmath>
+
+namespace dronebee::actions {
+namespace {
+constexpr double kStrokeTolerance = 0.003;  // m: settled this close to the commanded stroke
+}  // namespace
+
+bt::PortsList PreshapeJaw::providedPorts() {
+  return {bt::InputPort<int>("target", "instance id of the apple to fit"),
+          bt::InputPort<double>("margin", 0.03, "fingertip circle radius beyond the apple's [m]"),
+          timeoutPort(5.0)};
+}
+
+bt::NodeStatus PreshapeJaw::start() {
+  const auto target = input<int>("target");
+  const auto margin = target ? input<double>("margin") : std::nullopt;
+  if (!margin) return bt::NodeStatus::FAILURE;
+  if (*margin < 0.0) return fail("margin must not be negative");
+  stroke_ = 0.0;  // fully open unless the map knows the apple's size
+  const std::optional<services::FruitInstance> apple = srv().instance(*target);
+  if (apple && apple->radius > 0.0) stroke_ = srv().geometry().strokeForJawRadius(apple->radius + *margin);
+  return GripperAction::start();
+}
+
+void PreshapeJaw::command() { srv().setStroke(stroke_); }
+
+std::optional<bool> PreshapeJaw::settled(const services::GripperStatus& status, std::string&) {
+  const bool at_rest = status.state == services::GripState::kOpen || status.state == services::GripState::kPartlyOpen;
+  if (at_rest && std::abs(status.stroke - stroke_) <= kStrokeTolerance) return true;
+  return std::nullopt;
+}
+
+}  // namespace dronebee::actions

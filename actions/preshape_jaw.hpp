@@ -1,0 +1,31 @@
+#pragma once
+#include "actions/gripper_action.hpp"
+
+namespace dronebee::actions {
+
+/// Opens the jaw only as far as the target apple needs: to the stroke whose fingertip circle is
+/// the apple's radius (the instance map's estimate) plus `margin`. The jaw then closes from
+/// there in a fraction of the time it takes from fully open (the actuator moves 40 mm/s, and the
+/// circle shrinks 0.78 mm per mm of stroke): about 0.5 s saved for a 4.5 cm apple. The margin
+/// must cover the servo's per-axis tolerance and the radius estimate's error, or the fingertips
+/// would meet the apple on the way in. Without a radius (unknown id, or none estimated) it opens
+/// fully. SUCCESS when the stroke settles there (open or partly open). Meant to run beside the
+/// approach (a Parallel with VisualServo), so it costs no time of its own. Halt or timeout stops
+/// the jaw where it is.
+class PreshapeJaw final : public LeafAction<PreshapeJaw, GripperAction> {
+ public:
+  static constexpr const char* kDescription = "open the jaw to fit the target apple (radius + margin)";
+  static constexpr conditions::ServiceSet kServices = conditions::kNeedGripper | conditions::kNeedFruitMap;
+  using LeafAction::LeafAction;
+  static bt::PortsList providedPorts();
+
+ protected:
+  bt::NodeStatus start() override;
+  void command() override;
+  std::optional<bool> settled(const services::GripperStatus& status, std::string& why) override;
+
+ private:
+  double stroke_ = 0.0;  // m, commanded
+};
+
+}  // namespace dronebee::actions
