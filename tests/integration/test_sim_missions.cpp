@@ -47,7 +47,7 @@ TEST(SimMission, NominalHarvestDeliversTheFruitAndLands) {
 
 TEST(SimMission, KillSwitchMidMissionLandsAndDisarms) {
   MissionConfig c = baseConfig();
-  c.kill_switch_at_s = 20.0;
+  c.kill_switch_at_s = firstRunOf(c, "ReturnToHover") + 0.5;  // after the first delivery, not at a fixed time
   SimMission mission(c);
   const MissionReport r = mission.run();
   EXPECT_EQ(r.outcome, "FAILURE");
