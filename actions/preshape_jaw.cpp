@@ -10,17 +10,23 @@ constexpr double kStrokeTolerance = 0.003;  // m: settled this close to the comm
 bt::PortsList PreshapeJaw::providedPorts() {
   return {bt::InputPort<int>("target", "instance id of the apple to fit"),
           bt::InputPort<double>("margin", 0.03, "fingertip circle radius beyond the apple's [m]"),
+          bt::InputPort<double>("min_distance", 0.15, "open fully instead when the jaw is this close to the apple [m]"),
           timeoutPort(5.0)};
 }
 
 bt::NodeStatus PreshapeJaw::start() {
   const auto target = input<int>("target");
   const auto margin = target ? input<double>("margin") : std::nullopt;
-  if (!margin) return bt::NodeStatus::FAILURE;
+  const auto min_distance = margin ? input<double>("min_distance") : std::nullopt;
+  if (!min_distance) return bt::NodeStatus::FAILURE;
   if (*margin < 0.0) return fail("margin must not be negative");
   stroke_ = 0.0;  // fully open unless the map knows the apple's size
   const std::optional<services::FruitInstance> apple = srv().instance(*target);
-  if (apple && apple->radius > 0.0) stroke_ = srv().geometry().strokeForJawRadius(apple->radius + *margin);
+  if (apple && apple->radius > 0.0) {
+    const services::Pose pose = srv().estimate().state.pose;
+    const double jaw_to_apple = (srv().geometry().jawInWorld(pose.position, pose.orientation) - apple->position).norm();
+    if (jaw_to_apple > *min_distance) stroke_ = srv().geometry().strokeForJawRadius(apple->radius + *margin);
+  }
   return GripperAction::start();
 }
 

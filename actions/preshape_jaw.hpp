@@ -8,14 +8,17 @@ namespace dronebee::actions {
 /// there in a fraction of the time it takes from fully open (the actuator moves 40 mm/s, and the
 /// circle shrinks 0.78 mm per mm of stroke): about 0.5 s saved for a 4.5 cm apple. The margin
 /// must cover the servo's per-axis tolerance and the radius estimate's error, or the fingertips
-/// would meet the apple on the way in. Without a radius (unknown id, or none estimated) it opens
-/// fully. SUCCESS when the stroke settles there (open or partly open). Meant to run beside the
+/// would meet the apple on the way in. It opens fully instead when it knows no radius (unknown
+/// id, or none estimated) and when the jaw is already within `min_distance` of the apple (a
+/// retry starts at the apple, often with trellis wood in the jaw: closing the fingers there
+/// caught the wood or the apple; in a 83-mission campaign that dropped 5 apples). SUCCESS when the stroke settles there (open or partly open). Meant to run beside the
 /// approach (a Parallel with VisualServo), so it costs no time of its own. Halt or timeout stops
 /// the jaw where it is.
 class PreshapeJaw final : public LeafAction<PreshapeJaw, GripperAction> {
  public:
   static constexpr const char* kDescription = "open the jaw to fit the target apple (radius + margin)";
-  static constexpr conditions::ServiceSet kServices = conditions::kNeedGripper | conditions::kNeedFruitMap;
+  static constexpr conditions::ServiceSet kServices =
+      conditions::kNeedGripper | conditions::kNeedFruitMap | conditions::kNeedLocalization;
   using LeafAction::LeafAction;
   static bt::PortsList providedPorts();
 

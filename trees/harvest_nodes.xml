@@ -76,6 +76,7 @@
         <Action ID="PreshapeJaw" description="open the jaw to fit the target apple (radius + margin)">
             <input_port name="target" type="int">instance id of the apple to fit</input_port>
             <input_port name="margin" type="double" default="0.03">fingertip circle radius beyond the apple's [m]</input_port>
+            <input_port name="min_distance" type="double" default="0.15">open fully instead when the jaw is this close to the apple [m]</input_port>
             <input_port name="timeout" type="double" default="5">give up (vehicle left safe) after this long [s]</input_port>
         </Action>
         <Action ID="Release" description="open the jaw and let the apple go">

@@ -14,9 +14,11 @@ using ::testing::HasSubstr;
 
 class PreshapeJawTest : public LeafTest {
  protected:
-  static services::FruitInstance apple(int id, double radius) {
+  // The fixture's vehicle is at (0, 0, 1): the jaw about 0.84 m ahead; apples default 1 m further.
+  static services::FruitInstance apple(int id, double radius, const Eigen::Vector3d& at = {1.84, 0.0, 0.95}) {
     services::FruitInstance f;
     f.id = id;
+    f.position = at;
     f.radius = radius;
     f.confirmed = true;
     return f;
@@ -55,6 +57,18 @@ TEST_F(PreshapeJawTest, WithoutARadiusItOpensFully) {
   EXPECT_CALL(gripper, setStroke(0.0)).Times(1);
   ON_CALL(gripper, status()).WillByDefault(Return(gripAt(GripState::kOpen, 0.0)));
   build("<PreshapeJaw target=\"3\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::SUCCESS);
+}
+
+TEST_F(PreshapeJawTest, AtTheAppleItOpensFully) {
+  // A retry starts with the jaw at the apple (and maybe at the wood): closing the fingers there
+  // would catch whatever is between them.
+  const Eigen::Vector3d jaw = geometry.jawInWorld({0.0, 0.0, 1.0}, Eigen::Quaterniond::Identity());
+  ON_CALL(fruit_map, instance(7)).WillByDefault(Return(apple(7, 0.045, jaw + Eigen::Vector3d(0.05, 0, 0))));
+  EXPECT_CALL(gripper, setStroke(0.0)).Times(1);
+  ON_CALL(gripper, status()).WillByDefault(Return(gripAt(GripState::kOpen, 0.0)));
+  build("<PreshapeJaw target=\"7\" min_distance=\"0.15\"/>");
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
   EXPECT_EQ(tickAfter(0.02), NodeStatus::SUCCESS);
 }
