@@ -45,12 +45,8 @@
        apple is free 5 mm past the contact stroke). -->
   <BehaviorTree ID="GraspAndDeliver">
     <Sequence name="grasp_and_deliver">
-      <!-- the jaw closes to the apple's radius + 3 cm while the vehicle flies in -->
-      <Parallel name="approach" success_count="-1" failure_count="1">
-        <PreshapeJaw target="{target}" margin="0.03"/>
-        <VisualServo target="{target}" standoff="0.0" approach_distance="0.0" approach_speed="0.50" gain="2.0"
-                     tolerance="0.02" tip_clearance="{clearance}"/>
-      </Parallel>
+      <VisualServo target="{target}" standoff="0.0" approach_distance="0.0" approach_speed="0.50" gain="2.0" tolerance="0.02"
+                   tip_clearance="{clearance}"/>
       <Grasp timeout="5"/>
       <IsGrasped/>
       <!-- pull toward 0.25 m back, done 7 cm back (the stem lets go after ~4 cm) -->
