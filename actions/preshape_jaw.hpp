@@ -13,7 +13,8 @@ namespace dronebee::actions {
 /// retry starts at the apple, often with trellis wood in the jaw: closing the fingers there
 /// caught the wood or the apple; in a 83-mission campaign that dropped 5 apples). SUCCESS when the stroke settles there (open or partly open). Meant to run beside the
 /// approach (a Parallel with VisualServo), so it costs no time of its own. Halt or timeout stops
-/// the jaw where it is.
+/// the jaw where it is. Not in trees/subtrees/pick_fruit.xml: on a retry after a grasp on the
+/// wood it still caught and dropped an apple (docs/mission/README.md, "Session 3").
 class PreshapeJaw final : public LeafAction<PreshapeJaw, GripperAction> {
  public:
   static constexpr const char* kDescription = "open the jaw to fit the target apple (radius + margin)";
