@@ -27,14 +27,24 @@ bt::NodeStatus PreshapeJaw::start() {
     const double jaw_to_apple = (srv().geometry().jawInWorld(pose.position, pose.orientation) - apple->position).norm();
     if (jaw_to_apple > *min_distance) stroke_ = srv().geometry().strokeForJawRadius(apple->radius + *margin);
   }
+  from_stroke_ = srv().gripperStatus().stroke;
   return GripperAction::start();
 }
 
 void PreshapeJaw::command() { srv().setStroke(stroke_); }
 
-std::optional<bool> PreshapeJaw::settled(const services::GripperStatus& status, std::string&) {
+std::optional<bool> PreshapeJaw::settled(const services::GripperStatus& status, std::string& why) {
   const bool at_rest = status.state == services::GripState::kOpen || status.state == services::GripState::kPartlyOpen;
-  if (at_rest && std::abs(status.stroke - stroke_) <= kStrokeTolerance) return true;
+  if (!at_rest) return std::nullopt;
+  if (std::abs(status.stroke - stroke_) <= kStrokeTolerance) return true;
+  // Closing toward the fit and stopped short of it: the fingers met something (an apple, wood).
+  // Fail at once, so that the vehicle stops and the caller opens the jaw, rather than flying on
+  // with whatever was caught until the timeout.
+  if (stroke_ > from_stroke_ && status.stroke < stroke_ - kStrokeTolerance) {
+    why = "the jaw stopped at " + conditions::formatNumber(status.stroke) + " m closing to " +
+          conditions::formatNumber(stroke_) + " m: something is between the fingers";
+    return false;
+  }
   return std::nullopt;
 }
 

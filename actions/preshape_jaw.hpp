@@ -9,12 +9,13 @@ namespace dronebee::actions {
 /// circle shrinks 0.78 mm per mm of stroke): about 0.5 s saved for a 4.5 cm apple. The margin
 /// must cover the servo's per-axis tolerance and the radius estimate's error, or the fingertips
 /// would meet the apple on the way in. It opens fully instead when it knows no radius (unknown
-/// id, or none estimated) and when the jaw is already within `min_distance` of the apple (a
-/// retry starts at the apple, often with trellis wood in the jaw: closing the fingers there
-/// caught the wood or the apple; in a 83-mission campaign that dropped 5 apples). SUCCESS when the stroke settles there (open or partly open). Meant to run beside the
-/// approach (a Parallel with VisualServo), so it costs no time of its own. Halt or timeout stops
-/// the jaw where it is. Not in trees/subtrees/pick_fruit.xml: on a retry after a grasp on the
-/// wood it still caught and dropped an apple (docs/mission/README.md, "Session 3").
+/// id, or none estimated) and when the jaw is already within `min_distance` of the apple by the
+/// map's estimate (closing the fingers at the apple catches it, or the wood behind it).
+/// SUCCESS when the stroke settles there (open or partly open); FAILURE at once when, closing
+/// toward it, the jaw stops short: the fingers met something, and the vehicle must not fly on
+/// with it (in a campaign that is how apples were pulled off and dropped on a retry). Meant to
+/// run beside the approach (a Parallel with VisualServo), so it costs no time of its own. Halt
+/// or timeout stops the jaw where it is. Whether the harvest tree uses it: docs/mission/README.md.
 class PreshapeJaw final : public LeafAction<PreshapeJaw, GripperAction> {
  public:
   static constexpr const char* kDescription = "open the jaw to fit the target apple (radius + margin)";
@@ -29,7 +30,8 @@ class PreshapeJaw final : public LeafAction<PreshapeJaw, GripperAction> {
   std::optional<bool> settled(const services::GripperStatus& status, std::string& why) override;
 
  private:
-  double stroke_ = 0.0;  // m, commanded
+  double stroke_ = 0.0;       // m, commanded
+  double from_stroke_ = 0.0;  // m, where the jaw was when the leaf started
 };
 
 }  // namespace dronebee::actions

@@ -33,8 +33,9 @@ TEST_F(PreshapeJawTest, OpensToTheApplesRadiusPlusTheMarginAndSucceedsWhenSettle
   EXPECT_NEAR(geometry.strokeForJawRadius(0.075), stroke, 1e-12);
   EXPECT_CALL(gripper, setStroke(DoubleNear(stroke, 1e-12))).Times(1);
   EXPECT_CALL(gripper, status())
+      .WillOnce(Return(gripAt(GripState::kOpen, 0.0)))  // at start
       .WillOnce(Return(gripAt(GripState::kMoving, 0.010)))
-      .WillOnce(Return(gripAt(GripState::kPartlyOpen, 0.010)))  // settled, but not there
+      .WillOnce(Return(gripAt(GripState::kMoving, 0.017)))
       .WillOnce(Return(gripAt(GripState::kPartlyOpen, stroke + 0.001)));
   build("<PreshapeJaw target=\"7\" margin=\"0.03\"/>");
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
@@ -71,6 +72,19 @@ TEST_F(PreshapeJawTest, AtTheAppleItOpensFully) {
   build("<PreshapeJaw target=\"7\" min_distance=\"0.15\"/>");
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
   EXPECT_EQ(tickAfter(0.02), NodeStatus::SUCCESS);
+}
+
+TEST_F(PreshapeJawTest, FailsAtOnceWhenTheFingersMeetSomethingOnTheWayIn) {
+  ON_CALL(fruit_map, instance(7)).WillByDefault(Return(apple(7, 0.045)));
+  EXPECT_CALL(gripper, status())
+      .WillOnce(Return(gripAt(GripState::kOpen, 0.0)))  // at start: open
+      .WillOnce(Return(gripAt(GripState::kMoving, 0.008)))
+      .WillOnce(Return(gripAt(GripState::kPartlyOpen, 0.011)));  // stalled short of 19 mm
+  build("<PreshapeJaw target=\"7\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.1), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.1), NodeStatus::FAILURE);
+  EXPECT_THAT(failureReason("PreshapeJaw"), HasSubstr("between the fingers"));
 }
 
 TEST_F(PreshapeJawTest, ANegativeMarginFails) {
