@@ -68,8 +68,8 @@ TEST(Review, GraspFailureTimelineAndCause) {
 
   const std::vector<std::string> ids = timelineIds(log, r);
   // PickFruit tries twice (the second time short of the wood) before it marks the target.
-  const std::vector<std::string> first_fruit{"DetectFruit", "SelectTarget", "OpenGripper", "VisualServo", "Grasp",
-                                             "IsGrasped:FAILURE", "Release", "VisualServo", "Grasp",
+  const std::vector<std::string> first_fruit{"DetectFruit", "SelectTarget", "OpenGripper", "PreshapeJaw", "VisualServo", "Grasp",
+                                             "IsGrasped:FAILURE", "Release", "PreshapeJaw", "VisualServo", "Grasp",
                                              "IsGrasped:FAILURE", "Release", "MarkTarget", "ReturnToHover"};
   const std::vector<std::string> start{"ArmMotors", "TakeOff", "Hover"};
   ASSERT_GE(ids.size(), 3 + first_fruit.size());

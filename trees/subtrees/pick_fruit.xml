@@ -8,6 +8,7 @@
     <SubTree ID="GraspAndDeliver">
       <input_port name="target">instance id of the apple to pick</input_port>
       <input_port name="clearance">VisualServo tip_clearance: fingertips short of the apple's far side [m]</input_port>
+      <input_port name="preshape">PreshapeJaw margin: fingertip circle beyond the apple's radius [m]; 0.1 opens fully</input_port>
     </SubTree>
   </TreeNodesModel>
 
@@ -20,11 +21,11 @@
     <Sequence name="steps">
       <OpenGripper timeout="5"/>
       <Fallback name="attempt">
-        <SubTree ID="GraspAndDeliver" name="first_try" target="{target}" clearance="0.005"
+        <SubTree ID="GraspAndDeliver" name="first_try" target="{target}" clearance="0.005" preshape="0.03"
                  _autoremap="true"/>
         <Sequence name="second_try">
           <Release name="let_go" timeout="5"/>
-          <SubTree ID="GraspAndDeliver" name="short_of_the_wood" target="{target}" clearance="0.02"
+          <SubTree ID="GraspAndDeliver" name="short_of_the_wood" target="{target}" clearance="0.02" preshape="0.1"
                    _autoremap="true"/>
         </Sequence>
         <Sequence name="recover">
@@ -45,8 +46,13 @@
        apple is free 5 mm past the contact stroke). -->
   <BehaviorTree ID="GraspAndDeliver">
     <Sequence name="grasp_and_deliver">
-      <VisualServo target="{target}" standoff="0.0" approach_distance="0.0" approach_speed="0.50" gain="2.0" tolerance="0.02"
-                   tip_clearance="{clearance}"/>
+      <!-- the jaw closes to the apple's radius + `preshape` while the vehicle flies in (the retry,
+           which starts at the apple and maybe at the wood, opens fully instead) -->
+      <Parallel name="approach" success_count="-1" failure_count="1">
+        <PreshapeJaw target="{target}" margin="{preshape}"/>
+        <VisualServo target="{target}" standoff="0.0" approach_distance="0.0" approach_speed="0.50" gain="2.0"
+                     tolerance="0.02" tip_clearance="{clearance}"/>
+      </Parallel>
       <Grasp timeout="5"/>
       <IsGrasped/>
       <!-- pull toward 0.25 m back, done 7 cm back (the stem lets go after ~4 cm) -->
