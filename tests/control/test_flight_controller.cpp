@@ -15,6 +15,15 @@ using services::AxisSetpoint;
 using services::FlightPhase;
 using testing::PointMassPlant;
 
+/// One control period of closed loop: the controller at 100 Hz, the plant at 1 kHz.
+void controlPeriod(FlightController& controller, PointMassPlant& plant, bt::SimClock& clock) {
+  const services::AttitudeCommand cmd = controller.update(plant.state());
+  for (int i = 0; i < 10; ++i) plant.step(cmd, 0.001);
+  clock.set(plant.stamp);
+}
+
+int periods(double seconds) { return static_cast<int>(std::lround(seconds * 100.0)); }
+
 class FlightControllerLoop : public ::testing::Test {
  protected:
   FlightControllerLoop() : controller_(config(), clock_) {}
@@ -28,11 +37,8 @@ class FlightControllerLoop : public ::testing::Test {
 
   /// Runs `seconds` of closed loop: controller at 100 Hz, plant at 1 kHz.
   void run(double seconds) {
-    const int steps = static_cast<int>(std::lround(seconds * 100.0));
-    for (int k = 0; k < steps; ++k) {
-      const services::AttitudeCommand cmd = controller_.update(plant_.state());
-      for (int i = 0; i < 10; ++i) plant_.step(cmd, 0.001);
-      clock_.set(plant_.stamp);
+    for (int k = 0; k < periods(seconds); ++k) {
+      controlPeriod(controller_, plant_, clock_);
       max_abs_y_ = std::max(max_abs_y_, std::abs(plant_.position.y()));
     }
   }
@@ -142,11 +148,7 @@ TEST_F(FlightControllerLoop, GoToFliesAStraightLine) {
   ASSERT_TRUE(step.arm());
   ASSERT_TRUE(step.takeOff(1.0));
   auto fly = [&](double seconds) {
-    for (int k = 0; k < static_cast<int>(std::lround(seconds * 100)); ++k) {
-      const services::AttitudeCommand cmd = step.update(plant.state());
-      for (int i = 0; i < 10; ++i) plant.step(cmd, 0.001);
-      clock.set(plant.stamp);
-    }
+    for (int k = 0; k < periods(seconds); ++k) controlPeriod(step, plant, clock);
   };
   fly(8.0);
   const Eigen::Vector3d step_start = plant.position;
