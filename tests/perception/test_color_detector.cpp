@@ -64,6 +64,18 @@ TEST(ColorDetector, ManyApplesAllFound) {
   for (const auto& g : f.labels.boxes) EXPECT_GT(bestIou(d, g), 0.7) << "apple " << g.id;
 }
 
+/// Paints artificial-leaf green over every pixel of `f` for which `covered(x, y)` holds.
+template <class Covered>
+void paintLeaf(services::RgbdFrame& f, Covered covered) {
+  for (int y = 0; y < f.color.height; ++y) {
+    for (int x = 0; x < f.color.width; ++x) {
+      if (!covered(x, y)) continue;
+      std::uint8_t* p = &f.color.data[static_cast<std::size_t>(3 * (y * f.color.width + x))];
+      p[0] = 55, p[1] = 120, p[2] = 40;
+    }
+  }
+}
+
 TEST(ColorDetector, PartlyOccludedApplesAreFound) {
   // Leaves painted over rendered apples: a band across the middle (splits the blob in two) and a
   // cover over the top 40 %. The box to find is the visible part, as the ground truth defines it.
@@ -73,19 +85,14 @@ TEST(ColorDetector, PartlyOccludedApplesAreFound) {
   scene.placeInView(1, {0.15, 0.0, 0.6});
   auto f = scene.render();
   ASSERT_EQ(f.labels.boxes.size(), 2u);
-  auto paintLeaf = [&](int x0, int y0, int x1, int y1) {
-    for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) {
-        std::uint8_t* p = &f.color.data[static_cast<std::size_t>(3 * (y * 320 + x))];
-        p[0] = 55, p[1] = 120, p[2] = 40;
-      }
-    }
+  auto paintRect = [&](int x0, int y0, int x1, int y1) {
+    paintLeaf(f, [&](int x, int y) { return x >= x0 && x <= x1 && y >= y0 && y <= y1; });
   };
   services::AppleBox band = f.labels.boxes[0], cover = f.labels.boxes[1];
   if (band.x_min > cover.x_min) std::swap(band, cover);
   const int bh = band.y_max - band.y_min + 1, ch = cover.y_max - cover.y_min + 1;
-  paintLeaf(band.x_min - 2, band.y_min + 2 * bh / 5, band.x_max + 2, band.y_min + bh / 2);
-  paintLeaf(cover.x_min - 2, cover.y_min - 2, cover.x_max + 2, cover.y_min + 2 * ch / 5);
+  paintRect(band.x_min - 2, band.y_min + 2 * bh / 5, band.x_max + 2, band.y_min + bh / 2);
+  paintRect(cover.x_min - 2, cover.y_min - 2, cover.x_max + 2, cover.y_min + 2 * ch / 5);
   cover.y_min += 2 * ch / 5 + 1;
   ColorAppleDetector det;
   const auto d = confident(det.detect(f.color), 0.2);
@@ -123,13 +130,7 @@ TEST(ColorDetector, SliversOnBothSidesOfALeafAreOneApple) {
   const int w = g.x_max - g.x_min + 1;
   const int lx0 = g.x_min + w / 5, lx1 = g.x_max - w / 5;
   auto covered = [&](int x, int y) { return x >= lx0 && x <= lx1 && y >= g.y_min - 3 && y <= g.y_max + 3; };
-  for (int y = 0; y < f.color.height; ++y) {
-    for (int x = 0; x < f.color.width; ++x) {
-      if (!covered(x, y)) continue;
-      std::uint8_t* p = &f.color.data[static_cast<std::size_t>(3 * (y * f.color.width + x))];
-      p[0] = 55, p[1] = 120, p[2] = 40;
-    }
-  }
+  paintLeaf(f, covered);
   const services::AppleBox seen = visibleBox(f, g, covered);
   ASSERT_EQ(seen.x_max - seen.x_min + 1, w);  // the crescents still span the apple's width
   ColorAppleDetector det;
@@ -157,13 +158,12 @@ TEST(ColorDetector, YellowTopCutOffByALeafStaysWithItsApple) {
     for (int x = 0; x < f.color.width; ++x) {
       const std::size_t i = static_cast<std::size_t>(y * f.color.width + x);
       std::uint8_t* p = &f.color.data[3 * i];
-      if (covered(x, y)) {
-        p[0] = 55, p[1] = 120, p[2] = 40;
-      } else if (y < ly0 && f.labels.instance_mask[i] == g.id + 1) {
+      if (y < ly0 && f.labels.instance_mask[i] == g.id + 1) {
         p[0] = 200, p[1] = 160, p[2] = 60;  // golden: (R - B) / R = 0.7, (R - G) / R = 0.2
       }
     }
   }
+  paintLeaf(f, covered);
   ASSERT_EQ(classifySkin(200, 160, 60, AppleColorParams{}), SkinClass::kWeak);
   const services::AppleBox seen = visibleBox(f, g, covered);
   ColorAppleDetector det;
