@@ -11,6 +11,7 @@ dronebee_library(dronebee_runtime
     sim_setup.cpp
     sim_truth.cpp
     sim_mission.cpp
+    telemetry_csv.cpp
     harvest_experiments.cpp
     servo_experiment.cpp
   PUBLIC_LIBS dronebee_bt dronebee_services

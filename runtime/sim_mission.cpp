@@ -107,6 +107,7 @@ MissionReport SimMission::run() {
       tm.estimate = m.core.estimate();
       tm.command = m.core.lastCommand();
       tm.battery = b;
+      tm.active_leaf = m.core.events().activeLeaf();
       options_.on_telemetry(tm);
       next_telemetry += options_.telemetry_period_s;
     }

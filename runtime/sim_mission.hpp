@@ -50,6 +50,7 @@ struct MissionTelemetry {
   services::LocalizationEstimate estimate;
   services::AttitudeCommand command;
   services::BatteryState battery;
+  std::string active_leaf;  // the tree's running leaf, "" between ticks of none
 };
 
 struct RunOptions {

@@ -8,6 +8,7 @@
 #include "bt_core/errors.hpp"
 #include "bt_core/loggers/jsonl_trace_logger.hpp"
 #include "runtime/sim_mission.hpp"
+#include "runtime/telemetry_csv.hpp"
 #ifdef DRONEBEE_HAVE_ROS
 #include "ros/mission_recorder.hpp"
 #include "ros/telemetry_log.hpp"
@@ -18,7 +19,7 @@ namespace {
 
 int runMission(const CliArgs& args) {
   args.declare({"config", "tree", "world", "seed", "json", "battery", "time-limit", "kill-switch-at", "main-tree", "trace", "bag",
-                "apples"},
+                "apples", "telemetry", "telemetry-period"},
                {"realtime", "quiet"});
   if (!args.positionals().empty()) throw CliError("unexpected argument '" + args.positionals()[0] + "'");
   runtime::MissionConfig config;
@@ -51,12 +52,24 @@ int runMission(const CliArgs& args) {
       std::fflush(stdout);
     };
   }
+  std::ofstream telemetry_file;
+  std::unique_ptr<runtime::TelemetryCsv> telemetry_csv;
+  if (auto path = args.value("telemetry")) {
+    telemetry_file.open(*path);
+    if (!telemetry_file) throw CliError("cannot write " + *path);
+    telemetry_csv = std::make_unique<runtime::TelemetryCsv>(telemetry_file);
+  }
+  options.telemetry_period_s = args.number("telemetry-period", options.telemetry_period_s);
+  if (!(options.telemetry_period_s > 0)) throw CliError("--telemetry-period must be positive (seconds)");
 #ifdef DRONEBEE_HAVE_ROS
   std::unique_ptr<ros::TelemetryLog> telemetry_log;  // set with the recorder
-  options.on_telemetry = [&telemetry_log](const runtime::MissionTelemetry& t) {
-    if (telemetry_log) telemetry_log->onTelemetry(t);
-  };
 #endif
+  options.on_telemetry = [&](const runtime::MissionTelemetry& t) {
+    if (telemetry_csv) telemetry_csv->write(t);
+#ifdef DRONEBEE_HAVE_ROS
+    if (telemetry_log) telemetry_log->onTelemetry(t);
+#endif
+  };
   try {
     runtime::SimMission mission(config, options);
     std::ofstream trace_file;
@@ -111,7 +124,8 @@ int runMission(const CliArgs& args) {
 
 DRONEBEE_REGISTER_COMMAND(Command{{"run"},
                                   "[--config C] [--tree T] [--world W] [--seed S] [--battery SOC] [--kill-switch-at T] "
-                                  "[--apples N] [--time-limit S] [--realtime] [--json OUT] [--trace OUT.jsonl] [--bag OUT.bag] [--quiet]",
+                                  "[--apples N] [--time-limit S] [--realtime] [--json OUT] [--trace OUT.jsonl] [--bag OUT.bag] "
+                                  "[--telemetry OUT.csv] [--telemetry-period S] [--quiet]",
                                   "fly the harvest mission in the embedded simulator (the main job)", &runMission});
 
 }  // namespace
