@@ -7,15 +7,19 @@ namespace dronebee::actions {
 bt::PortsList SelectTarget::providedPorts() {
   return {bt::InputPort<std::string>("policy", "nearest", "nearest | lowest_first | left_to_right"),
           bt::InputPort<double>("max_range", 2.5, "largest vehicle-to-apple distance [m]"),
-          bt::OutputPort<int>("target", "instance id of the chosen apple")};
+          bt::OutputPort<int>("target", "instance id of the chosen apple"),
+          timeoutPort(3.0)};
 }
 
-bt::NodeStatus SelectTarget::tick() {
-  const auto policy = getInput<std::string>("policy");
-  const auto max_range = getInput<double>("max_range");
+bt::NodeStatus SelectTarget::select() {
+  const auto policy = input<std::string>("policy");
+  const auto max_range = input<double>("max_range");
   if (!policy || !max_range) return bt::NodeStatus::FAILURE;
   const services::LocalizationEstimate e = srv().estimate();
-  if (e.health != services::LocalizationHealth::kOk) return bt::NodeStatus::FAILURE;
+  if (e.health != services::LocalizationHealth::kOk) {
+    reject(std::string("localization is ") + toString(e.health));
+    return bt::NodeStatus::RUNNING;  // retried next tick; the timeout bounds the wait
+  }
   const services::Pose& pose = e.state.pose;
   services::TargetQuery q;
   q.policy = *policy;
@@ -26,10 +30,11 @@ bt::NodeStatus SelectTarget::tick() {
   std::optional<int> id;
   try {
     id = srv().selectTarget(q);
-  } catch (const std::invalid_argument&) {
-    return bt::NodeStatus::FAILURE;  // unknown policy (logged by the service call)
+  } catch (const std::invalid_argument& err) {
+    return fail(err.what());  // unknown policy (logged by the service call too)
   }
-  if (!id || !srv().markState(*id, services::FruitState::kTargeted)) return bt::NodeStatus::FAILURE;
+  if (!id) return fail("no apple left that qualifies");
+  if (!srv().markState(*id, services::FruitState::kTargeted)) return fail("the map refused to mark the apple targeted");
   setOutput("target", *id);
   return bt::NodeStatus::SUCCESS;
 }

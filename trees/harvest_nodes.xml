@@ -100,6 +100,7 @@
             <input_port name="policy" type="std::string" default="nearest">nearest | lowest_first | left_to_right</input_port>
             <input_port name="max_range" type="double" default="2.5">largest vehicle-to-apple distance [m]</input_port>
             <output_port name="target" type="int">instance id of the chosen apple</output_port>
+            <input_port name="timeout" type="double" default="3">give up (vehicle left safe) after this long [s]</input_port>
         </Action>
         <Action ID="TakeOff" description="climb to an altitude above the take-off point">
             <input_port name="altitude" type="double" default="1">target altitude above the take-off point [m]</input_port>

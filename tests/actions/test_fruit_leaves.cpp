@@ -106,12 +106,33 @@ TEST_F(FruitLeaves, SelectTargetFailsWhenNoAppleIsLeftOrThePolicyIsUnknown) {
   EXPECT_FALSE(log.records.back().ok);
 }
 
-TEST_F(FruitLeaves, SelectTargetFailsWithoutAHealthyEstimate) {
+TEST_F(FruitLeaves, SelectTargetWaitsOutAnUnhealthyEstimateThenSelects) {
+  // The pose stream goes stale for a few tenths of a second now and then: that is not "no apple
+  // left", which would end the harvest loop.
+  ON_CALL(localization, estimate())
+      .WillByDefault(Return(estimateAt({0, 0, 1}, 0.0, services::LocalizationHealth::kStale)));
+  EXPECT_CALL(fruit_map, selectTarget(_)).Times(0);
+  build("<SelectTarget target=\"{target}\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.3), NodeStatus::RUNNING);
+  ::testing::Mock::VerifyAndClearExpectations(&fruit_map);
+
+  ON_CALL(localization, estimate()).WillByDefault(Return(estimateAt({0, 0, 1})));
+  EXPECT_CALL(fruit_map, selectTarget(_)).WillOnce(Return(std::optional<int>(4)));
+  EXPECT_CALL(fruit_map, markState(4, FruitState::kTargeted)).WillOnce(Return(true));
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::SUCCESS);
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("target").value(), 4);
+}
+
+TEST_F(FruitLeaves, SelectTargetFailsWhenTheEstimateStaysUnhealthyPastItsTimeout) {
   ON_CALL(localization, estimate())
       .WillByDefault(Return(estimateAt({0, 0, 1}, 0.0, services::LocalizationHealth::kDiverged)));
   EXPECT_CALL(fruit_map, selectTarget(_)).Times(0);
-  build("<SelectTarget target=\"{target}\"/>");
-  EXPECT_EQ(tick(), NodeStatus::FAILURE);
+  EXPECT_CALL(fruit_map, markState(_, _)).Times(0);
+  build("<SelectTarget target=\"{target}\" timeout=\"1.0\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.9), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.2), NodeStatus::FAILURE);
 }
 
 // ---- MarkTarget -----------------------------------------------------------------------------

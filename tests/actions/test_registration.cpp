@@ -38,7 +38,7 @@ TEST_F(Registration, RegistersEveryHarvestingLeafWithTheServicesItNeeds) {
 TEST_F(Registration, EveryAsynchronousLeafHasATimeoutAndEveryPortADescription) {
   for (const auto& m : factory.manifests()) {
     if (m.builtin) continue;
-    const bool sync = m.kind == bt::NodeKind::Condition || m.id == "SelectTarget" || m.id == "MarkTarget";
+    const bool sync = m.kind == bt::NodeKind::Condition || m.id == "MarkTarget";
     EXPECT_EQ(m.findPort("timeout") != nullptr, !sync) << m.id;
     EXPECT_FALSE(m.description.empty()) << m.id;
     for (const auto& p : m.ports) EXPECT_FALSE(p.description.empty()) << m.id << "." << p.name;
