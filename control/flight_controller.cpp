@@ -124,10 +124,22 @@ FlightCommandResult FlightController::holdPosition() {
 }
 
 FlightCommandResult FlightController::goTo(const Eigen::Vector3d& position, double yaw) {
+  // A goal that moved a little while its line runs (a firmer estimate of the same apple): keep
+  // the line and shift its end smoothly rather than plan anew from a vehicle tilted to accelerate.
+  const bool retarget = on_trajectory_ && phase_ == FlightPhase::kFlying && position.allFinite() &&
+                        (position - trajectory_.to()).norm() <= config_.trajectory.retarget_distance;
+  const StraightLineTrajectory running = trajectory_;
   FlightCommandResult r =
       setSetpoint({AxisSetpoint::holdAt(position.x()), AxisSetpoint::holdAt(position.y()),
                    AxisSetpoint::holdAt(position.z()), AxisSetpoint::holdAt(yaw)});
   if (!r || !config_.trajectory.enabled()) return r;
+  if (retarget) {
+    trajectory_ = running;
+    trajectory_.retarget(position, bt::toSeconds(std::max(state_.stamp, clock_.now()) - trajectory_start_),
+                         config_.trajectory);
+    on_trajectory_ = true;
+    return r;
+  }
   // Moving already (one leaf handing over to the next): keep that velocity and let it fade.
   const Eigen::Vector3d v0 =
       state_.velocity.norm() > kStillSpeed ? state_.velocity : Eigen::Vector3d::Zero().eval();

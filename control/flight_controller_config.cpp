@@ -62,6 +62,7 @@ FlightControllerConfig loadFlightControllerConfig(const std::string& path) {
   yaml.readInRange("trajectory.max_accel_horizontal", c.trajectory.max_accel_horizontal, 0.0, 20.0);
   yaml.readInRange("trajectory.max_accel_vertical", c.trajectory.max_accel_vertical, 0.0, 20.0);
   yaml.readInRange("trajectory.acceleration_lead", c.trajectory.acceleration_lead, 0.0, 1.0);
+  yaml.readInRange("trajectory.retarget_distance", c.trajectory.retarget_distance, 0.0, 1.0);
 
   readAxis(yaml, "outer_loop.horizontal", c.horizontal);
   readAxis(yaml, "outer_loop.vertical", c.vertical);

@@ -53,7 +53,23 @@ StraightLineTrajectory::StraightLineTrajectory(const Eigen::Vector3d& from, cons
 }
 
 double StraightLineTrajectory::duration() const {
-  return std::max(2.0 * ramp_time_ + cruise_time_, fade_time_);
+  double d = std::max(2.0 * ramp_time_ + cruise_time_, fade_time_);
+  for (const GoalShift& g : shifts_) d = std::max(d, g.end);
+  return d;
+}
+
+void StraightLineTrajectory::retarget(const Eigen::Vector3d& to, double t_now, const TrajectoryLimits& limits) {
+  const Eigen::Vector3d delta = to - to_;
+  const double size = delta.norm();
+  if (!(size > 1e-9) || !delta.allFinite()) return;
+  t_now = std::max(0.0, t_now);
+  // A cycloidal step of size d over T peaks at 2 pi d / T^2 in acceleration.
+  const double accel = 0.25 * limitAlong(delta / size, limits.max_accel_horizontal, limits.max_accel_vertical);
+  double span = std::max(duration() - t_now, 0.0);
+  if (accel > 0.0 && std::isfinite(accel)) span = std::max(span, std::sqrt(2.0 * services::kPi * size / accel));
+  // Past the line's end (at rest on the goal) this is a short line of its own.
+  shifts_.push_back({delta, t_now, t_now + span});
+  to_ = to;
 }
 
 void StraightLineTrajectory::profile(double t, double& s, double& v, double& a) const {
@@ -86,7 +102,7 @@ void StraightLineTrajectory::profile(double t, double& s, double& v, double& a) 
 TrajectorySample StraightLineTrajectory::at(double t) const {
   TrajectorySample out;
   if (t >= duration()) {
-    out.position = length_ > 0.0 || fade_time_ > 0.0 ? to_ : from_;
+    out.position = length_ > 0.0 || fade_time_ > 0.0 || !shifts_.empty() ? to_ : from_;
     return out;
   }
   double s = 0.0, v = 0.0, a = 0.0;
@@ -102,6 +118,22 @@ TrajectorySample StraightLineTrajectory::at(double t) const {
       out.velocity += initial_velocity_ * 0.5 * (1.0 + std::cos(w * t));
       out.acceleration -= initial_velocity_ * 0.5 * w * std::sin(w * t);
     }
+  }
+  // The line itself still ends at the first goal: the shifts carry it to to_.
+  for (const GoalShift& g : shifts_) {
+    if (t >= g.end || g.end <= g.start) {
+      out.position += g.delta;
+      continue;
+    }
+    if (t <= g.start) continue;
+    // b(u) = u - sin(2 pi u) / (2 pi) for u = (t - start) / T: rate and acceleration are zero
+    // at both ends, so the shift adds no step to the acceleration fed forward.
+    const double span = g.end - g.start;
+    const double w = 2.0 * services::kPi / span;
+    const double u = t - g.start;
+    out.position += g.delta * (u / span - std::sin(w * u) / (2.0 * services::kPi));
+    out.velocity += g.delta * (1.0 - std::cos(w * u)) / span;
+    out.acceleration += g.delta * w * std::sin(w * u) / span;
   }
   return out;
 }

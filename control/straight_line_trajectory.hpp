@@ -18,6 +18,16 @@
 // D(t) = v0 (t/2 + tau/(2 pi) sin(pi t / tau)), v0 tau / 2 in all; the line is planned to end
 // that drift short of the goal so that line + drift ends at the goal. Without it a moving
 // vehicle would be braked to rest first, then accelerated again.
+//
+// Retargeted (the goal moved a little while the line runs: VisualServo's estimate of the apple
+// firms up as the camera nears it), the line keeps its timing and the reference adds the goal's
+// shift d with a smooth step d b(t), b a cycloid from 0 to 1 between now and the line's end
+// (rate and acceleration zero at both ends; longer when needed so that the step's own
+// acceleration, 2 pi d / T^2 at its peak, stays within a quarter of the limit).
+// Planning a fresh line from the vehicle's state instead restarts the acceleration from zero
+// while the vehicle is tilted to accelerate: the jaw overshot the apple by 5 cm and swung.
+#include <vector>
+
 #include <Eigen/Core>
 
 namespace dronebee::control {
@@ -28,6 +38,7 @@ struct TrajectoryLimits {
   double max_accel_horizontal = 2.5;  // m/s^2, peak of the xy acceleration
   double max_accel_vertical = 1.5;    // m/s^2
   double acceleration_lead = 0.15;    // s the acceleration feed-forward runs ahead (controller lag)
+  double retarget_distance = 0.10;    // m: a goTo() this close to the running line's goal retargets it
   bool enabled() const { return max_speed_horizontal > 0.0 && max_accel_horizontal > 0.0; }
 };
 
@@ -44,6 +55,10 @@ class StraightLineTrajectory {
   StraightLineTrajectory(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                          const TrajectoryLimits& limits,
                          const Eigen::Vector3d& initial_velocity = Eigen::Vector3d::Zero());
+
+  /// Moves the goal to `to` from `t_now` (s after the start) on, keeping the line's timing (see
+  /// above). The duration grows when the shift needs more time than the line has left.
+  void retarget(const Eigen::Vector3d& to, double t_now, const TrajectoryLimits& limits);
 
   /// The state at `t` seconds after the start (clamped to [0, duration()]).
   TrajectorySample at(double t) const;
@@ -65,6 +80,11 @@ class StraightLineTrajectory {
   double cruise_time_ = 0.0;
   Eigen::Vector3d initial_velocity_ = Eigen::Vector3d::Zero();  // m/s, dies out over fade_time_
   double fade_time_ = 0.0;
+  struct GoalShift {
+    Eigen::Vector3d delta;
+    double start = 0.0, end = 0.0;  // s after the line's start
+  };
+  std::vector<GoalShift> shifts_;
 };
 
 }  // namespace dronebee::control

@@ -164,6 +164,35 @@ TEST_F(FlightControllerLoop, GoToFliesAStraightLine) {
   EXPECT_GT(step_off_line, 3 * off_line);
 }
 
+TEST_F(FlightControllerLoop, AGoToNearTheRunningLinesGoalRetargetsItAndAFarOnePlansAnew) {
+  flyTo1m();
+  const Eigen::Vector3d start = plant_.position;
+  ASSERT_TRUE(controller_.goTo(Eigen::Vector3d(0.9, 0.45, 1.2), 0.0));
+  const double line = controller_.activeTrajectory()->duration();
+  run(0.4);
+  // 3 cm further (a firmer estimate of the same apple): the same line, its end moved.
+  const Eigen::Vector3d moved(0.9, 0.48, 1.2);
+  ASSERT_TRUE(controller_.goTo(moved, 0.0));
+  ASSERT_NE(controller_.activeTrajectory(), nullptr);
+  EXPECT_LT((controller_.activeTrajectory()->from() - start).norm(), 1e-3);
+  EXPECT_TRUE(controller_.activeTrajectory()->to().isApprox(moved));
+  EXPECT_DOUBLE_EQ(controller_.activeTrajectory()->duration(), line);
+  EXPECT_DOUBLE_EQ(controller_.setpoint().y.position, 0.48);
+  double overshoot = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    run(0.01);
+    overshoot = std::max(overshoot, plant_.position.x() - moved.x());
+  }
+  EXPECT_NEAR(plant_.position.x(), moved.x(), 0.02);
+  EXPECT_NEAR(plant_.position.y(), moved.y(), 0.02);
+  EXPECT_LT(overshoot, 0.03);
+
+  // 1 m away is another place: a new line from where the vehicle is.
+  ASSERT_TRUE(controller_.goTo(Eigen::Vector3d(0.0, 0.0, 1.0), 0.0));
+  ASSERT_NE(controller_.activeTrajectory(), nullptr);
+  EXPECT_LT((controller_.activeTrajectory()->from() - plant_.position).norm(), 0.02);
+}
+
 TEST_F(FlightControllerLoop, AnotherCommandEndsTheLine) {
   flyTo1m();
   ASSERT_TRUE(controller_.goTo(Eigen::Vector3d(2.0, 0.0, 1.0), 0.0));

@@ -125,6 +125,44 @@ TEST(StraightLineTrajectory, StartedWhileMovingToWhereItIsComesBackToRest) {
   EXPECT_LT(furthest, 0.2);
 }
 
+TEST(StraightLineTrajectory, RetargetedMidLineKeepsItsTimingAndEndsAtTheNewGoalSmoothly) {
+  const Eigen::Vector3d from(0.0, 0.0, 1.0), to(0.89, 0.45, 1.24), moved(0.89, 0.48, 1.24);
+  StraightLineTrajectory t(from, to, limits());
+  const StraightLineTrajectory original = t;
+  const double now = 0.44;  // the apple's estimate firms up while the vehicle accelerates
+  const TrajectorySample before = t.at(now);
+  t.retarget(moved, now, limits());
+  EXPECT_TRUE(t.to().isApprox(moved));
+  EXPECT_TRUE(t.from().isApprox(from));
+  EXPECT_DOUBLE_EQ(t.duration(), original.duration());  // 3 cm fit in the second the line has left
+  // No step at the switch: position, velocity and acceleration carry on.
+  EXPECT_TRUE(t.at(now).position.isApprox(before.position, 1e-12));
+  EXPECT_TRUE(t.at(now).velocity.isApprox(before.velocity, 1e-12));
+  EXPECT_TRUE(t.at(now).acceleration.isApprox(before.acceleration, 1e-12));
+  EXPECT_TRUE(t.at(t.duration()).position.isApprox(moved));
+  EXPECT_NEAR(t.at(t.duration() - 1e-6).velocity.norm(), 0.0, 1e-4);
+  const Scan s = scan(t);
+  EXPECT_LT(s.velocity_mismatch, 1e-3);
+  EXPECT_LT(s.accel_mismatch, 1e-2);
+  EXPECT_LE(s.accel_h, 2.5 * 1.1);  // the shift adds little to the line's own acceleration
+}
+
+TEST(StraightLineTrajectory, RetargetedNearItsEndTakesTheTimeTheShiftNeeds) {
+  const Eigen::Vector3d from(0.0, 0.0, 1.0), to(1.0, 0.0, 1.0), moved(1.0, 0.1, 1.0);
+  StraightLineTrajectory t(from, to, limits());
+  const double end = t.duration();
+  t.retarget(moved, end + 1.0, limits());  // at rest on the goal already
+  // A 10 cm cycloidal step peaking at a quarter of 2.5 m/s^2 takes sqrt(2 pi 0.1 / 0.625) = 1.0 s.
+  EXPECT_NEAR(t.duration(), end + 1.0 + std::sqrt(2 * M_PI * 0.1 / 0.625), 1e-9);
+  EXPECT_TRUE(t.at(end + 1.0).position.isApprox(to));
+  EXPECT_TRUE(t.at(t.duration()).position.isApprox(moved));
+  const Scan s = scan(t);
+  EXPECT_LE(s.accel_h, 2.5 + 1e-9);
+  double shift_accel = 0.0;
+  for (double x = end + 1.0; x <= t.duration(); x += 0.005) shift_accel = std::max(shift_accel, t.at(x).acceleration.norm());
+  EXPECT_NEAR(shift_accel, 0.25 * 2.5, 0.01);
+}
+
 TEST(StraightLineTrajectory, ZeroLimitsMeanNoLine) {
   TrajectoryLimits off = limits();
   off.max_speed_horizontal = 0.0;
