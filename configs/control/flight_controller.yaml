@@ -51,6 +51,7 @@ trajectory:
   max_accel_horizontal: 2.5
   max_accel_vertical: 1.5
   acceleration_lead: 0.15   # s: a* asked this early (TMAF integrates, then the autopilot tilts)
+  retarget_distance: 0.10   # m: a goTo() this near the running line's goal shifts its end smoothly (0 = always re-plan)
 
 outer_loop:
   # max_velocity clips v_ff + kp e: above the trajectory's 1.5 m/s so that a line is followed
