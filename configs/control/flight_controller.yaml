@@ -23,9 +23,11 @@ tmaf:
   # law is PI on the acceleration error with its zero at alpha/beta = 7 rad/s, just above the
   # attitude loop's ~5 rad/s. Without it (beta_h 0) the loop rings with the apple held and
   # diverged after the stem let go (pitch to the 35 deg limit); see docs/control/README.md for
-  # the sweep (alpha_h 0.2-0.5 x beta_h 0.035-0.07 all hold the grasp).
-  alpha_horizontal: 0.35
-  beta_horizontal: 0.05
+  # the sweep (alpha_h 0.2-0.5 x beta_h 0.035-0.07 all hold the grasp). 0.25 / 0.035 (the zero
+  # kept at 7 rad/s, the gain 0.7 x the 0.35 / 0.05 of session 2): the stiffer pair rang at
+  # ~1.5 Hz at the end of a line with an apple held (Deliver up to 8 s; docs/mission "Session 4").
+  alpha_horizontal: 0.25
+  beta_horizontal: 0.035
   ground_headroom_percent: 30.0
 
 # DA-style baseline: F = m_hat (a_r - g) + K_a integral(a_r - a). Its model: the nominal vehicle
