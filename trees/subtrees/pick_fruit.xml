@@ -51,7 +51,7 @@
       <Parallel name="approach" success_count="-1" failure_count="1">
         <PreshapeJaw target="{target}" margin="{preshape}"/>
         <VisualServo target="{target}" standoff="0.0" approach_distance="0.0" approach_speed="0.50" gain="2.0"
-                     tolerance="0.02" tip_clearance="{clearance}"/>
+                     tolerance="0.02" stable_time="0.15" tip_clearance="{clearance}"/>
       </Parallel>
       <Grasp timeout="5"/>
       <IsGrasped/>
