@@ -17,6 +17,8 @@ bt::PortsList VisualServo::providedPorts() {
           bt::InputPort<double>("tolerance", 0.02, "per-axis jaw position tolerance [m]"),
           bt::InputPort<double>("stable_time", 0.3, "time the jaw stays within tolerance [s]"),
           bt::InputPort<double>("gain", kApproachGain, "x speed per metre of x error near the goal [1/s]"),
+          bt::InputPort<double>("z_gain", 0.0,
+                                "climb rate per metre of z error [1/s], capped at approach_speed; 0: hold z with the position loop"),
           bt::InputPort<double>("finger_reach", 0.04, "how far the fingers reach past the jaw centre [m]"),
           bt::InputPort<double>("tip_clearance", -1.0,
                                 "keep the fingertips this far short of the apple's far side [m]; < 0: off"),
@@ -36,6 +38,7 @@ bt::NodeStatus VisualServo::start() {
   const auto tolerance = input<double>("tolerance");
   const auto stable_time = input<double>("stable_time");
   const auto gain = input<double>("gain");
+  const auto z_gain = input<double>("z_gain");
   const auto reach = input<double>("finger_reach");
   const auto clearance = input<double>("tip_clearance");
   const auto max_standoff = input<double>("max_standoff");
@@ -43,7 +46,7 @@ bt::NodeStatus VisualServo::start() {
   const auto replan = input<double>("replan_distance");
   const auto handover = input<double>("handover");
   const auto handover_speed = input<double>("handover_speed");
-  if (!target || !standoff || !speed || !tolerance || !stable_time || !gain || !reach || !clearance ||
+  if (!target || !standoff || !speed || !tolerance || !stable_time || !gain || !z_gain || !reach || !clearance ||
       !max_standoff || !approach || !replan || !handover || !handover_speed)
     return bt::NodeStatus::FAILURE;
   approach_distance_ = *approach;
@@ -53,6 +56,7 @@ bt::NodeStatus VisualServo::start() {
   approaching_ = approach_distance_ >= 0.0;
   line_planned_ = false;
   gain_ = *gain;
+  z_gain_ = *z_gain;
   finger_reach_ = *reach;
   tip_clearance_ = *clearance;
   max_standoff_ = *max_standoff;
@@ -125,7 +129,14 @@ bt::NodeStatus VisualServo::update() {
     sp.x.acceleration = -gain_ * on_profile;
   }
   sp.y = services::AxisSetpoint::holdAt(a.airframe_goal.y());
-  sp.z = services::AxisSetpoint::holdAt(a.airframe_goal.z());
+  // The position loop closes the last 2-4 cm of height that the approach line leaves (the
+  // vertical loop trails a climbing line) at its gain of 1.5 /s, about 0.5 s per halving;
+  // z_gain speeds that up for the servo alone.
+  if (z_gain_ > 0.0) {
+    sp.z = services::AxisSetpoint::moveAt(std::clamp(z_gain_ * (a.airframe_goal.z() - pose.position.z()), -speed_, speed_));
+  } else {
+    sp.z = services::AxisSetpoint::holdAt(a.airframe_goal.z());
+  }
   sp.yaw = services::AxisSetpoint::holdAt(yaw_);
   const services::FlightCommandResult r = srv().setSetpoint(sp);
   if (!r) return failSafe("servo setpoint refused: " + r.reason);

@@ -43,7 +43,7 @@ class VisualServo final : public LeafAction<VisualServo> {
 
  private:
   int target_ = 0;
-  double standoff_ = 0.0, speed_ = 0.0, tolerance_ = 0.0, stable_time_ = 0.0, gain_ = kApproachGain;
+  double standoff_ = 0.0, speed_ = 0.0, tolerance_ = 0.0, stable_time_ = 0.0, gain_ = kApproachGain, z_gain_ = 0.0;
   double finger_reach_ = 0.0, tip_clearance_ = -1.0, max_standoff_ = 0.0;
   double yaw_ = 0.0;
   bt::Nanoseconds within_since_ = -1;

@@ -118,6 +118,7 @@
             <input_port name="tolerance" type="double" default="0.02">per-axis jaw position tolerance [m]</input_port>
             <input_port name="stable_time" type="double" default="0.3">time the jaw stays within tolerance [s]</input_port>
             <input_port name="gain" type="double" default="1">x speed per metre of x error near the goal [1/s]</input_port>
+            <input_port name="z_gain" type="double" default="0">climb rate per metre of z error [1/s], capped at approach_speed; 0: hold z with the position loop</input_port>
             <input_port name="finger_reach" type="double" default="0.04">how far the fingers reach past the jaw centre [m]</input_port>
             <input_port name="tip_clearance" type="double" default="-1">keep the fingertips this far short of the apple's far side [m]; &lt; 0: off</input_port>
             <input_port name="max_standoff" type="double" default="0.025">largest standoff tip_clearance may ask for [m]</input_port>

@@ -32,6 +32,20 @@ TEST_F(VisualServoTest, FliesVelocityInXAndPositionInYZThatAlignTheJaw) {
   EXPECT_NEAR(last.yaw.position, 0.0, 1e-12);
 }
 
+TEST_F(VisualServoTest, WithAZGainItClimbsInVelocityModeProportionallyCapped) {
+  // The jaw 3 cm below the apple: 3 /s x 0.03 m = 0.09 m/s up; 0.5 m below: capped at 0.2 m/s.
+  const double jaw_z = 1.0 + geometry.jaw_center_body.z();
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.34, 0.0, jaw_z + 0.03})));
+  build("<VisualServo target=\"4\" approach_speed=\"0.2\" z_gain=\"3.0\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(last.z.mode, AxisMode::kVelocity);
+  EXPECT_NEAR(last.z.velocity, 0.09, 1e-9);
+  EXPECT_EQ(last.y.mode, AxisMode::kPosition);  // y still holds
+  ON_CALL(perception, target()).WillByDefault(Return(appleAt({1.34, 0.0, jaw_z - 0.5})));
+  EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
+  EXPECT_NEAR(last.z.velocity, -0.2, 1e-9);
+}
+
 TEST_F(VisualServoTest, SlowsDownNearTheGoalAndHonoursTheStandoff) {
   const Eigen::Vector3d jaw = geometry.jawInWorld({0.0, 0.0, 1.0}, Eigen::Quaterniond::Identity());
   ON_CALL(perception, target()).WillByDefault(Return(appleAt(jaw + Eigen::Vector3d(0.15, 0, 0))));
