@@ -50,13 +50,14 @@
            which starts at the apple and maybe at the wood, opens fully instead) -->
       <Parallel name="approach" success_count="-1" failure_count="1">
         <PreshapeJaw target="{target}" margin="{preshape}"/>
-        <VisualServo target="{target}" standoff="0.0" approach_distance="0.0" approach_speed="0.50" gain="2.0"
+        <VisualServo target="{target}" standoff="0.0" approach_distance="0.0" approach_speed="0.50" gain="2.0" z_gain="3.0"
                      tolerance="0.02" stable_time="0.15" tip_clearance="{clearance}"/>
       </Parallel>
       <Grasp timeout="5"/>
       <IsGrasped/>
-      <!-- pull toward 0.25 m back, done 7 cm back (the stem lets go after ~4 cm) -->
-      <Retreat distance="0.25" tolerance="0.18"/>
+      <!-- pull toward 0.40 m back, done 7 cm back (the stem lets go after ~4 cm): the longer line
+           pulls harder early, which matters at low battery (0.25 m took 0.9 s at 50 %, 0.4 m 0.5 s) -->
+      <Retreat distance="0.40" tolerance="0.33"/>
       <Deliver spot="-0.84;-1.5;0.9" radius="0.2" arrival_speed="0.25"/>
       <Release timeout="5" opened_by="0.010"/>
       <MarkTarget target="{target}" state="delivered"/>
