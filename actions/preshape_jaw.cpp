@@ -20,20 +20,32 @@ bt::NodeStatus PreshapeJaw::start() {
   const auto min_distance = margin ? input<double>("min_distance") : std::nullopt;
   if (!min_distance) return bt::NodeStatus::FAILURE;
   if (*margin < 0.0) return fail("margin must not be negative");
+  target_ = *target;
+  min_distance_ = *min_distance;
   stroke_ = 0.0;  // fully open unless the map knows the apple's size
   const std::optional<services::FruitInstance> apple = srv().instance(*target);
-  if (apple && apple->radius > 0.0) {
-    const services::Pose pose = srv().estimate().state.pose;
-    const double jaw_to_apple = (srv().geometry().jawInWorld(pose.position, pose.orientation) - apple->position).norm();
-    if (jaw_to_apple > *min_distance) stroke_ = srv().geometry().strokeForJawRadius(apple->radius + *margin);
-  }
+  if (apple && apple->radius > 0.0 && !nearApple())
+    stroke_ = srv().geometry().strokeForJawRadius(apple->radius + *margin);
   from_stroke_ = srv().gripperStatus().stroke;
   return GripperAction::start();
 }
 
 void PreshapeJaw::command() { srv().setStroke(stroke_); }
 
+bool PreshapeJaw::nearApple() {
+  const std::optional<services::FruitInstance> apple = srv().instance(target_);
+  if (!apple) return false;
+  const services::Pose pose = srv().estimate().state.pose;
+  return (srv().geometry().jawInWorld(pose.position, pose.orientation) - apple->position).norm() <= min_distance_;
+}
+
 std::optional<bool> PreshapeJaw::settled(const services::GripperStatus& status, std::string& why) {
+  // Still closing toward the fit and the jaw is at the apple already: open fully instead.
+  if (stroke_ > from_stroke_ && std::abs(status.stroke - stroke_) > kStrokeTolerance && nearApple()) {
+    stroke_ = 0.0;
+    command();
+    return std::nullopt;
+  }
   const bool at_rest = status.state == services::GripState::kOpen || status.state == services::GripState::kPartlyOpen;
   if (!at_rest) return std::nullopt;
   if (std::abs(status.stroke - stroke_) <= kStrokeTolerance) return true;

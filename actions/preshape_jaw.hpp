@@ -10,7 +10,10 @@ namespace dronebee::actions {
 /// must cover the servo's per-axis tolerance and the radius estimate's error, or the fingertips
 /// would meet the apple on the way in. It opens fully instead when it knows no radius (unknown
 /// id, or none estimated) and when the jaw is already within `min_distance` of the apple by the
-/// map's estimate (closing the fingers at the apple catches it, or the wood behind it).
+/// map's estimate (closing the fingers at the apple catches it, or the wood behind it); and it
+/// opens fully, too, when the jaw comes that close while the fingers are still closing toward the
+/// fit (the approach line can bring the jaw to the apple in 1.5 s, about what closing from fully
+/// open to a fit takes: in a crowded rig the fingers met an apple on the way in).
 /// SUCCESS when the stroke settles there (open or partly open); FAILURE at once when, closing
 /// toward it, the jaw stops short: the fingers met something, and the vehicle must not fly on
 /// with it (in a campaign that is how apples were pulled off and dropped on a retry). Meant to
@@ -30,6 +33,10 @@ class PreshapeJaw final : public LeafAction<PreshapeJaw, GripperAction> {
   std::optional<bool> settled(const services::GripperStatus& status, std::string& why) override;
 
  private:
+  bool nearApple();  // the jaw within min_distance of the apple, by the map
+
+  int target_ = -1;
+  double min_distance_ = 0.0;  // m
   double stroke_ = 0.0;       // m, commanded
   double from_stroke_ = 0.0;  // m, where the jaw was when the leaf started
 };

@@ -74,6 +74,24 @@ TEST_F(PreshapeJawTest, AtTheAppleItOpensFully) {
   EXPECT_EQ(tickAfter(0.02), NodeStatus::SUCCESS);
 }
 
+TEST_F(PreshapeJawTest, OpensFullyWhenTheJawReachesTheAppleBeforeTheFingersHaveClosed) {
+  // The approach line brings the jaw to the apple while the fingers still close toward the fit.
+  const Eigen::Vector3d at(1.84, 0.0, 0.95);
+  ON_CALL(fruit_map, instance(7)).WillByDefault(Return(apple(7, 0.045, at)));
+  ::testing::InSequence order;
+  EXPECT_CALL(gripper, setStroke(::testing::Gt(0.0))).Times(1);
+  EXPECT_CALL(gripper, setStroke(0.0)).Times(1);
+  ON_CALL(gripper, status()).WillByDefault(Return(gripAt(GripState::kMoving, 0.008)));
+  build("<PreshapeJaw target=\"7\" min_distance=\"0.15\"/>");
+  EXPECT_EQ(tick(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickAfter(0.1), NodeStatus::RUNNING);  // still far: closing on
+  // The vehicle is now 0.9 m further on: the jaw 0.1 m before the apple.
+  ON_CALL(localization, estimate()).WillByDefault(Return(estimateAt({0.9, 0.0, 1.0})));
+  EXPECT_EQ(tickAfter(0.1), NodeStatus::RUNNING);  // opening
+  ON_CALL(gripper, status()).WillByDefault(Return(gripAt(GripState::kOpen, 0.0)));
+  EXPECT_EQ(tickAfter(0.1), NodeStatus::SUCCESS);
+}
+
 TEST_F(PreshapeJawTest, FailsAtOnceWhenTheFingersMeetSomethingOnTheWayIn) {
   ON_CALL(fruit_map, instance(7)).WillByDefault(Return(apple(7, 0.045)));
   EXPECT_CALL(gripper, status())
