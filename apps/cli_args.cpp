@@ -6,6 +6,12 @@
 
 namespace dronebee::apps {
 
+std::ofstream openOutputFile(const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw CliError("cannot write " + path);
+  return out;
+}
+
 CliArgs::CliArgs(std::vector<std::string> args, std::string command_name)
     : raw_(std::move(args)), command_name_(std::move(command_name)) {}
 

@@ -1,6 +1,7 @@
 #pragma once
 // A small, strict argument parser shared by every subcommand: `--name value`, `--name=value`,
 // `--flag`, and positionals. Unknown or malformed options are errors, reported once, clearly.
+#include <fstream>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -13,6 +14,9 @@ class CliError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// `path` opened for writing (truncated), or CliError("cannot write PATH").
+std::ofstream openOutputFile(const std::string& path);
 
 class CliArgs {
  public:

@@ -15,9 +15,7 @@ namespace {
 
 void writeJson(const CliArgs& args, const std::string& json) {
   if (auto path = args.value("json")) {
-    std::ofstream out(*path);
-    if (!out) throw CliError("cannot write " + *path);
-    out << json << "\n";
+    openOutputFile(*path) << json << "\n";
   }
 }
 
@@ -58,9 +56,7 @@ int experimentServo(const CliArgs& args, const runtime::MissionConfig& base, int
   runtime::printServoSummary(groups, std::cout);
   writeJson(args, runtime::servoToJson(p, trials, groups));
   if (auto path = args.value("csv")) {
-    std::ofstream out(*path);
-    if (!out) throw CliError("cannot write " + *path);
-    out << runtime::servoToCsv(trials, groups);
+    openOutputFile(*path) << runtime::servoToCsv(trials, groups);
   }
   for (const auto& t : trials)
     if (!t.error.empty()) return 1;
@@ -89,8 +85,7 @@ int experimentHarvest(const CliArgs& args) {
   // what it flew (--json is written only at the end, with the group summaries).
   std::ofstream jsonl;
   if (auto path = args.value("jsonl")) {
-    jsonl.open(*path);
-    if (!jsonl) throw CliError("cannot write " + *path);
+    jsonl = openOutputFile(*path);
   }
   auto results = runtime::runTrials(base, trials, static_cast<int>(jobs),
                                     [quiet, &jsonl](const runtime::TrialResult& r, std::size_t done, std::size_t total) {

@@ -24,9 +24,7 @@ int review(const CliArgs& args) {
   std::optional<bt::Nanoseconds> at;
   if (args.value("at")) at = bt::fromSeconds(args.number("at", 0.0));
   if (auto out = args.value("html")) {
-    std::ofstream f(*out);
-    if (!f) throw CliError("cannot write " + *out);
-    f << ros::reviewHtml(log, r, bag, at);
+    openOutputFile(*out) << ros::reviewHtml(log, r, bag, at);
     std::cout << "wrote " << *out << "\n";
     return 0;
   }

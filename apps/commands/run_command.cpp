@@ -52,11 +52,13 @@ int runMission(const CliArgs& args) {
       std::fflush(stdout);
     };
   }
+  // Output files are opened before the flight, so that a bad path fails at once, not after it.
+  std::ofstream json_file;
+  if (auto path = args.value("json")) json_file = openOutputFile(*path);
   std::ofstream telemetry_file;
   std::unique_ptr<runtime::TelemetryCsv> telemetry_csv;
   if (auto path = args.value("telemetry")) {
-    telemetry_file.open(*path);
-    if (!telemetry_file) throw CliError("cannot write " + *path);
+    telemetry_file = openOutputFile(*path);
     telemetry_csv = std::make_unique<runtime::TelemetryCsv>(telemetry_file);
   }
   options.telemetry_period_s = args.number("telemetry-period", options.telemetry_period_s);
@@ -75,8 +77,7 @@ int runMission(const CliArgs& args) {
     std::ofstream trace_file;
     std::unique_ptr<bt::JsonlTraceLogger> trace;
     if (auto path = args.value("trace")) {
-      trace_file.open(*path);
-      if (!trace_file) throw CliError("cannot write " + *path);
+      trace_file = openOutputFile(*path);
       trace = std::make_unique<bt::JsonlTraceLogger>(trace_file);
       mission.tree().addObserver(*trace);
     }
@@ -107,11 +108,7 @@ int runMission(const CliArgs& args) {
                 << (s.error.empty() ? "" : ", error: " + s.error) << "\n";
     }
 #endif
-    if (auto path = args.value("json")) {
-      std::ofstream out(*path);
-      if (!out) throw CliError("cannot write " + *path);
-      out << report.toJson() << "\n";
-    }
+    if (json_file.is_open()) json_file << report.toJson() << "\n";
     return report.outcome == "SUCCESS" ? 0 : 1;
   } catch (const bt::BuildError& e) {
     std::cerr << e.what() << "\n";

@@ -63,8 +63,7 @@ int run(const CliArgs& args) {
   std::ofstream trace_file;
   std::unique_ptr<bt::JsonlTraceLogger> trace;
   if (auto path = args.value("trace")) {
-    trace_file.open(*path);
-    if (!trace_file) throw CliError("cannot write trace file " + *path);
+    trace_file = openOutputFile(*path);
     trace = std::make_unique<bt::JsonlTraceLogger>(trace_file);
     tree.addObserver(*trace);
   }

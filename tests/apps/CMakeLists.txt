@@ -33,3 +33,9 @@ set_tests_properties(cli_tree_models_for_groot PROPERTIES
 
 add_test(NAME cli_tree_print COMMAND ${DB} tree print ${SRC}/trees/harvest.xml)
 set_tests_properties(cli_tree_print PROPERTIES PASS_REGULAR_EXPRESSION "SubTree ID|PickFruit \"pick\" target={target}")
+
+# An output that cannot be written fails before the flight, not after it (nothing flown is lost).
+add_test(NAME cli_run_unwritable_json_fails_before_flying
+         COMMAND ${DB} run --config ${SRC}/configs/missions/harvest_sim.yaml --quiet --json ${CMAKE_CURRENT_BINARY_DIR}/no/such/dir/m.json)
+set_tests_properties(cli_run_unwritable_json_fails_before_flying PROPERTIES
+  PASS_REGULAR_EXPRESSION "cannot write .*m.json" FAIL_REGULAR_EXPRESSION "Harvest summary")
