@@ -16,6 +16,7 @@
 // Publishes the estimated pose, odometry, detections, the fruit map (MarkerArray), the recorder
 // topics (tree, status changes, ticks, blackboard, service calls), a last ControlStep with done
 // and the latched mission report. Kill switch: std_msgs/Bool, latched.
+#include <algorithm>
 #include <dronebee_msgs/ControlStep.h>
 #include <dronebee_msgs/SimStep.h>
 #include <dronebee_msgs/SimTruth.h>
@@ -203,6 +204,7 @@ int run() {
     return step;
   };
 
+  bool first_step = true;
   while (::ros::ok() && nm.lockstep) {
     // Everything the simulator sent for this period: the SimStep and the messages it counts.
     auto complete = [&] {
@@ -212,15 +214,20 @@ int run() {
              in.color.size() >= s.rgbd && in.depth.size() >= s.rgbd && in.battery.size() >= s.battery &&
              in.truth.size() >= s.truth;
     };
-    if (!dr::spinUntil(complete, nm.step_timeout_s)) {
+    // The first step also carries the simulator's start-up (world, textures, first frames),
+    // which on a loaded machine (CI running tests side by side) took longer than step_timeout:
+    // it gets the connection's allowance instead.
+    const double step_timeout = first_step ? std::max(nm.step_timeout_s, connect_timeout) : nm.step_timeout_s;
+    if (!dr::spinUntil(complete, step_timeout)) {
       if (!::ros::ok()) break;
       ROS_ERROR("dronebee_mission: no complete SimStep after t = %.3f s within %.1f s (wall) "
                 "(is dronebee_sim in lockstep too? ~lockstep)",
-                dronebee::bt::toSeconds(clock->now()), nm.step_timeout_s);
+                dronebee::bt::toSeconds(clock->now()), step_timeout);
       outcome = "simulator lost";
       rc = 3;
       break;
     }
+    first_step = false;
     const dronebee_msgs::SimStep s = in.steps.front();
     in.steps.pop_front();
     for (std::uint32_t i = 0; i < s.imu; ++i, in.imu.pop_front()) core.addImu(dr::fromMsg(in.imu.front()));
