@@ -128,15 +128,14 @@ FlightCommandResult FlightController::goTo(const Eigen::Vector3d& position, doub
   // the line and shift its end smoothly rather than plan anew from a vehicle tilted to accelerate.
   const bool retarget = on_trajectory_ && phase_ == FlightPhase::kFlying && position.allFinite() &&
                         (position - trajectory_.to()).norm() <= config_.trajectory.retarget_distance;
-  const StraightLineTrajectory running = trajectory_;
+  // setSetpoint() only stops following trajectory_; the line itself is still there to retarget.
   FlightCommandResult r =
       setSetpoint({AxisSetpoint::holdAt(position.x()), AxisSetpoint::holdAt(position.y()),
                    AxisSetpoint::holdAt(position.z()), AxisSetpoint::holdAt(yaw)});
   if (!r || !config_.trajectory.enabled()) return r;
+  const bt::Nanoseconds now = std::max(state_.stamp, clock_.now());
   if (retarget) {
-    trajectory_ = running;
-    trajectory_.retarget(position, bt::toSeconds(std::max(state_.stamp, clock_.now()) - trajectory_start_),
-                         config_.trajectory);
+    trajectory_.retarget(position, bt::toSeconds(now - trajectory_start_), config_.trajectory);
     on_trajectory_ = true;
     return r;
   }
@@ -144,7 +143,7 @@ FlightCommandResult FlightController::goTo(const Eigen::Vector3d& position, doub
   const Eigen::Vector3d v0 =
       state_.velocity.norm() > kStillSpeed ? state_.velocity : Eigen::Vector3d::Zero().eval();
   trajectory_ = StraightLineTrajectory(state_.pose.position, position, config_.trajectory, v0);
-  trajectory_start_ = std::max(state_.stamp, clock_.now());
+  trajectory_start_ = now;
   on_trajectory_ = trajectory_.duration() > 0.0;
   return r;
 }
