@@ -24,7 +24,7 @@ bt::NodeStatus PreshapeJaw::start() {
   min_distance_ = *min_distance;
   stroke_ = 0.0;  // fully open unless the map knows the apple's size
   const std::optional<services::FruitInstance> apple = srv().instance(*target);
-  if (apple && apple->radius > 0.0 && !nearApple())
+  if (apple && apple->radius > 0.0 && !jawNear(*apple))
     stroke_ = srv().geometry().strokeForJawRadius(apple->radius + *margin);
   from_stroke_ = srv().gripperStatus().stroke;
   return GripperAction::start();
@@ -32,19 +32,21 @@ bt::NodeStatus PreshapeJaw::start() {
 
 void PreshapeJaw::command() { srv().setStroke(stroke_); }
 
-bool PreshapeJaw::nearApple() {
-  const std::optional<services::FruitInstance> apple = srv().instance(target_);
-  if (!apple) return false;
+bool PreshapeJaw::jawNear(const services::FruitInstance& apple) {
   const services::Pose pose = srv().estimate().state.pose;
-  return (srv().geometry().jawInWorld(pose.position, pose.orientation) - apple->position).norm() <= min_distance_;
+  return (srv().geometry().jawInWorld(pose.position, pose.orientation) - apple.position).norm() <= min_distance_;
 }
 
 std::optional<bool> PreshapeJaw::settled(const services::GripperStatus& status, std::string& why) {
+  const bool closing_to_fit = stroke_ > from_stroke_;
   // Still closing toward the fit and the jaw is at the apple already: open fully instead.
-  if (stroke_ > from_stroke_ && std::abs(status.stroke - stroke_) > kStrokeTolerance && nearApple()) {
-    stroke_ = 0.0;
-    command();
-    return std::nullopt;
+  if (closing_to_fit && std::abs(status.stroke - stroke_) > kStrokeTolerance) {
+    const std::optional<services::FruitInstance> apple = srv().instance(target_);
+    if (apple && jawNear(*apple)) {
+      stroke_ = 0.0;
+      command();
+      return std::nullopt;
+    }
   }
   const bool at_rest = status.state == services::GripState::kOpen || status.state == services::GripState::kPartlyOpen;
   if (!at_rest) return std::nullopt;
@@ -52,7 +54,7 @@ std::optional<bool> PreshapeJaw::settled(const services::GripperStatus& status, 
   // Closing toward the fit and stopped short of it: the fingers met something (an apple, wood).
   // Fail at once, so that the vehicle stops and the caller opens the jaw, rather than flying on
   // with whatever was caught until the timeout.
-  if (stroke_ > from_stroke_ && status.stroke < stroke_ - kStrokeTolerance) {
+  if (closing_to_fit && status.stroke < stroke_ - kStrokeTolerance) {
     why = "the jaw stopped at " + conditions::formatNumber(status.stroke) + " m closing to " +
           conditions::formatNumber(stroke_) + " m: something is between the fingers";
     return false;

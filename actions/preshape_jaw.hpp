@@ -33,7 +33,7 @@ class PreshapeJaw final : public LeafAction<PreshapeJaw, GripperAction> {
   std::optional<bool> settled(const services::GripperStatus& status, std::string& why) override;
 
  private:
-  bool nearApple();  // the jaw within min_distance of the apple, by the map
+  bool jawNear(const services::FruitInstance& apple);  // within min_distance, by the estimate
 
   int target_ = -1;
   double min_distance_ = 0.0;  // m
