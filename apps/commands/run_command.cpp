@@ -66,12 +66,15 @@ int runMission(const CliArgs& args) {
 #ifdef DRONEBEE_HAVE_ROS
   std::unique_ptr<ros::TelemetryLog> telemetry_log;  // set with the recorder
 #endif
-  options.on_telemetry = [&](const runtime::MissionTelemetry& t) {
-    if (telemetry_csv) telemetry_csv->write(t);
+  // Sampled only when something records it (the CSV, or the bag's telemetry log).
+  if (telemetry_csv || args.value("bag")) {
+    options.on_telemetry = [&](const runtime::MissionTelemetry& t) {
+      if (telemetry_csv) telemetry_csv->write(t);
 #ifdef DRONEBEE_HAVE_ROS
-    if (telemetry_log) telemetry_log->onTelemetry(t);
+      if (telemetry_log) telemetry_log->onTelemetry(t);
 #endif
-  };
+    };
+  }
   try {
     runtime::SimMission mission(config, options);
     std::ofstream trace_file;
