@@ -6,8 +6,9 @@ namespace dronebee::bt {
 
 // ---- Entry ----------------------------------------------------------------------------------
 
-void Entry::touched() {
+void Entry::touched(ScriptValue script_number) {
   has_value_ = true;
+  script_number_ = std::move(script_number);
   ++sequence_;
   const auto& ctx = owner_->context_;
   if (ctx) {
@@ -29,6 +30,12 @@ void Entry::setFromText(std::string_view text) {
 
 void Entry::setFromScript(const ScriptValue& v) {
   if (!type_->scriptable) throwTypeChange(v.typeName());
+  if (v.isNumber() && type_ == &typeInfoOf<std::string>()) {
+    // `n := 3` before <Switch3 variable="{n}" case_1="3">: BT.CPP runs it, reading "3"
+    slot<std::string>() = btcppNumberText(v);
+    touched(v);
+    return;
+  }
   if (type_ == &anyTypeInfo() && has_value_) {
     // An untyped entry keeps the kind of value it was first given: the script's "type change".
     const ScriptValue& old = static_cast<TypedHolder<ScriptValue>*>(holder_.get())->value;
@@ -46,7 +53,7 @@ void Entry::copyFrom(const Entry& other) {
   if (!other.has_value_) throw RuntimeError("blackboard entry '" + other.key_ + "' has no value yet");
   if (other.type_ == type_) {
     type_->copy(*other.holder_, *holder_);
-    touched();
+    touched(other.script_number_);
   } else if (type_ == &typeInfoOf<std::string>()) {
     slot<std::string>() = other.toText();
     touched();
@@ -60,6 +67,7 @@ void Entry::copyFrom(const Entry& other) {
 ScriptValue Entry::toScript() const {
   ScriptValue out;
   if (!has_value_) return out;
+  if (!script_number_.empty()) return script_number_;
   if (!type_->toScript(*holder_, out))
     throw RuntimeError("blackboard entry '" + key_ + "' of type " + type_->name +
                        " cannot be used in a script");

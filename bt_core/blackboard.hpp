@@ -60,12 +60,25 @@ class Entry {
   template <class T>
   void set(T value);
   void setFromText(std::string_view text);
+  /// A script's assignment. A number into a std::string entry is stored as BT.CPP's text of it
+  /// (std::to_string, so 3.5 reads "3.500000"), and scripts go on reading the number itself, as
+  /// BT.CPP keeps the number in the entry.
   void setFromScript(const ScriptValue& v);
   void copyFrom(const Entry& other);
   /// Script view of the value; empty ScriptValue when unset. Throws when not scriptable.
   ScriptValue toScript() const;
   std::string toText() const { return has_value_ ? type_->format(*holder_) : std::string(); }
-  void clear() { has_value_ = false; }
+  void clear() {
+    has_value_ = false;
+    script_number_ = ScriptValue();
+  }
+  /// Removes the value and the entry's existence, as BT.CPP's Blackboard::unset erases the entry:
+  /// `x = 1` fails again until `x := 1`. The entry object stays (nodes hold it) with its type, and
+  /// its sequence keeps counting, so a later write is always seen as an update.
+  void unset() {
+    clear();
+    exists_ = false;
+  }
 
   /// Build-time only: gives an untyped ("any") entry that holds no value yet its final type.
   void retype(const TypeInfo& type);
@@ -75,7 +88,8 @@ class Entry {
   T& slot() {
     return static_cast<TypedHolder<T>*>(holder_.get())->value;
   }
-  void touched();
+  /// Marks a write. `script_number` is the number a script stored as text (else empty).
+  void touched(ScriptValue script_number = ScriptValue());
   [[noreturn]] void throwTypeChange(const std::string& given) const;
 
   std::string key_;
@@ -86,6 +100,7 @@ class Entry {
   bool exists_ = false;
   std::uint64_t sequence_ = 0;
   Nanoseconds stamp_ = 0;
+  ScriptValue script_number_;  // see setFromScript(); empty unless a script stored a number as text
 };
 
 class Blackboard {

@@ -46,4 +46,9 @@ std::string ScriptValue::toText() const {
   }
 }
 
+std::string btcppNumberText(const ScriptValue& number) {
+  // BT.CPP's Any converts int64 and double to std::string with std::to_string, "%f" for doubles
+  return number.isInt() ? std::to_string(number.asInt()) : std::to_string(number.asReal());
+}
+
 }  // namespace dronebee::bt

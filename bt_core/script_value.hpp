@@ -47,4 +47,9 @@ class ScriptValue {
   std::variant<std::monostate, bool, std::int64_t, double, std::string> v_;
 };
 
+/// A number as BT.CPP prints it for a std::string reader (std::to_string): 3 is "3", 3.5 is
+/// "3.500000". Used where a script stores a number in a string-typed entry, so string ports read
+/// the same text as under BT.CPP.
+std::string btcppNumberText(const ScriptValue& number);
+
 }  // namespace dronebee::bt

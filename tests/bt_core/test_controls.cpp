@@ -203,6 +203,27 @@ TEST_F(BtTest, SwitchSelectsCaseByStringNumberOrEnumAndFallsBackToDefault) {
   EXPECT_EQ(ticks("other"), 1);
 }
 
+TEST_F(BtTest, SwitchMatchesTheNumberAScriptAssignedToItsVariable) {
+  // BT.CPP runs this tree: the script's 3 is read by the string port `variable` as "3".
+  auto tree = build(R"(<Sequence><Script code="n := 3"/>
+      <Switch3 variable="{n}" case_1="3" case_2="3.5" case_3="4">
+        <Probe name="three"/><Probe name="three_and_a_half"/><Probe name="four"/><Probe name="other"/>
+      </Switch3></Sequence>)");
+  EXPECT_EQ(tick(tree), S::SUCCESS);
+  EXPECT_EQ(ticks("three"), 1);
+  EXPECT_EQ(tree.rootBlackboard()->get<std::string>("n"), "3");
+  // a double is "3.500000", equal as a number to case_2
+  auto real = build(R"(<Sequence><Script code="n := 3.5"/>
+      <Switch3 variable="{n}" case_1="3" case_2="3.5" case_3="4">
+        <Probe name="three"/><Probe name="three_and_a_half"/><Probe name="four"/><Probe name="other"/>
+      </Switch3></Sequence>)");
+  EXPECT_EQ(tick(real), S::SUCCESS);
+  EXPECT_EQ(ticks("three_and_a_half"), 1);
+  EXPECT_EQ(real.rootBlackboard()->get<std::string>("n"), "3.500000");
+  EXPECT_EQ(ticks("three"), 1);
+  EXPECT_EQ(ticks("other"), 0);
+}
+
 TEST_F(BtTest, SwitchHaltsRunningCaseWhenTheVariableChanges) {
   auto tree = build(R"(<Switch2 variable="{v}" case_1="a" case_2="b">
       <Async name="A" ticks="9"/><Async name="B" ticks="9"/><Probe name="D"/></Switch2>)");

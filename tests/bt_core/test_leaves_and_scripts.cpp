@@ -95,6 +95,68 @@ TEST_F(BtTest, ScriptWritesThroughTypedPortEntries) {
   EXPECT_THROW(tick(bad), NodeError);
 }
 
+// A string port reads a number a script assigned as BT.CPP's Any prints it (std::to_string).
+class Say final : public SyncActionNode {
+ public:
+  Say(const std::string& name, NodeConfig config, std::vector<std::string>* said)
+      : SyncActionNode(name, std::move(config)), said_(said) {}
+  static PortsList providedPorts() { return {InputPort<std::string>("text", "what to say")}; }
+
+ protected:
+  NodeStatus tick() override {
+    said_->push_back(getInput<std::string>("text").value());
+    return NodeStatus::SUCCESS;
+  }
+
+ private:
+  std::vector<std::string>* said_;
+};
+
+TEST_F(BtTest, ScriptIntegerAssignedToAStringKeyBecomesItsText) {
+  std::vector<std::string> said;
+  factory.registerNodeType<Say>("Say", &said);
+  auto tree = build(R"(<Sequence><Script code="a := 3; b := -42; c := 7 * 6"/>
+      <Say text="{a}"/><Say text="{b}"/><Say text="{c}"/></Sequence>)");
+  EXPECT_EQ(tick(tree), S::SUCCESS);
+  EXPECT_EQ(said, (std::vector<std::string>{"3", "-42", "42"}));
+  EXPECT_EQ(tree.rootBlackboard()->get<std::string>("a"), "3");
+}
+
+TEST_F(BtTest, ScriptDoubleAssignedToAStringKeyBecomesStdToStringText) {
+  std::vector<std::string> said;
+  factory.registerNodeType<Say>("Say", &said);
+  // std::to_string prints six decimals: 3.5 is "3.500000", 0.1 + 0.2 is "0.300000"
+  auto tree = build(R"(<Sequence><Script code="a := 3.5; b := 0.1 + 0.2; c := 7 / 2; d := -1.25e-3"/>
+      <Say text="{a}"/><Say text="{b}"/><Say text="{c}"/><Say text="{d}"/></Sequence>)");
+  EXPECT_EQ(tick(tree), S::SUCCESS);
+  EXPECT_EQ(said, (std::vector<std::string>{"3.500000", "0.300000", "3.500000", "-0.001250"}));
+}
+
+TEST_F(BtTest, ScriptKeepsReadingTheNumberItStoredInAStringKey) {
+  // BT.CPP keeps the number in the entry: arithmetic and comparisons on it go on working.
+  std::vector<std::string> said;
+  factory.registerNodeType<Say>("Say", &said);
+  auto tree = build(R"(<Sequence><Script code="n := 3; n := n + 1; n += 1; half := n / 2"/>
+      <ScriptCondition code="n == 5 && half == 2.5"/><Say text="{n}"/><Say text="{half}"/></Sequence>)");
+  EXPECT_EQ(tick(tree), S::SUCCESS);
+  EXPECT_EQ(said, (std::vector<std::string>{"5", "2.500000"}));
+}
+
+TEST_F(BtTest, ScriptStringsAndBoolsIntoStringKeysAreUnchanged) {
+  std::vector<std::string> said;
+  factory.registerNodeType<Say>("Say", &said);
+  auto tree = build(R"(<Sequence><Script code="n := 3; n := 'three'"/><Say text="{n}"/></Sequence>)");
+  EXPECT_EQ(tick(tree), S::SUCCESS);
+  EXPECT_EQ(said, (std::vector<std::string>{"three"}));
+  // a string value is text to scripts too: no number is made of it
+  auto text = build(R"(<Sequence><SetBlackboard value="3" output_key="{n}"/><Script code="m := n .. 'x'"/>
+      <Say text="{n}"/></Sequence>)");
+  EXPECT_EQ(tick(text), S::SUCCESS);
+  EXPECT_EQ(text.rootBlackboard()->get<std::string>("m"), "3x");
+  auto flag = build(R"(<Sequence><Script code="n := true"/><Say text="{n}"/></Sequence>)");
+  EXPECT_THROW(tick(flag), NodeError);
+}
+
 TEST_F(BtTest, ScriptSyntaxErrorIsABuildErrorWithLine) {
   try {
     build("<Sequence>\n<Script code=\"x := (1 + \"/>\n</Sequence>");
