@@ -26,12 +26,16 @@ dronebee_library(dronebee_bt
     controls/parallel_all_node.cpp
     controls/if_then_else_node.cpp
     controls/switch_node.cpp
+    controls/try_catch_node.cpp
     decorators/simple_decorators.cpp
     decorators/repeat_node.cpp
     decorators/timing_decorators.cpp
     decorators/run_once_node.cpp
     decorators/precondition_node.cpp
+    decorators/entry_updated_decorator.cpp
     actions/builtin_actions.cpp
+    actions/was_entry_updated_node.cpp
+    actions/unset_blackboard_node.cpp
     loggers/transition_recorder.cpp
     loggers/console_logger.cpp
     loggers/jsonl_trace_logger.cpp

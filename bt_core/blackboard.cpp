@@ -140,6 +140,13 @@ Entry& Blackboard::declareLocal(const std::string& key) {
   return *slot;
 }
 
+bool Blackboard::unset(const std::string& key) {
+  auto it = entries_.find(key);
+  if (it == entries_.end()) return false;
+  it->second->unset();
+  return true;
+}
+
 void Blackboard::addRemap(const std::string& child_key, const std::string& parent_key) {
   remaps_[child_key] = parent_key;
 }

@@ -123,6 +123,10 @@ class Blackboard {
 
   /// An entry of this blackboard itself, ignoring remaps and autoremap (untyped if new).
   Entry& declareLocal(const std::string& key);
+  /// Removes the value of an entry of this blackboard itself (Entry::unset()), as BT.CPP's
+  /// Blackboard::unset() erases only its own storage: a key remapped or autoremapped to a parent,
+  /// and "@key", are left alone. False when there is no such entry.
+  bool unset(const std::string& key);
 
   /// Maps `child_key` of this blackboard onto `parent_key` of the parent ("@k" for the root).
   void addRemap(const std::string& child_key, const std::string& parent_key);

@@ -13,14 +13,26 @@ Tree::~Tree() {
   nodes_.clear();
 }
 
-NodeStatus Tree::tickOnce() {
+NodeStatus Tree::tickOnce() { return tick(true); }
+
+NodeStatus Tree::tickExactlyOnce() { return tick(false); }
+
+NodeStatus Tree::tick(bool follow_wake_ups) {
   if (!root_) throw RuntimeError("Tree::tickOnce: the tree is empty");
   TreeContext& ctx = *context_;
   ctx.tick_time = clock_->now();
   ++ctx.tick_count;
   ctx.blackboard_context->now = ctx.tick_time;
   for (TreeObserver* o : ctx.observers) o->onTickStart(ctx.tick_count, ctx.tick_time);
-  const NodeStatus s = root_->executeTick();
+  ctx.wake_up = false;
+  NodeStatus s = root_->executeTick();
+  // bounded: one re-tick per node, so a tree that asks on every tick cannot hang the tick
+  std::size_t reticks = 0;
+  while (follow_wake_ups && ctx.wake_up && s == NodeStatus::RUNNING && reticks++ < nodes_.size()) {
+    ctx.wake_up = false;
+    s = root_->executeTick();
+  }
+  ctx.wake_up = false;  // a request left over from tickExactlyOnce() must not carry into the next tick
   for (TreeObserver* o : ctx.observers) o->onTickEnd(ctx.tick_count, ctx.tick_time, s);
   return s;
 }

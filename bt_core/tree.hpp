@@ -19,8 +19,13 @@ class Tree {
   Tree& operator=(Tree&&) noexcept;
   ~Tree();
 
-  /// One tick of the root. Throws NodeError (with the failing node's path) if a node throws.
+  /// One tick of the tree. Throws NodeError (with the failing node's path) if a node throws.
+  /// As BT.CPP's tickOnce(), the root is ticked again at once while a node asked for it
+  /// (AsyncSequence, AsyncFallback), within the same clock reading and tick count; at most once
+  /// more per node of the tree, so a tree that asks every time cannot hang the tick.
   NodeStatus tickOnce();
+  /// Exactly one tick of the root, ignoring such requests (BT.CPP's tickExactlyOnce()).
+  NodeStatus tickExactlyOnce();
   /// Halts every running node (each leaves the vehicle safe in its onHalted) and resets the tree.
   void haltTree();
 
@@ -45,6 +50,7 @@ class Tree {
 
  private:
   friend class TreeBuilder;
+  NodeStatus tick(bool follow_wake_ups);
   std::unique_ptr<TreeContext> context_;
   std::vector<std::unique_ptr<TreeNode>> nodes_;
   TreeNode* root_ = nullptr;

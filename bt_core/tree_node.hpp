@@ -26,6 +26,10 @@ struct TreeContext {
   std::vector<TreeObserver*> observers;
   std::shared_ptr<BlackboardContext> blackboard_context;
   EnumTable enums;
+  /// Set by a node that returns RUNNING only to give the tree a chance to re-check its guards
+  /// (AsyncSequence, AsyncFallback; BT.CPP's emitWakeUpSignal()): Tree::tickOnce() then ticks the
+  /// root again at once, within the same clock reading.
+  bool wake_up = false;
 };
 
 /// One port of one node instance, bound when the tree was built.
@@ -129,6 +133,8 @@ class TreeNode {
   virtual NodeStatus tick() = 0;
   /// Stops work in progress. Called only while RUNNING.
   virtual void halt() {}
+  /// Asks the tree to tick again at once (see TreeContext::wake_up).
+  void emitWakeUpSignal() { config_.context->wake_up = true; }
   void setStatus(NodeStatus s) {
     if (s == status_) return;
     const NodeStatus previous = status_;

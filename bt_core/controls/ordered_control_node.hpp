@@ -7,7 +7,10 @@ namespace dronebee::bt {
 /// ticked in order, resuming at a RUNNING one; a child returning kEnd resets the node and ends it
 /// with kEnd; when every child returned the other result (or was skipped) the node returns it
 /// (SKIPPED when all were skipped).
-template <NodeStatus kEnd>
+/// kAsync (AsyncSequence, AsyncFallback): a child that started and finished with the other result
+/// in the same tick, with more children to go, makes the node return RUNNING and ask the tree for
+/// an immediate re-tick, so reactive parents re-check their conditions between children.
+template <NodeStatus kEnd, bool kAsync = false>
 class OrderedControlNode : public ControlNode {
  public:
   using ControlNode::ControlNode;
@@ -20,6 +23,7 @@ class OrderedControlNode : public ControlNode {
     setStatus(NodeStatus::RUNNING);
     const std::size_t n = children_.size();
     while (current_ < n) {
+      const bool was_idle = children_[current_]->status() == NodeStatus::IDLE;
       const NodeStatus s = children_[current_]->executeTick();
       if (s == NodeStatus::RUNNING) return NodeStatus::RUNNING;
       if (s == kEnd) {
@@ -29,6 +33,12 @@ class OrderedControlNode : public ControlNode {
       }
       if (s == NodeStatus::SKIPPED) ++skipped_;
       ++current_;
+      if constexpr (kAsync) {
+        if (s == kOther && was_idle && current_ < n) {
+          emitWakeUpSignal();
+          return NodeStatus::RUNNING;
+        }
+      }
     }
     const bool all_skipped = skipped_ == n;
     resetChildren();

@@ -235,6 +235,163 @@ TEST_F(BtTest, SwitchHaltsRunningCaseWhenTheVariableChanges) {
   EXPECT_EQ(probes["B"].starts, 1);
 }
 
+// ---- AsyncSequence / AsyncFallback ------------------------------------------------------------
+
+TEST_F(BtTest, AsyncSequenceYieldsAfterEachChildThatSucceededInTheTickItStarted) {
+  auto tree = build(R"(<AsyncSequence><Probe name="a"/><Probe name="b"/><Probe name="c"/></AsyncSequence>)");
+  EXPECT_EQ(tree.tickExactlyOnce(), S::RUNNING);
+  EXPECT_EQ(ticks("a"), 1);
+  EXPECT_EQ(ticks("b"), 0);
+  EXPECT_EQ(tree.tickExactlyOnce(), S::RUNNING);  // resumes at b, not at a
+  EXPECT_EQ(ticks("a"), 1);
+  EXPECT_EQ(ticks("b"), 1);
+  EXPECT_EQ(tree.tickExactlyOnce(), S::SUCCESS);  // no yield after the last child
+  EXPECT_EQ(ticks("c"), 1);
+  for (const auto* n : tree.rootNode()->children()) EXPECT_EQ(n->status(), S::IDLE) << n->path();
+}
+
+TEST_F(BtTest, AsyncSequenceRunsToTheEndWithinOneTickOnceAsBtcppWakesTheTreeUp) {
+  auto tree = build(R"(<AsyncSequence><Probe name="a"/><Probe name="b"/><Probe name="c"/></AsyncSequence>)");
+  EXPECT_EQ(tick(tree), S::SUCCESS);
+  EXPECT_EQ(ticks("a") + ticks("b") + ticks("c"), 3);
+  EXPECT_EQ(tree.tickCount(), 1u);
+}
+
+TEST_F(BtTest, AsyncSequenceLetsAReactiveGuardInterruptItBetweenChildren) {
+  const std::string children = R"(<Probe name="a"/><Script code="ok = false"/><Probe name="b"/>)";
+  auto plain = build("<ReactiveSequence><Flag name=\"guard\" value=\"{ok}\"/><Sequence>" + children +
+                     "</Sequence></ReactiveSequence>");
+  plain.rootBlackboard()->set("ok", true);
+  EXPECT_EQ(tick(plain), S::SUCCESS);  // a Sequence runs b before the guard looks again
+  EXPECT_EQ(ticks("b"), 1);
+  probes.clear();
+  auto async = build("<ReactiveSequence><Flag name=\"guard\" value=\"{ok}\"/><AsyncSequence>" + children +
+                     "</AsyncSequence></ReactiveSequence>");
+  async.rootBlackboard()->set("ok", true);
+  EXPECT_EQ(tick(async), S::FAILURE);  // the guard, re-checked after the script, stops it
+  EXPECT_EQ(ticks("guard"), 3);
+  EXPECT_EQ(ticks("a"), 1);
+  EXPECT_EQ(ticks("b"), 0);
+}
+
+TEST_F(BtTest, AsyncSequenceDoesNotYieldAfterAChildThatWasRunning) {
+  auto tree = build(R"(<AsyncSequence><Async name="a" ticks="1"/><Probe name="b"/></AsyncSequence>)");
+  EXPECT_EQ(tree.tickExactlyOnce(), S::RUNNING);
+  EXPECT_EQ(tree.tickExactlyOnce(), S::SUCCESS);  // a finishes and b runs in the same tick
+  EXPECT_EQ(ticks("b"), 1);
+}
+
+TEST_F(BtTest, AsyncSequenceFailsAndRestartsLikeSequence) {
+  auto tree = build(R"(<AsyncSequence><Probe name="a"/><Probe name="b" result="FAILURE"/><Probe name="c"/></AsyncSequence>)");
+  EXPECT_EQ(tree.tickExactlyOnce(), S::RUNNING);
+  EXPECT_EQ(tree.tickExactlyOnce(), S::FAILURE);
+  EXPECT_EQ(tree.tickExactlyOnce(), S::RUNNING);  // from a again
+  EXPECT_EQ(ticks("a"), 2);
+  EXPECT_EQ(ticks("c"), 0);
+}
+
+TEST_F(BtTest, AsyncFallbackYieldsAfterEachChildThatFailedInTheTickItStarted) {
+  auto tree = build(R"(<AsyncFallback><Probe name="a" result="FAILURE"/><Probe name="b" result="FAILURE"/>
+      <Probe name="c"/></AsyncFallback>)");
+  EXPECT_EQ(tree.tickExactlyOnce(), S::RUNNING);
+  EXPECT_EQ(tree.tickExactlyOnce(), S::RUNNING);
+  EXPECT_EQ(tree.tickExactlyOnce(), S::SUCCESS);
+  EXPECT_EQ(ticks("a"), 1);
+  EXPECT_EQ(ticks("b"), 1);
+  EXPECT_EQ(ticks("c"), 1);
+  auto once = build(R"(<AsyncFallback><Probe name="x" result="FAILURE"/><Probe name="y" result="FAILURE"/></AsyncFallback>)");
+  EXPECT_EQ(tick(once), S::FAILURE);  // woken up at once; FAILURE after the last child
+  EXPECT_EQ(ticks("x") + ticks("y"), 2);
+}
+
+TEST_F(BtTest, WakeUpRequestsAreBoundedSoATreeThatAlwaysAsksCannotHangTheTick) {
+  // Each re-tick flips n, so the Switch halts the AsyncSequence that just yielded and starts the
+  // other, which yields at once again: BT.CPP would loop here forever.
+  auto tree = build(R"(<Sequence><Script code="n := 0"/><ReactiveSequence><Script code="n := 1 - n"/>
+      <Switch2 variable="{n}" case_1="1" case_2="7">
+        <AsyncSequence><Probe name="a"/><Probe name="b"/></AsyncSequence>
+        <AlwaysFailure/>
+        <AsyncSequence><Probe name="c"/><Probe name="d"/></AsyncSequence>
+      </Switch2></ReactiveSequence></Sequence>)");
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  EXPECT_EQ(static_cast<std::size_t>(ticks("a") + ticks("c")), tree.nodes().size() + 1);
+  EXPECT_EQ(ticks("b") + ticks("d"), 0);
+}
+
+// ---- TryCatch -----------------------------------------------------------------------------------
+
+TEST_F(BtTest, TryCatchSucceedsWhenTheTryBlockSucceedsWithoutTheCatchChild) {
+  auto tree = build(R"(<TryCatch><Probe name="a"/><Async name="b" ticks="1"/><Probe name="catch"/></TryCatch>)");
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  EXPECT_EQ(tick(tree), S::SUCCESS);
+  EXPECT_EQ(ticks("a"), 1);  // resumed at b, as a Sequence
+  EXPECT_EQ(ticks("catch"), 0);
+}
+
+TEST_F(BtTest, TryCatchRunsTheCatchChildInTheSameTickAndFailsWhateverItReturns) {
+  auto tree = build(R"(<TryCatch><Probe name="a"/><Probe name="b" result="FAILURE"/><Probe name="c"/>
+      <Probe name="catch"/></TryCatch>)");
+  EXPECT_EQ(tick(tree), S::FAILURE);
+  EXPECT_EQ(ticks("catch"), 1);
+  EXPECT_EQ(ticks("c"), 0);
+  EXPECT_EQ(tick(tree), S::FAILURE);  // the try block starts again from a
+  EXPECT_EQ(ticks("a"), 2);
+  for (const auto* n : tree.rootNode()->children()) EXPECT_EQ(n->status(), S::IDLE) << n->path();
+}
+
+TEST_F(BtTest, TryCatchKeepsTickingARunningCatchChildThenFails) {
+  auto tree = build(R"(<TryCatch><Probe name="a" result="FAILURE"/><Async name="clean" ticks="2"/></TryCatch>)");
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  EXPECT_EQ(tick(tree), S::FAILURE);
+  EXPECT_EQ(ticks("a"), 1);  // the try block is not retried while the catch child runs
+  EXPECT_EQ(probes["clean"].starts, 1);
+}
+
+TEST_F(BtTest, TryCatchRunsTheCatchChildWhenHaltedOnlyWithCatchOnHalt) {
+  auto plain = build(R"(<TryCatch><Async name="work" ticks="9"/><Probe name="catch"/></TryCatch>)");
+  EXPECT_EQ(tick(plain), S::RUNNING);
+  plain.haltTree();
+  EXPECT_EQ(halts("work"), 1);
+  EXPECT_EQ(ticks("catch"), 0);
+
+  auto cleanup = build(R"(<TryCatch catch_on_halt="true"><Async name="job" ticks="9"/>
+      <Probe name="undo"/></TryCatch>)");
+  EXPECT_EQ(tick(cleanup), S::RUNNING);
+  cleanup.haltTree();
+  EXPECT_EQ(halts("job"), 1);
+  EXPECT_EQ(ticks("undo"), 1);
+  for (const auto& n : cleanup.nodes()) EXPECT_EQ(n->status(), S::IDLE) << n->path();
+}
+
+TEST_F(BtTest, TryCatchHaltsACatchChildThatIsStillRunningWhenHalted) {
+  // a guard turning false halts the TryCatch: one tick of clean-up, which is then halted too
+  auto tree = build(R"(<ReactiveSequence><Flag value="{ok}"/><TryCatch catch_on_halt="true">
+      <Async name="job" ticks="9"/><Async name="undo" ticks="5"/></TryCatch></ReactiveSequence>)");
+  tree.rootBlackboard()->set("ok", true);
+  EXPECT_EQ(tick(tree), S::RUNNING);
+  tree.rootBlackboard()->set("ok", false);
+  EXPECT_EQ(tick(tree), S::FAILURE);
+  EXPECT_EQ(halts("job"), 1);
+  EXPECT_EQ(probes["undo"].starts, 1);
+  EXPECT_EQ(halts("undo"), 1);
+  // halted while already catching: the catch child is halted, not run again
+  probes.clear();
+  auto catching = build(R"(<TryCatch catch_on_halt="true"><Probe name="a" result="FAILURE"/>
+      <Async name="undo" ticks="5"/></TryCatch>)");
+  EXPECT_EQ(tick(catching), S::RUNNING);
+  catching.haltTree();
+  EXPECT_EQ(probes["undo"].starts, 1);
+  EXPECT_EQ(halts("undo"), 1);
+}
+
+TEST_F(BtTest, TryCatchOfSkippedTryChildrenIsSkippedAndNeedsTwoChildren) {
+  auto tree = build(R"(<TryCatch><Probe name="a" _skipIf="true"/><Probe name="catch"/></TryCatch>)");
+  EXPECT_EQ(tick(tree), S::SKIPPED);
+  EXPECT_EQ(ticks("catch"), 0);
+  EXPECT_THROW(build(R"(<TryCatch><Probe/></TryCatch>)"), BuildError);
+}
+
 TEST_F(BtTest, HaltTreeHaltsEveryRunningNode) {
   auto tree = build(R"(<Parallel success_count="-1"><Async name="a" ticks="9"/><Async name="b" ticks="9"/></Parallel>)");
   tick(tree);
