@@ -2,8 +2,10 @@
 
 #include <cxxabi.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <regex>
+#include <string_view>
 
 namespace dronebee::bt {
 
@@ -19,6 +21,21 @@ std::string demangle(const char* mangled) {
   // ... and "std::vector<double>", not "std::vector<double, std::allocator<double> >".
   static const std::regex default_allocator(R"(, std::allocator<((?:[^<>]|<[^<>]*>)*)> >)");
   name = std::regex_replace(name, default_allocator, ">");
+  return name;
+}
+
+std::string btcppTypeName(std::type_index type) {
+  if (type == typeid(std::string)) return "std::string";
+  if (type == typeid(std::string_view)) return "std::string_view";
+  if (type == typeid(std::chrono::seconds)) return "std::chrono::seconds";
+  if (type == typeid(std::chrono::milliseconds)) return "std::chrono::milliseconds";
+  if (type == typeid(std::chrono::microseconds)) return "std::chrono::microseconds";
+  // our NodeStatus stands for BT.CPP's in every model (Precondition's `else`, the Loops' `if_empty`)
+  if (type == typeid(NodeStatus)) return "BT::NodeStatus";
+  int status = 0;
+  char* out = abi::__cxa_demangle(type.name(), nullptr, nullptr, &status);
+  std::string name = (status == 0 && out) ? out : type.name();
+  std::free(out);
   return name;
 }
 

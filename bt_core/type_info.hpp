@@ -38,6 +38,13 @@ struct TypeInfo {
 
 std::string demangle(const char* mangled);
 
+/// The name BT.CPP 4.10 prints for a type in the models it writes (BT::demangle): "std::string"
+/// (and std::string_view, std::chrono::seconds/milliseconds/microseconds) as such, every other
+/// type as the compiler demangles it, default template arguments included
+/// ("std::vector<double, std::allocator<double> >", "unsigned int"), and NodeStatus as
+/// "BT::NodeStatus". Groot2 compares these names with the ones BT.CPP's models carry.
+std::string btcppTypeName(std::type_index type);
+
 template <class T>
 std::string portTypeName() {
   if constexpr (std::is_same_v<T, std::string>) return "std::string";

@@ -34,7 +34,10 @@ const TypeInfo* typeFromName(const std::string& name) {
   if (name == "bool") return &typeInfoOf<bool>();
   if (name == "std::string" || name == "string") return &typeInfoOf<std::string>();
   if (name == "dronebee::bt::NodeStatus" || name == "BT::NodeStatus") return &typeInfoOf<NodeStatus>();
-  return nullptr;
+  // our own spelling and BT.CPP's (the models writeTreeNodesModel() and BT.CPP write)
+  if (name == "std::vector<double>" || name == "std::vector<double, std::allocator<double> >")
+    return &typeInfoOf<std::vector<double>>();
+  return nullptr;  // BT::AnyTypeAllowed, BT::Any and types we cannot name: any type
 }
 
 void TreeLibrary::clear() {
@@ -156,7 +159,12 @@ void TreeLibrary::readModels(const XMLElement* models, const std::string& file) 
       if (ptag == "input_port") port.direction = PortDirection::Input;
       else if (ptag == "output_port") port.direction = PortDirection::Output;
       else if (ptag == "inout_port") port.direction = PortDirection::InOut;
-      else if (ptag == "MetadataFields" || ptag == "description") continue;
+      else if (ptag == "MetadataFields") {
+        // BT.CPP's (and writeTreeNodesModel()'s) place for the description
+        for (const XMLElement* f = p->FirstChildElement("Metadata"); f; f = f->NextSiblingElement("Metadata"))
+          if (const char* d = attr(f, "description")) m.description = d;
+        continue;
+      } else if (ptag == "description") continue;
       else throw BuildError(file, p->GetLineNum(), "unknown port element <" + ptag + ">");
       const char* name = attr(p, "name");
       if (!name || !*name) throw BuildError(file, p->GetLineNum(), "<" + ptag + "> needs a name");

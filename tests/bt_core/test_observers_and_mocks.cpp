@@ -1,6 +1,11 @@
 // Conformance: observers, exceptions with paths, mocks as data, model export, determinism.
+#include <chrono>
+#include <cstring>
 #include <sstream>
+#include <string_view>
 
+#include "bt_core/actions/builtin_actions.hpp"
+#include "bt_core/decorators/loop_node.hpp"
 #include "bt_core/loggers/jsonl_trace_logger.hpp"
 #include "bt_core/model_export.hpp"
 #include "tests/bt_core/bt_fixture.hpp"
@@ -141,6 +146,111 @@ TEST_F(BtTest, ExportedModelsLoadBackAsDeclaredNodes) {
   std::string bad = models;
   bad.insert(bad.find("</root>"), R"(<BehaviorTree ID="T"><Async tiks="3"/></BehaviorTree>)");
   EXPECT_THROW(other.createTreeFromText(bad), BuildError);
+}
+
+// A leaf with one port of each kind Groot2 shows, and a description.
+NodeManifest hoverManifest() {
+  NodeManifest m;
+  m.id = "Hover";
+  m.kind = NodeKind::Action;
+  m.description = "hold position & altitude";
+  m.ports = {InputPort<double>("altitude", 1.5, "hover altitude [m]"),
+             InputPort<unsigned>("msec", "how long [ms]"),
+             OutputPort<std::vector<double>>("path", "the waypoints flown"),
+             BidirectionalPort("memo", "anything"),
+             OptionalInputPort<AnyValue>("entry", "an entry to watch")};
+  return m;
+}
+
+TEST_F(BtTest, ExportedModelsAreWrittenAsBtcppWritesThem) {
+  factory.registerBuilder(hoverManifest(), [](const std::string& name, NodeConfig config) {
+    return std::make_unique<AlwaysSuccessNode>(name, std::move(config));
+  });
+  const std::string models = writeTreeNodesModel(factory, false);
+  // BT.CPP 4.10's writeTreeNodesModelXML(): no description attribute; the description as
+  // metadata after the ports; types as BT::demangle() prints them
+  const std::string hover = R"(        <Action ID="Hover">
+            <input_port name="altitude" type="double" default="1.5">hover altitude [m]</input_port>
+            <input_port name="msec" type="unsigned int">how long [ms]</input_port>
+            <output_port name="path" type="std::vector&lt;double, std::allocator&lt;double&gt; &gt;">the waypoints flown</output_port>
+            <inout_port name="memo" type="BT::AnyTypeAllowed">anything</inout_port>
+            <input_port name="entry" type="BT::Any">an entry to watch</input_port>
+            <MetadataFields>
+                <Metadata description="hold position &amp; altitude"/>
+            </MetadataFields>
+        </Action>
+)";
+  EXPECT_NE(models.find(hover), std::string::npos) << models;
+  // the only description= is the metadata's
+  EXPECT_EQ(models.find("description="), models.find("<Metadata description=") + std::strlen("<Metadata "));
+  EXPECT_EQ(models.rfind("<root BTCPP_format=\"4\">\n    <TreeNodesModel>", 0), 0u) << models;
+}
+
+TEST_F(BtTest, ExportedModelTypeNamesAreTheOnesBtcppPrints) {
+  EXPECT_EQ(btcppTypeName(typeid(std::string)), "std::string");
+  EXPECT_EQ(btcppTypeName(typeid(std::string_view)), "std::string_view");
+  EXPECT_EQ(btcppTypeName(typeid(std::chrono::milliseconds)), "std::chrono::milliseconds");
+  EXPECT_EQ(btcppTypeName(typeid(double)), "double");
+  EXPECT_EQ(btcppTypeName(typeid(int)), "int");
+  EXPECT_EQ(btcppTypeName(typeid(bool)), "bool");
+  EXPECT_EQ(btcppTypeName(typeid(unsigned)), "unsigned int");
+  EXPECT_EQ(btcppTypeName(typeid(NodeStatus)), "BT::NodeStatus");
+  EXPECT_EQ(btcppTypeName(typeid(std::vector<double>)), "std::vector<double, std::allocator<double> >");
+  EXPECT_EQ(btcppTypeName(typeid(SharedQueue<int>)), "std::shared_ptr<std::deque<int, std::allocator<int> > >");
+  // the built-ins, as in the model BT.CPP 4.10 writes for them
+  const std::string models = writeTreeNodesModel(factory, true);
+  for (const char* line : {
+           R"(<input_port name="delay_msec" type="unsigned int")",
+           R"(<input_port name="else" type="BT::NodeStatus" default="FAILURE")",
+           R"(<input_port name="if_empty" type="BT::NodeStatus" default="SUCCESS")",
+           R"(<input_port name="then_skip" type="bool" default="true")",
+           R"(<input_port name="code" type="std::string")",
+           R"(<input_port name="value" type="BT::AnyTypeAllowed")",
+           R"(<input_port name="failure_count" type="int" default="1")",
+       })
+    EXPECT_NE(models.find(line), std::string::npos) << line << "\n" << models;
+}
+
+TEST_F(BtTest, ExportedModelsOfTheBtcpp410BuiltinsHaveBtcppsPorts) {
+  const std::string models = writeTreeNodesModel(factory, true);
+  for (const char* model : {
+           R"(<Control ID="AsyncFallback">)",
+           R"(<Control ID="AsyncSequence">)",
+           R"(<Control ID="TryCatch">
+            <input_port name="catch_on_halt" type="bool" default="false">If true, execute the catch child when the node is halted during the try-block</input_port>)",
+           R"(<Decorator ID="SkipUnlessUpdated">
+            <input_port name="entry" type="BT::Any">Entry to check</input_port>)",
+           R"(<Decorator ID="WaitValueUpdate">
+            <input_port name="entry" type="BT::Any">Entry to check</input_port>)",
+           R"(<Action ID="WasEntryUpdated">
+            <input_port name="entry" type="BT::Any">Entry to check</input_port>)",
+           R"(<Action ID="UnsetBlackboard">
+            <input_port name="key" type="std::string">Key of the entry to remove</input_port>)",
+       })
+    EXPECT_NE(models.find(model), std::string::npos) << model << "\n" << models;
+}
+
+TEST_F(BtTest, ExportedDescriptionsAndTypesLoadBack) {
+  factory.registerBuilder(hoverManifest(), [](const std::string& name, NodeConfig config) {
+    return std::make_unique<AlwaysSuccessNode>(name, std::move(config));
+  });
+  BehaviorTreeFactory other;
+  other.registerBehaviorTreeFromText(writeTreeNodesModel(factory, false));
+  const NodeManifest* hover = other.manifest("Hover");
+  ASSERT_NE(hover, nullptr);
+  EXPECT_TRUE(hover->declared_only);
+  EXPECT_EQ(hover->description, "hold position & altitude");
+  ASSERT_EQ(hover->ports.size(), 5u);
+  EXPECT_EQ(hover->ports[0].type, &typeInfoOf<double>());
+  EXPECT_EQ(hover->ports[1].type, &typeInfoOf<unsigned>());
+  EXPECT_EQ(hover->ports[2].type, &typeInfoOf<std::vector<double>>());
+  EXPECT_EQ(hover->ports[3].type, nullptr);  // any type
+  EXPECT_EQ(hover->ports[4].type, nullptr);
+  // the description attribute older files carry is still read
+  BehaviorTreeFactory legacy;
+  legacy.registerBehaviorTreeFromText(
+      R"(<root BTCPP_format="4"><TreeNodesModel><Action ID="Old" description="from an attribute"/></TreeNodesModel></root>)");
+  EXPECT_EQ(legacy.manifest("Old")->description, "from an attribute");
 }
 
 TEST_F(BtTest, SameTreeAndClockGiveTheSameTrace) {
