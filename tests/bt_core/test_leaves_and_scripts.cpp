@@ -148,11 +148,14 @@ TEST_F(BtTest, ScriptStringsAndBoolsIntoStringKeysAreUnchanged) {
   auto tree = build(R"(<Sequence><Script code="n := 3; n := 'three'"/><Say text="{n}"/></Sequence>)");
   EXPECT_EQ(tick(tree), S::SUCCESS);
   EXPECT_EQ(said, (std::vector<std::string>{"three"}));
-  // a string value is text to scripts too: no number is made of it
+  // a string value is text to scripts too (as in BT.CPP): no number is made of it
   auto text = build(R"(<Sequence><SetBlackboard value="3" output_key="{n}"/><Script code="m := n .. 'x'"/>
       <Say text="{n}"/></Sequence>)");
   EXPECT_EQ(tick(text), S::SUCCESS);
   EXPECT_EQ(text.rootBlackboard()->get<std::string>("m"), "3x");
+  auto sum = build(R"(<Sequence><SetBlackboard value="3" output_key="{n}"/><Script code="m := n + 1"/>
+      <Say text="{n}"/></Sequence>)");
+  EXPECT_THROW(tick(sum), NodeError);
   auto flag = build(R"(<Sequence><Script code="n := true"/><Say text="{n}"/></Sequence>)");
   EXPECT_THROW(tick(flag), NodeError);
 }
