@@ -1,15 +1,23 @@
-# dronebee_experiments: the closed-loop experiments behind `dronebee experiment ...` (issue 4's
-# control experiments: hover, force pulses, grasp, per-axis servoing), run in the simulator with
-# the EKF in the loop. A library, not a benchmark, so the CLI has them in every build that has
-# the simulator, whether or not the Google Benchmark programs are built.
-if(TARGET dronebee_sim AND TARGET dronebee_control AND TARGET dronebee_estimation)
-  dronebee_library(dronebee_experiments
-    SOURCES
-      closed_loop.cpp
-      control_experiments.cpp
-      experiment_report.cpp
-      svg_plot.cpp
-    PUBLIC_LIBS dronebee_control dronebee_estimation dronebee_sim)
-  # Whoever links the library (the CLI's experiment commands) knows it has the experiments.
-  target_compile_definitions(dronebee_experiments INTERFACE DRONEBEE_HAVE_CONTROL_EXPERIMENTS=1)
-endif()
+# dronebee_experiments: every experiment behind `dronebee experiment ...`, in one library, one
+# sub-folder each, run in the simulator and scored against its ground truth:
+#   control/     hover, force pulses, grasp and attach transients, per-axis servoing (TMAF vs DA)
+#   harvest/     the paper's Exp-1/2/3 and seeded campaigns (whole missions), Exp "servo"
+#   perception/  detector AP, centroid and instance-map errors
+#   report/      what they share to write results (SVG plots)
+# A library, not a benchmark, so the CLI has them in every build.
+find_package(nlohmann_json 3 REQUIRED)  # reading --jsonl parts back (harvest/trial_json.cpp)
+dronebee_library(dronebee_experiments
+  SOURCES
+    report/svg_plot.cpp
+    control/closed_loop.cpp
+    control/control_experiments.cpp
+    control/control_report.cpp
+    harvest/harvest_experiments.cpp
+    harvest/trial_json.cpp
+    harvest/campaign_shards.cpp
+    harvest/servo_experiment.cpp
+    perception/detection_metrics.cpp
+    perception/perception_experiment.cpp
+    perception/perception_report.cpp
+  PUBLIC_LIBS dronebee_runtime_sim dronebee_control dronebee_estimation dronebee_perception dronebee_sim
+  PRIVATE_LIBS dronebee_actions nlohmann_json::nlohmann_json)
