@@ -10,6 +10,7 @@ dronebee_gtest(test_control
     test_horizontal_lag.cpp
     test_control_config.cpp
     test_setpoint_monitor.cpp
+    test_gripper_judge.cpp
   LIBS dronebee_control
   LABELS unit)
 
