@@ -7,13 +7,14 @@
 #include <gtest/gtest.h>
 
 #include "perception/color_apple_detector.hpp"
-#include "perception/experiment/detection_metrics.hpp"
+#include "experiments/perception/detection_metrics.hpp"
 #include "perception_test_util.hpp"
 
 namespace dronebee::perception {
 namespace {
 
 using testing::RigScene;
+using namespace dronebee::experiments;  // the detection metrics live with the experiments
 
 double bestIou(const std::vector<services::FruitDetection>& dets, const services::AppleBox& g) {
   double best = 0;
@@ -332,6 +333,89 @@ TEST(DetectionMetrics, PerfectAndEmptyDetectorsScoreOneAndZero) {
   EXPECT_NEAR(iou(d, g), 0.6, 1e-9);
   EXPECT_NEAR(shifted.score(all).ap50, 1.0, 1e-9);
   EXPECT_NEAR(shifted.score(all).ap50_95, 0.3, 1e-9);  // hits at 0.50, 0.55, 0.60
+}
+
+
+// Hand-built frames for the ranking cases: 20 x 20 px boxes, apart unless placed on each other.
+// The expected APs are worked by hand from COCO's rule (precision made non-increasing from the
+// right, then sampled at recall 0, 0.01, ..., 1 and averaged over the 101 points) and agree with
+// the reference scorer (../shared/tools/coco_ap.py) on the same boxes.
+services::AppleBox truthAt(int x, int visible_pixels = 300) {
+  services::AppleBox g;
+  g.x_min = x, g.y_min = 10, g.x_max = x + 19, g.y_max = 29;
+  g.visible_pixels = visible_pixels;
+  return g;
+}
+
+services::FruitDetection detectionAt(int x, double confidence) {
+  services::FruitDetection d;
+  d.x_min = x, d.y_min = 10, d.x_max = x + 19, d.y_max = 29;
+  d.confidence = confidence;
+  return d;
+}
+
+double ap50(const std::vector<services::FruitDetection>& dets, const std::vector<services::AppleBox>& truth) {
+  DetectionEvaluator e;
+  e.addFrame(dets, truth);
+  return e.score(defaultSizeRanges().front()).ap50;
+}
+
+constexpr int kA = 10, kB = 60, kSmall = 110, kNothing = 300;  // x of the boxes
+
+TEST(DetectionMetrics, AFalsePositiveCostsAccordingToItsRank) {
+  const std::vector<services::AppleBox> two{truthAt(kA), truthAt(kB)};
+  // Ranked above both hits: precision 0, 1/2, 2/3 at recall 0, 1/2, 1; interpolated 2/3 at every
+  // recall, so AP = 2/3 (a third below the perfect detector's 1).
+  EXPECT_NEAR(ap50({detectionAt(kNothing, 0.9), detectionAt(kA, 0.8), detectionAt(kB, 0.7)}, two), 2.0 / 3.0, 1e-12);
+  // Ranked below both: recall 1 is reached at precision 1 before it, so it costs nothing.
+  EXPECT_NEAR(ap50({detectionAt(kA, 0.9), detectionAt(kB, 0.8), detectionAt(kNothing, 0.1)}, two), 1.0, 1e-12);
+  // Between them: precision 1 for recall 0..0.50 (51 points), 2/3 for 0.51..1 (50 points).
+  EXPECT_NEAR(ap50({detectionAt(kA, 0.9), detectionAt(kNothing, 0.8), detectionAt(kB, 0.7)}, two),
+              (51.0 + 50.0 * 2.0 / 3.0) / 101.0, 1e-12);
+}
+
+TEST(DetectionMetrics, DetectionsAreRankedAcrossFramesByConfidence) {
+  // Frame 1: a hit at 0.6; frame 2: its apple missed, a false positive at 0.9. Ranked together:
+  // precision 0 then 1/2, recall 0 then 1/2 of the 2 apples, so 0.5 for recall 0..0.50, 0 after.
+  DetectionEvaluator e;
+  e.addFrame({detectionAt(kA, 0.6)}, {truthAt(kA)});
+  e.addFrame({detectionAt(kNothing, 0.9)}, {truthAt(kB)});
+  const DetectionScores s = e.score(defaultSizeRanges().front());
+  EXPECT_NEAR(s.ap50, 51.0 * 0.5 / 101.0, 1e-12);
+  EXPECT_EQ(s.ground_truth, 2);
+  EXPECT_EQ(s.detections, 2);
+  EXPECT_NEAR(s.precision, 0.5, 1e-12);
+  EXPECT_NEAR(s.recall, 0.5, 1e-12);
+}
+
+TEST(DetectionMetrics, ADuplicateOnAnAppleIsAFalsePositive) {
+  // The first (higher) detection takes the apple, the second finds it taken.
+  DetectionEvaluator e;
+  e.addFrame({detectionAt(kA, 0.9), detectionAt(kA, 0.8)}, {truthAt(kA)});
+  const DetectionScores s = e.score(defaultSizeRanges().front());
+  EXPECT_NEAR(s.ap50, 1.0, 1e-12);  // ranked below the only hit: free for AP...
+  EXPECT_EQ(s.detections, 2);
+  EXPECT_NEAR(s.precision, 0.5, 1e-12);  // ...but not for precision
+  // Ranked above the other apple's hit it costs as any false positive there does.
+  EXPECT_NEAR(ap50({detectionAt(kA, 0.9), detectionAt(kA, 0.8), detectionAt(kB, 0.7)}, {truthAt(kA), truthAt(kB)}),
+              (51.0 + 50.0 * 2.0 / 3.0) / 101.0, 1e-12);
+}
+
+TEST(DetectionMetrics, AnIgnoredAppleAbsorbsOneDetectionNotItsDuplicates) {
+  // An apple showing 10 px (under the evaluator's 25) is ignored: one detection on it is neither
+  // right nor wrong. As in COCO (non-crowd boxes are matched at most once), a second detection
+  // on it is a false positive; here ranked above the one hit, it halves AP (precision 0 then 1/2
+  // at recall 0 then 1). Counting it free would let a detector repeat boxes on small apples.
+  const std::vector<services::AppleBox> truth{truthAt(kA), truthAt(kSmall, 10)};
+  EXPECT_NEAR(ap50({detectionAt(kSmall, 0.9), detectionAt(kA, 0.7)}, truth), 1.0, 1e-12);
+  EXPECT_NEAR(ap50({detectionAt(kSmall, 0.9), detectionAt(kSmall, 0.8), detectionAt(kA, 0.7)}, truth), 0.5, 1e-12);
+  DetectionEvaluator e;
+  e.addFrame({detectionAt(kSmall, 0.9), detectionAt(kSmall, 0.8), detectionAt(kA, 0.7)}, truth);
+  const DetectionScores s = e.score(defaultSizeRanges().front());
+  EXPECT_EQ(e.ignoredBoxes(), 1);
+  EXPECT_EQ(s.ground_truth, 1);
+  EXPECT_EQ(s.detections, 2);  // the duplicate and the hit; the absorbed one is not counted
+  EXPECT_NEAR(s.precision, 0.5, 1e-12);
 }
 
 }  // namespace
