@@ -1,13 +1,15 @@
-// The control experiments (experiments/control_experiments.*) on short runs: same seed, same
+// The control experiments (experiments/control/control_experiments.*) on short runs: same seed, same
 // figures (lockstep simulator, seeded noise); both laws run on identical set-ups; the pulse
 // case names its shape and impulse; the shipped gains keep the short hover within the target.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "experiments/control_experiments.hpp"
-#include "services/so3.hpp"
+#include "experiments/control/control_experiments.hpp"
+#include "sim/disturbances.hpp"
+#include "sim/simulator.hpp"
 
 namespace dronebee::experiments {
 namespace {
@@ -69,7 +71,31 @@ TEST(ControlExperiments, PulseCaseNamesItsShapeAndImpulse) {
   const CaseResult* da = find(results, "pulses", "DA-style", "6 x 15 N half-sine 0.25 s");
   ASSERT_NE(tmaf, nullptr);
   ASSERT_NE(da, nullptr);
-  EXPECT_NEAR(tmaf->metric("impulse"), 15.0 * 0.25 * 2.0 / services::kPi, 1e-9);
+  // The impulse it names is the one the simulator's pulse of that shape delivers: its force
+  // (sim::pulseForce) summed over the 1 ms physics steps the pulse lasts.
+  sim::ForcePulse pulse;
+  pulse.duration = kScoredPulseDuration;
+  pulse.magnitude = 15.0;
+  pulse.shape = sim::PulseShape::kHalfSine;
+  double delivered = 0;
+  for (bt::Nanoseconds t = 0; t < bt::fromSeconds(1.0); t += bt::kNanosPerMilli)
+    delivered += sim::pulseForce(pulse, t).norm() * 1e-3;
+  EXPECT_NEAR(tmaf->metric("impulse"), delivered, 1e-3);
+  EXPECT_EQ(tmaf->metric("impulse"), da->metric("impulse"));
+  // And the vehicle took it: along the first push (+x at 15 s) its velocity gains less than
+  // impulse / mass (the controller only pushes back) but a good part of it (the autopilot needs
+  // ~0.2 s to tilt against it; TMAF keeps about half, DA-style two thirds).
+  const double mass =
+      sim::Simulator(sim::SimulatorConfig::fromFiles(o.vehicle_yaml, o.world_yaml, o.sensors_yaml), 1).massProperties().mass;
+  for (const CaseResult* r : {tmaf, da}) {
+    double before = 0, peak = -1e9;
+    for (const LoopSample& s : r->trace) {
+      if (s.t < 15.0) before = s.velocity.x();
+      if (s.t >= 15.0 && s.t < 15.0 + 2 * kScoredPulseDuration) peak = std::max(peak, s.velocity.x());
+    }
+    EXPECT_LT(peak - before, delivered / mass) << r->law;
+    EXPECT_GT(peak - before, 0.25 * delivered / mass) << r->law;
+  }
   EXPECT_GT(tmaf->metric("peak_offset_max"), 0.02);  // the push did move the vehicle
   EXPECT_LT(tmaf->metric("peak_offset_max"), da->metric("peak_offset_max"));
   // The push did displace both, and both come back to where they stood within the 5 s that
