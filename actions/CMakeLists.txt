@@ -1,5 +1,5 @@
-# Harvesting actions and the registration of every harvesting leaf (actions and conditions).
-# Depends on bt_core, services and dronebee_conditions only (ARCHITECTURE.md).
+# Harvesting actions, one node per file pair (runtime/harvest_leaves.hpp registers them with the
+# conditions). Depends on bt_core, services and leaf_support only.
 dronebee_library(dronebee_actions
   SOURCES
     timed_action.cpp
@@ -22,5 +22,4 @@ dronebee_library(dronebee_actions
     land.cpp
     disarm.cpp
     mark_target.cpp
-    register_harvest_nodes.cpp
-  PUBLIC_LIBS dronebee_bt dronebee_services dronebee_conditions)
+  PUBLIC_LIBS dronebee_bt dronebee_services dronebee_leaf_support)

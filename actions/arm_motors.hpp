@@ -9,7 +9,7 @@ namespace dronebee::actions {
 class ArmMotors final : public LeafAction<ArmMotors> {
  public:
   static constexpr const char* kDescription = "arm the motors on the ground";
-  static constexpr conditions::ServiceSet kServices = conditions::kNeedFlight;
+  static constexpr leaf_support::ServiceSet kServices = leaf_support::kNeedFlight;
   using LeafAction::LeafAction;
   static bt::PortsList providedPorts() { return {timeoutPort(5.0)}; }
 

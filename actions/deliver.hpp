@@ -13,7 +13,7 @@ namespace dronebee::actions {
 class Deliver final : public LeafAction<Deliver, FlyToAction> {
  public:
   static constexpr const char* kDescription = "fly to the delivery spot";
-  static constexpr conditions::ServiceSet kServices = conditions::kNeedFlight | conditions::kNeedLocalization;
+  static constexpr leaf_support::ServiceSet kServices = leaf_support::kNeedFlight | leaf_support::kNeedLocalization;
   using LeafAction::LeafAction;
   static bt::PortsList providedPorts();
 

@@ -13,7 +13,7 @@ class DetectFruit final : public LeafAction<DetectFruit> {
  public:
   static constexpr const char* kDescription =
       "run the fruit detector into the instance map; count the apples not harvested yet";
-  static constexpr conditions::ServiceSet kServices = conditions::kNeedPerception | conditions::kNeedFruitMap;
+  static constexpr leaf_support::ServiceSet kServices = leaf_support::kNeedPerception | leaf_support::kNeedFruitMap;
   using LeafAction::LeafAction;
   static bt::PortsList providedPorts();
 

@@ -9,7 +9,7 @@ namespace dronebee::actions {
 class Disarm final : public LeafAction<Disarm> {
  public:
   static constexpr const char* kDescription = "stop the motors on the ground";
-  static constexpr conditions::ServiceSet kServices = conditions::kNeedFlight;
+  static constexpr leaf_support::ServiceSet kServices = leaf_support::kNeedFlight;
   using LeafAction::LeafAction;
   static bt::PortsList providedPorts() { return {timeoutPort(3.0)}; }
 

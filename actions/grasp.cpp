@@ -8,7 +8,7 @@ std::optional<bool> Grasp::settled(const services::GripperStatus& status, std::s
   switch (status.state) {
     case services::GripState::kHolding: return true;
     case services::GripState::kClosedEmpty:
-      why = "jaw closed empty (stroke " + conditions::formatNumber(status.stroke) + " m): nothing caught";
+      why = "jaw closed empty (stroke " + leaf_support::formatNumber(status.stroke) + " m): nothing caught";
       return false;
     default: return std::nullopt;
   }

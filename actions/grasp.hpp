@@ -9,7 +9,7 @@ namespace dronebee::actions {
 class Grasp final : public LeafAction<Grasp, GripperAction> {
  public:
   static constexpr const char* kDescription = "close the jaw and confirm the grip by stroke";
-  static constexpr conditions::ServiceSet kServices = conditions::kNeedGripper;
+  static constexpr leaf_support::ServiceSet kServices = leaf_support::kNeedGripper;
   using LeafAction::LeafAction;
   static bt::PortsList providedPorts() { return {timeoutPort(5.0)}; }
 

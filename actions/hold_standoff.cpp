@@ -99,7 +99,7 @@ bt::NodeStatus HoldStandoff::update() {
   // goes on while the track is lost); a stamp that stops advancing is an apple no longer seen.
   const double age = apple.stamp >= 0 ? bt::toSeconds(now() - apple.stamp) : 0.0;
   if (age > max_lost_)
-    return failSafe("target " + id + " not seen for more than " + conditions::formatNumber(max_lost_) + " s");
+    return failSafe("target " + id + " not seen for more than " + leaf_support::formatNumber(max_lost_) + " s");
   // Unseen for a while, the apple coasts at its last velocity (as the colour tracker's own
   // prediction does) until max_lost.
   updateVelocity(apple.position, apple.stamp);

@@ -29,9 +29,9 @@ class HoldStandoff final : public LeafAction<HoldStandoff> {
   static constexpr const char* kDescription =
       "keep the jaw a standoff before a moving tracked apple for a while: position in x, y, z "
       "with the apple's velocity fed forward";
-  static constexpr conditions::ServiceSet kServices =
-      conditions::kNeedFlight | conditions::kNeedLocalization | conditions::kNeedPerception |
-      conditions::kNeedFruitMap;
+  static constexpr leaf_support::ServiceSet kServices =
+      leaf_support::kNeedFlight | leaf_support::kNeedLocalization | leaf_support::kNeedPerception |
+      leaf_support::kNeedFruitMap;
   /// Time constant of the low-pass on the apple's finite-difference velocity [s].
   static constexpr double kVelocityFilterTau = 0.3;
   /// Sightings further apart than this restart the velocity estimate [s] (at zero).

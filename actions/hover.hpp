@@ -10,7 +10,7 @@ namespace dronebee::actions {
 class Hover final : public LeafAction<Hover, FlyToAction> {
  public:
   static constexpr const char* kDescription = "hold position at an altitude until stable";
-  static constexpr conditions::ServiceSet kServices = conditions::kNeedFlight | conditions::kNeedLocalization;
+  static constexpr leaf_support::ServiceSet kServices = leaf_support::kNeedFlight | leaf_support::kNeedLocalization;
   using LeafAction::LeafAction;
   static bt::PortsList providedPorts();
 

@@ -10,7 +10,7 @@ namespace dronebee::actions {
 class Land final : public LeafAction<Land> {
  public:
   static constexpr const char* kDescription = "descend and touch down (a halt keeps descending)";
-  static constexpr conditions::ServiceSet kServices = conditions::kNeedFlight;
+  static constexpr leaf_support::ServiceSet kServices = leaf_support::kNeedFlight;
   using LeafAction::LeafAction;
   static bt::PortsList providedPorts() { return {timeoutPort(30.0)}; }
 

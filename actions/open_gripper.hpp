@@ -8,7 +8,7 @@ namespace dronebee::actions {
 class OpenGripper : public LeafAction<OpenGripper, GripperAction> {
  public:
   static constexpr const char* kDescription = "open the jaw fully (confirmed by stroke feedback)";
-  static constexpr conditions::ServiceSet kServices = conditions::kNeedGripper;
+  static constexpr leaf_support::ServiceSet kServices = leaf_support::kNeedGripper;
   using LeafAction::LeafAction;
   static bt::PortsList providedPorts() { return {timeoutPort(5.0)}; }
 

@@ -55,8 +55,8 @@ std::optional<bool> PreshapeJaw::settled(const services::GripperStatus& status, 
   // Fail at once, so that the vehicle stops and the caller opens the jaw, rather than flying on
   // with whatever was caught until the timeout.
   if (closing_to_fit && status.stroke < stroke_ - kStrokeTolerance) {
-    why = "the jaw stopped at " + conditions::formatNumber(status.stroke) + " m closing to " +
-          conditions::formatNumber(stroke_) + " m: something is between the fingers";
+    why = "the jaw stopped at " + leaf_support::formatNumber(status.stroke) + " m closing to " +
+          leaf_support::formatNumber(stroke_) + " m: something is between the fingers";
     return false;
   }
   return std::nullopt;

@@ -22,8 +22,8 @@ namespace dronebee::actions {
 class PreshapeJaw final : public LeafAction<PreshapeJaw, GripperAction> {
  public:
   static constexpr const char* kDescription = "open the jaw to fit the target apple (radius + margin)";
-  static constexpr conditions::ServiceSet kServices =
-      conditions::kNeedGripper | conditions::kNeedFruitMap | conditions::kNeedLocalization;
+  static constexpr leaf_support::ServiceSet kServices =
+      leaf_support::kNeedGripper | leaf_support::kNeedFruitMap | leaf_support::kNeedLocalization;
   using LeafAction::LeafAction;
   static bt::PortsList providedPorts();
 

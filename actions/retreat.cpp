@@ -49,8 +49,8 @@ bt::NodeStatus Retreat::update() {
     stuck_time_ = 0.0;  // it moves: judged once
     return s;
   }
-  return failSafe("held fast: moved " + conditions::formatNumber(moved) + " m in " +
-                  conditions::formatNumber(bt::toSeconds(now() - pulled_at_)) +
+  return failSafe("held fast: moved " + leaf_support::formatNumber(moved) + " m in " +
+                  leaf_support::formatNumber(bt::toSeconds(now() - pulled_at_)) +
                   " s of pulling (trellis wood in the jaw?)");
 }
 

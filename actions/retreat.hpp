@@ -16,7 +16,7 @@ namespace dronebee::actions {
 class Retreat final : public LeafAction<Retreat, FlyToAction> {
  public:
   static constexpr const char* kDescription = "pull back along -body x to detach the apple";
-  static constexpr conditions::ServiceSet kServices = conditions::kNeedFlight | conditions::kNeedLocalization;
+  static constexpr leaf_support::ServiceSet kServices = leaf_support::kNeedFlight | leaf_support::kNeedLocalization;
   using LeafAction::LeafAction;
   static bt::PortsList providedPorts();
 

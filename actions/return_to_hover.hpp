@@ -10,7 +10,7 @@ namespace dronebee::actions {
 class ReturnToHover final : public LeafAction<ReturnToHover, FlyToAction> {
  public:
   static constexpr const char* kDescription = "go back to the observation pose (where Hover settled)";
-  static constexpr conditions::ServiceSet kServices = conditions::kNeedFlight;
+  static constexpr leaf_support::ServiceSet kServices = leaf_support::kNeedFlight;
   using LeafAction::LeafAction;
   static bt::PortsList providedPorts();
 

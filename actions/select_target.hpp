@@ -14,7 +14,7 @@ class SelectTarget final : public LeafAction<SelectTarget> {
  public:
   static constexpr const char* kDescription =
       "choose the next apple from the instance map and mark it targeted; FAILURE if none";
-  static constexpr conditions::ServiceSet kServices = conditions::kNeedLocalization | conditions::kNeedFruitMap;
+  static constexpr leaf_support::ServiceSet kServices = leaf_support::kNeedLocalization | leaf_support::kNeedFruitMap;
   using LeafAction::LeafAction;
   static bt::PortsList providedPorts();
 

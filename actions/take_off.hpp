@@ -8,7 +8,7 @@ namespace dronebee::actions {
 class TakeOff final : public LeafAction<TakeOff> {
  public:
   static constexpr const char* kDescription = "climb to an altitude above the take-off point";
-  static constexpr conditions::ServiceSet kServices = conditions::kNeedFlight;
+  static constexpr leaf_support::ServiceSet kServices = leaf_support::kNeedFlight;
   using LeafAction::LeafAction;
   static bt::PortsList providedPorts();
 

@@ -5,7 +5,7 @@
 namespace dronebee::actions {
 
 TimedAction::TimedAction(const std::string& name, bt::NodeConfig config,
-                         const services::MissionServices& services, conditions::ServiceSet needs)
+                         const services::MissionServices& services, leaf_support::ServiceSet needs)
     : bt::StatefulActionNode(name, std::move(config)), services_(services, *this, needs) {}
 
 bt::PortInfo TimedAction::timeoutPort(double default_seconds) {
@@ -37,7 +37,7 @@ bt::NodeStatus TimedAction::onStart() {
 bt::NodeStatus TimedAction::onRunning() {
   const bt::NodeStatus s = update();
   if (s != bt::NodeStatus::RUNNING || elapsed() < timeout_) return s;
-  return failSafe("timed out after " + conditions::formatNumber(timeout_) + " s");
+  return failSafe("timed out after " + leaf_support::formatNumber(timeout_) + " s");
 }
 
 void TimedAction::onHalted() { makeSafe(); }

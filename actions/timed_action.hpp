@@ -7,7 +7,7 @@
 // freezing the jaw for the gripper, carrying on descending for Land).
 //
 // Derived leaves inherit the constructor through LeafAction, which checks the services they
-// declare in `static constexpr conditions::ServiceSet kServices` when the tree is built:
+// declare in `static constexpr leaf_support::ServiceSet kServices` when the tree is built:
 //   class TakeOff final : public LeafAction<TakeOff> { public: using LeafAction::LeafAction; ... };
 #include <optional>
 #include <string>
@@ -15,17 +15,17 @@
 #include <utility>
 
 #include "bt_core/leaf_nodes.hpp"
-#include "conditions/leaf_services.hpp"
+#include "leaf_support/logged_services.hpp"
 
 namespace dronebee::actions {
 
 class TimedAction : public bt::StatefulActionNode {
  public:
   TimedAction(const std::string& name, bt::NodeConfig config, const services::MissionServices& services,
-              conditions::ServiceSet needs);
+              leaf_support::ServiceSet needs);
 
   /// Why the last activation failed (empty after a success or while running).
-  const std::string& failureReason() const { return failure_; }
+  std::string failureReason() const override { return failure_; }
 
   /// The `timeout` port every timed action declares.
   static bt::PortInfo timeoutPort(double default_seconds);
@@ -52,7 +52,7 @@ class TimedAction : public bt::StatefulActionNode {
   bt::NodeStatus fail(std::string why);
   /// makeSafe(), then fail(why).
   bt::NodeStatus failSafe(std::string why);
-  conditions::LeafServices& srv() { return services_; }
+  leaf_support::LoggedServices& srv() { return services_; }
   /// Seconds since this activation started (tick clock).
   double elapsed() const;
 
@@ -61,7 +61,7 @@ class TimedAction : public bt::StatefulActionNode {
   bt::NodeStatus onRunning() final;
   void onHalted() final;
 
-  conditions::LeafServices services_;
+  leaf_support::LoggedServices services_;
   bt::Nanoseconds started_ = 0;
   double timeout_ = 0.0;
   std::string failure_;

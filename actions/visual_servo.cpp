@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "conditions/jaw_alignment.hpp"
+#include "leaf_support/jaw_alignment.hpp"
 
 namespace dronebee::actions {
 namespace {
@@ -80,7 +80,7 @@ bt::NodeStatus VisualServo::update() {
   double standoff = standoff_;
   if (tip_clearance_ >= 0.0 && apple.radius > 0.0)
     standoff = std::max(standoff, std::min(max_standoff_, finger_reach_ + tip_clearance_ - apple.radius));
-  const conditions::JawAlignment a = conditions::jawAlignment(srv().geometry(), pose, apple.position, standoff);
+  const leaf_support::JawAlignment a = leaf_support::jawAlignment(srv().geometry(), pose, apple.position, standoff);
 
   if (approaching_) {
     const Eigen::Vector3d heading(std::cos(yaw_), std::sin(yaw_), 0.0);

@@ -128,6 +128,9 @@ class TreeNode {
   /// Cheap downcasts for the builder (dynamic_cast showed up in build-time profiles).
   virtual class ControlNode* asControl() { return nullptr; }
   virtual class DecoratorNode* asDecorator() { return nullptr; }
+  /// Why the node's last activation failed, for mission reports and reviews ("" when it did not
+  /// fail or gives no reason). Leaves that know more than "FAILURE" override it.
+  virtual std::string failureReason() const { return {}; }
 
  protected:
   virtual NodeStatus tick() = 0;

@@ -1,9 +1,6 @@
-# Harvesting conditions, and the leaf support both leaf libraries share (service access with
-# logging, registration, jaw geometry). Depends on bt_core and services only (ARCHITECTURE.md).
+# Harvesting conditions, one node per file pair. Depends on bt_core, services and leaf_support.
 dronebee_library(dronebee_conditions
   SOURCES
-    leaf_services.cpp
-    jaw_alignment.cpp
     is_hover_stable.cpp
     has_target.cpp
     target_reached.cpp
@@ -12,4 +9,4 @@ dronebee_library(dronebee_conditions
     kill_switch_released.cpp
     localization_healthy.cpp
     register_harvest_conditions.cpp
-  PUBLIC_LIBS dronebee_bt dronebee_services)
+  PUBLIC_LIBS dronebee_bt dronebee_services dronebee_leaf_support)

@@ -1,13 +1,13 @@
 #pragma once
-#include "conditions/service_leaf.hpp"
+#include "leaf_support/sync_service_leaf.hpp"
 
 namespace dronebee::conditions {
 
 /// SUCCESS while the battery's state of charge is above `percent`.
-class BatteryAbove final : public ServiceCondition<BatteryAbove> {
+class BatteryAbove final : public leaf_support::ServiceCondition<BatteryAbove> {
  public:
   static constexpr const char* kDescription = "battery state of charge above a threshold";
-  static constexpr ServiceSet kServices = kNeedBattery;
+  static constexpr leaf_support::ServiceSet kServices = leaf_support::kNeedBattery;
   using ServiceLeaf::ServiceLeaf;
   static bt::PortsList providedPorts();
 

@@ -1,13 +1,13 @@
 #pragma once
-#include "conditions/service_leaf.hpp"
+#include "leaf_support/sync_service_leaf.hpp"
 
 namespace dronebee::conditions {
 
 /// SUCCESS while the gripper's stroke has settled short of closed (GripState::kHolding).
-class IsGrasped final : public ServiceCondition<IsGrasped> {
+class IsGrasped final : public leaf_support::ServiceCondition<IsGrasped> {
  public:
   static constexpr const char* kDescription = "the jaw holds an apple (stroke stopped short)";
-  static constexpr ServiceSet kServices = kNeedGripper;
+  static constexpr leaf_support::ServiceSet kServices = leaf_support::kNeedGripper;
   using ServiceLeaf::ServiceLeaf;
   static bt::PortsList providedPorts() { return {}; }
 

@@ -10,15 +10,15 @@
 
 namespace dronebee::conditions {
 
-std::vector<LeafSpec> registerHarvestConditions(bt::BehaviorTreeFactory& f,
+std::vector<leaf_support::LeafSpec> registerHarvestConditions(bt::BehaviorTreeFactory& f,
                                                 const services::MissionServices& s) {
-  return {registerLeaf<IsHoverStable>(f, "IsHoverStable", s),
-          registerLeaf<HasTarget>(f, "HasTarget", s),
-          registerLeaf<TargetReached>(f, "TargetReached", s),
-          registerLeaf<IsGrasped>(f, "IsGrasped", s),
-          registerLeaf<BatteryAbove>(f, "BatteryAbove", s),
-          registerLeaf<KillSwitchReleased>(f, "KillSwitchReleased", s),
-          registerLeaf<LocalizationHealthy>(f, "LocalizationHealthy", s)};
+  return {leaf_support::registerLeaf<IsHoverStable>(f, "IsHoverStable", s),
+          leaf_support::registerLeaf<HasTarget>(f, "HasTarget", s),
+          leaf_support::registerLeaf<TargetReached>(f, "TargetReached", s),
+          leaf_support::registerLeaf<IsGrasped>(f, "IsGrasped", s),
+          leaf_support::registerLeaf<BatteryAbove>(f, "BatteryAbove", s),
+          leaf_support::registerLeaf<KillSwitchReleased>(f, "KillSwitchReleased", s),
+          leaf_support::registerLeaf<LocalizationHealthy>(f, "LocalizationHealthy", s)};
 }
 
 }  // namespace dronebee::conditions

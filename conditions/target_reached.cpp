@@ -1,6 +1,6 @@
 #include "conditions/target_reached.hpp"
 
-#include "conditions/jaw_alignment.hpp"
+#include "leaf_support/jaw_alignment.hpp"
 
 namespace dronebee::conditions {
 
@@ -19,7 +19,7 @@ bt::NodeStatus TargetReached::tick() {
   if (!fruit) return bt::NodeStatus::FAILURE;
   const services::LocalizationEstimate e = srv().estimate();
   if (e.health != services::LocalizationHealth::kOk) return bt::NodeStatus::FAILURE;
-  return result(jawAlignment(srv().geometry(), e.state.pose, fruit->position, *standoff).within(*tolerance));
+  return result(leaf_support::jawAlignment(srv().geometry(), e.state.pose, fruit->position, *standoff).within(*tolerance));
 }
 
 }  // namespace dronebee::conditions

@@ -6,9 +6,10 @@ set(DRONEBEE_ESTIMATION_EKF_SOURCES
   imu_propagation.cpp
   pose_update.cpp
   error_state_ekf.cpp
-  ekf_config.cpp)
+  ekf_config.cpp
+  ekf_localization.cpp)
 
-# The fruit instance map (issue 5): instances, OctoMap occupancy of the rig, target policies.
+# The fruit instance map: instances, OctoMap occupancy of the rig, target policies.
 find_package(octomap REQUIRED)
 set(DRONEBEE_ESTIMATION_FRUIT_MAP_SOURCES
   fruit_instance_map.cpp

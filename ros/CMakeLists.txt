@@ -69,9 +69,14 @@ dronebee_library(dronebee_ros
     review.cpp
     review_html.cpp
     msg_conversions.cpp
-    telemetry_log.cpp  # what `dronebee run --bag` records of a SimMission (CLI and bench)
   PUBLIC_LIBS dronebee_bt dronebee_services
   PRIVATE_LIBS dronebee_msgs dronebee_runtime tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
+# What `dronebee run --bag` records of a SimMission (CLI and bench): apart, so that the onboard
+# node, which links dronebee_ros, never links the simulator.
+dronebee_library(dronebee_ros_sim_telemetry
+  SOURCES telemetry_log.cpp
+  PUBLIC_LIBS dronebee_ros dronebee_runtime_sim
+  PRIVATE_LIBS dronebee_msgs)
 # Lets apps/commands/*.cpp compile their ROS commands only when this library exists.
 target_compile_definitions(dronebee_ros PUBLIC DRONEBEE_HAVE_ROS=1)
 
@@ -83,9 +88,12 @@ target_compile_definitions(dronebee_ros PUBLIC DRONEBEE_HAVE_ROS=1)
 set(NODE_PKG dronebee_ros)
 configure_file(launch/package.xml ${DRONEBEE_DEVEL}/share/${NODE_PKG}/package.xml COPYONLY)
 # Targets <node>_node (the library dronebee_sim has the plain name), executables <node>.
+# dronebee_mission is the onboard binary: it links the runtime, never the simulator.
+set(dronebee_mission_LIBS dronebee_runtime dronebee_runtime_sim)  # onboard geometry: until the description library
+set(dronebee_sim_LIBS dronebee_runtime_sim)
 foreach(node dronebee_sim dronebee_mission)
-  add_executable(${node}_node nodes/${node}_node.cpp nodes/node_config.cpp)
-  target_link_libraries(${node}_node PRIVATE dronebee_ros dronebee_msgs dronebee_runtime dronebee_sim dronebee_warnings)
+  add_executable(${node}_node nodes/${node}_node.cpp nodes/node_config.cpp nodes/truth_msg.cpp)
+  target_link_libraries(${node}_node PRIVATE dronebee_ros dronebee_msgs ${${node}_LIBS} dronebee_warnings)
   target_include_directories(${node}_node PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${node}_node PRIVATE DRONEBEE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(${node}_node PROPERTIES OUTPUT_NAME ${node}

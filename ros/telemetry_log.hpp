@@ -6,7 +6,7 @@
 #include "bt_core/clock.hpp"
 #include "ros/mission_recorder.hpp"
 #include "runtime/mission_report.hpp"
-#include "runtime/sim_mission.hpp"
+#include "runtime/sim/sim_mission.hpp"
 
 namespace dronebee::ros {
 

@@ -1,19 +1,15 @@
-# Composition: the onboard core (services, leaves, tree, tick schedule) and the simulator loop around it.
+# Composition only: the onboard MissionCore (services, leaves, tree, tick schedule), the mission
+# config, and the report assembled from its onboard and truth halves. The simulator around the
+# core lives in sim/ below (its own library, so the onboard binary never links the simulator).
 dronebee_library(dronebee_runtime
   SOURCES
     mission_config.cpp
+    data_files.cpp
+    mission_truth.cpp
     mission_report.cpp
-    ekf_localization.cpp
-    sim_gripper.cpp
-    sim_safety.cpp
-    perception_pipeline.cpp
+    harvest_leaves.cpp
     mission_core.cpp
-    sim_setup.cpp
-    sim_truth.cpp
-    sim_mission.cpp
-    telemetry_csv.cpp
-    harvest_experiments.cpp
-    servo_experiment.cpp
   PUBLIC_LIBS dronebee_bt dronebee_services
-  PRIVATE_LIBS dronebee_actions dronebee_conditions dronebee_control dronebee_estimation
-               dronebee_perception dronebee_sim yaml-cpp)
+  PRIVATE_LIBS dronebee_actions dronebee_conditions dronebee_control dronebee_estimation dronebee_perception yaml-cpp)
+
+add_subdirectory(sim)

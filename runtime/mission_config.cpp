@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "runtime/data_files.hpp"
 #include "services/yaml_config.hpp"
 
 namespace dronebee::runtime {
@@ -10,16 +11,17 @@ namespace dronebee::runtime {
 namespace fs = std::filesystem;
 
 std::string resolveConfigPath(const std::string& relative, const std::string& config_file, const std::string& key) {
-  const fs::path p(relative);
-  if (p.is_absolute() || fs::exists(p)) {
-    if (!fs::exists(p)) throw std::runtime_error(config_file + ": " + key + ": no such file: " + relative);
-    return p.string();
-  }
+  // The config's folder and its parents before the common search: a mission YAML names paths
+  // relative to the root of the tree of configs it sits in, wherever that tree is.
+  std::vector<SearchDir> dirs;
+  const std::string near = "beside " + fs::path(config_file).filename().string() + " and above";
   for (fs::path dir = fs::absolute(config_file).parent_path(); !dir.empty(); dir = dir.parent_path()) {
-    if (fs::exists(dir / p)) return (dir / p).string();
+    dirs.push_back({dir.string(), near});
     if (dir == dir.root_path()) break;
   }
-  throw std::runtime_error(config_file + ": " + key + ": no such file: " + relative);
+  if (auto found = tryFindDataFile(relative, dirs)) return *found;
+  throw std::runtime_error(config_file + ": " + key + ": no such file: " + relative + "; " +
+                           describeCandidates(dataFileCandidates(relative, dirs)));
 }
 
 MissionConfig loadMissionConfig(const std::string& path) {

@@ -39,11 +39,13 @@ struct MissionConfig {
   double fruit_map_random_walk = -1.0;
 };
 
-/// Reads a mission YAML; relative paths resolve against the working directory, then against the
-/// file's folder and its parents. Throws std::runtime_error naming the file, key and line.
+/// Reads a mission YAML (`path` as given: callers look it up with findDataFile). The paths it
+/// names resolve as resolveConfigPath does. Throws std::runtime_error naming the file, key and line.
 MissionConfig loadMissionConfig(const std::string& path);
 
-/// Resolves `relative` as loadMissionConfig does; throws when no candidate exists.
+/// `relative` as given (working directory), else beside `config_file` or in a folder above it,
+/// else by the common search (runtime/data_files.hpp: $DRONEBEE_CONFIG_DIR, the source tree).
+/// Throws std::runtime_error "CONFIG: KEY: no such file: RELATIVE; looked in ..." otherwise.
 std::string resolveConfigPath(const std::string& relative, const std::string& config_file,
                               const std::string& key);
 

@@ -5,17 +5,17 @@
 #include <cstdio>
 #include <utility>
 
-#include "actions/register_harvest_nodes.hpp"
+#include "runtime/harvest_leaves.hpp"
 #include "bt_core/factory.hpp"
 #include "control/flight_controller.hpp"
 #include "control/flight_controller_config.hpp"
+#include "control/gripper_judge.hpp"
 #include "estimation/ekf_config.hpp"
+#include "estimation/ekf_localization.hpp"
 #include "estimation/fruit_map_service.hpp"
 #include "perception/color_apple_detector.hpp"
 #include "perception/color_tracker.hpp"
-#include "runtime/ekf_localization.hpp"
-#include "runtime/perception_pipeline.hpp"
-#include "runtime/sim_gripper.hpp"
+#include "perception/perception_pipeline.hpp"
 
 // Nothing here may include sim/: the core runs on the drone's (or the ROS node's) inputs as well.
 namespace dronebee::runtime {
@@ -34,7 +34,7 @@ perception::CameraMount cameraMount(const OnboardGeometry& g) {
 /// stroke feedback alone (as on the drone: the P16-P's potentiometer voltage).
 class CommandedGripper final : public services::Gripper {
  public:
-  CommandedGripper(const bt::Clock& clock, GripperJudgeParams p) : clock_(clock), params_(p), judge_(p) {}
+  CommandedGripper(const bt::Clock& clock, control::GripperJudgeParams p) : clock_(clock), params_(p), judge_(p) {}
   void open() override { setStroke(0.0); }
   void close() override { setStroke(params_.stroke_max); }
   void setStroke(double stroke) override {
@@ -53,8 +53,8 @@ class CommandedGripper final : public services::Gripper {
 
  private:
   const bt::Clock& clock_;
-  GripperJudgeParams params_;
-  GripperJudge judge_;
+  control::GripperJudgeParams params_;
+  control::GripperJudge judge_;
   std::optional<double> pending_;
 };
 
@@ -138,13 +138,13 @@ struct MissionCore::Impl {
                                            }()),
                  fruit_map,
                  [&] {
-                   PerceptionPipelineParams p;
+                   perception::PerceptionPipelineParams p;
                    p.jaw_center_body = g.jaw_center_body;
                    return p;
                  }()),
         gripper(*clock,
                 [&] {
-                  GripperJudgeParams p;
+                  control::GripperJudgeParams p;
                   p.stroke_max = g.stroke_max;
                   return p;
                 }()),
@@ -166,12 +166,12 @@ struct MissionCore::Impl {
 
   std::shared_ptr<const bt::Clock> clock;
   control::FlightController controller;
-  EkfLocalization localization;
+  estimation::EkfLocalization localization;
   estimation::FruitMapService fruit_map;
   perception::ColorAppleDetector detector;
   perception::ColorTracker tracker;
   DetectionTap tap;
-  PerceptionPipeline pipeline;
+  perception::PerceptionPipeline pipeline;
   CommandedGripper gripper;
   KillSwitchInput kill_switch;
   BatteryInput battery;
@@ -187,7 +187,7 @@ struct MissionCore::Impl {
   bt::NodeStatus status = bt::NodeStatus::IDLE;
   bool battery_seen = false;
   double battery_first = 0;
-  double energy_j = 0;  // from telemetry: V * I over each control period
+  services::EnergyMeter energy;  // from the telemetry handed in
   services::LocalizationHealth last_health = services::LocalizationHealth::kUninitialized;
   std::vector<std::string> notes;
 };
@@ -200,7 +200,7 @@ MissionCore::MissionCore(const MissionConfig& config, const OnboardGeometry& geo
   m.control_period = bt::fromSeconds(1.0 / config.control_hz);
   m.steps_per_tick = std::max<long>(1, std::lround(config.control_hz / config.tick_hz));
   m.factory.setClock(m.clock);
-  actions::registerHarvestNodes(m.factory, m.services);
+  runtime::registerHarvestNodes(m.factory, m.services);
   m.factory.registerBehaviorTreeFromFile(tree_override.empty() ? config.tree : tree_override);
   m.tree = m.factory.createTree(main_tree.empty() ? m.factory.mainTreeId() : main_tree);
   m.tree.addObserver(m.events);
@@ -236,7 +236,7 @@ ControlOutput MissionCore::control() {
   Impl& m = *impl_;
   ControlOutput out;
   const auto b = m.battery.battery();
-  m.energy_j += b.voltage * b.current * bt::toSeconds(m.control_period);
+  m.energy.add(b, bt::toSeconds(m.control_period));
   // Controller on the latest estimate first, so the tree sees a controller that knows the state;
   // a setpoint the tick changes takes effect at the next control step.
   const auto estimate = m.localization.estimate();
@@ -280,36 +280,22 @@ std::vector<DetectionSet> MissionCore::takeDetections() { return impl_->tap.take
 std::string MissionCore::detectorName() const { return impl_->tap.name(); }
 bt::Nanoseconds MissionCore::controlPeriod() const { return impl_->control_period; }
 
-MissionReport MissionCore::report(const std::string& outcome) const {
+OnboardReport MissionCore::onboardReport(const std::string& outcome) const {
   const Impl& m = *impl_;
-  MissionReport r;
+  OnboardReport r;
   r.outcome = outcome;
   r.tree_status = std::string(bt::toString(m.status));
   r.sim_time_s = bt::toSeconds(m.clock->now());
   r.ticks = m.tree.tickCount();
-  r.energy_wh = m.energy_j / 3600.0;
+  r.energy_wh = m.energy.wattHours();
   r.battery_start = m.battery_first;
   r.battery_end = m.battery.battery().state_of_charge;
   const double takeoff = m.events.takeOffStart();
   const double touchdown = m.events.touchDown();
   if (takeoff >= 0) r.flight_time_s = (touchdown >= 0 ? touchdown : r.sim_time_s) - takeoff;
-  r.fruit_detected = static_cast<int>(m.fruit_map.instances().size());
+  for (const auto& f : m.fruit_map.instances()) r.fruit_positions.push_back(f.position);
   r.attempts = m.events.attempts();
   r.notes = m.notes;
-  r.attempted = static_cast<int>(r.attempts.size());
-  double total = 0;
-  int delivered_attempts = 0;
-  for (const auto& a : r.attempts) {
-    r.grasped_full += a.grasp == "full";
-    r.grasped_partial += a.grasp == "partial";
-    r.grasped_trellis += a.grasp == "trellis";
-    if (a.delivered) {
-      total += a.end_s - a.start_s;
-      ++delivered_attempts;
-    }
-  }
-  r.delivered = delivered_attempts;
-  r.time_per_fruit_s = delivered_attempts ? total / delivered_attempts : 0.0;
   return r;
 }
 

@@ -116,10 +116,9 @@ class MissionCore {
   std::string detectorName() const;
 
   /// The mission as the onboard stack saw it: tree outcome, attempts from the leaves'
-  /// transitions, delivered = attempts whose delivery succeeded, battery and energy from the
-  /// telemetry handed in. What only ground truth knows (apples in the rig, grasp kinds, drops)
-  /// stays at its default; SimMission fills it in from the simulator.
-  MissionReport report(const std::string& outcome) const;
+  /// transitions, the confirmed map, battery and energy from the telemetry handed in. What only
+  /// ground truth knows is not here: assembleReport() joins the simulator's half when there is one.
+  OnboardReport onboardReport(const std::string& outcome) const;
 
  private:
   struct Impl;

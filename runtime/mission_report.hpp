@@ -1,24 +1,53 @@
 #pragma once
 // What a mission did, as `dronebee run` prints it and `--json` writes it: fruit detected,
 // attempted, grasped (fully / partially), dropped, delivered, time per fruit, flight time, energy,
-// and why each failed attempt failed. Built from the tree's transitions (MissionEventLog) and the
-// simulator's ground truth.
+// and why each failed attempt failed. Assembled once (assembleReport()) from two halves that never
+// mix before: the onboard part (OnboardReport: the tree's transitions through MissionEventLog, the
+// map, the battery telemetry; what the drone knows) and, in simulation, the truth part
+// (TruthReport, mission_truth.hpp: what only the simulator knows).
 #include <cstdint>
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "bt_core/observer.hpp"
 #include "bt_core/tree_node.hpp"
+#include "runtime/mission_truth.hpp"
 
 namespace dronebee::runtime {
+
+/// One attempt as the tree saw it: SelectTarget's success to MarkTarget's.
+struct OnboardAttempt {
+  int target = -1;           // instance id in the fruit map
+  double start_s = 0, end_s = 0;
+  double grasp_end_s = -1;   // when Grasp finished, -1: it did not run
+  bool delivered = false;    // what the tree believed: MarkTarget state="delivered"
+  std::string failure;       // first failing leaf and why, empty on success
+};
+
+/// The mission as the onboard stack saw it (MissionCore::onboardReport()).
+struct OnboardReport {
+  std::string outcome;       // "SUCCESS", "FAILURE", "time limit", "crash: ...", "interrupted"
+  std::string tree_status;
+  double sim_time_s = 0;
+  double flight_time_s = 0;  // take-off start to touch-down
+  double energy_wh = 0;      // from the battery telemetry
+  double battery_start = 0, battery_end = 0;
+  std::vector<Eigen::Vector3d> fruit_positions;  // confirmed map instances at the end, world
+  std::vector<OnboardAttempt> attempts;
+  std::vector<std::string> notes;
+  std::uint64_t ticks = 0;
+};
 
 struct AttemptRecord {
   int target = -1;             // instance id in the fruit map
   int apple = -1;              // ground-truth apple id in the jaw at grasp time, -1 if none
   double start_s = 0, end_s = 0;
   std::string grasp;           // "full", "partial", "trellis", "none" (at Grasp's end)
-  bool delivered = false;
+  bool delivered = false;      // truth when there is any: the gripped apple reached the basket
+  bool tree_delivered = false; // what the tree believed
   std::string failure;         // first failing leaf and why, empty on success
   std::string miss;            // at grasp time (truth): jaw to the nearest apple, body frame
 };
@@ -31,13 +60,17 @@ struct MissionReport {
   double flight_time_s = 0;    // take-off start to touch-down
   double energy_wh = 0;
   double battery_start = 0, battery_end = 0;  // state of charge
+  bool has_truth = false;      // false on the drone: apples, grasps and drops are unknown
   int apples_in_world = 0;
   int fruit_detected = 0;      // confirmed instances in the map at the end
+  int fruit_detected_real = 0; // of those, instances within kRealFruitGate of a distinct real apple
   int attempted = 0;
   int grasped_full = 0, grasped_partial = 0, grasped_trellis = 0;
-  int delivered = 0;
-  int dropped = 0;
+  int delivered = 0;           // apples in the basket at the end (truth), else the tree's count
+  int tree_delivered = 0;      // attempts the tree believed delivered
+  int dropped = 0;             // released outside the basket, or still in the jaw at the end
   double time_per_fruit_s = 0; // mean over delivered attempts, target selection to delivery
+  double mission_time_per_fruit_s = 0;  // throughput: flight time / delivered
   std::vector<AttemptRecord> attempts;
   std::vector<std::string> notes;  // timed events worth a reader's eye (localization health, ...)
   std::uint64_t ticks = 0;
@@ -46,33 +79,30 @@ struct MissionReport {
   std::string toJson() const;
 };
 
-/// Follows the harvest leaves' transitions to cut the mission into attempts.
+/// A map instance counts as a real fruit when a not yet matched apple's centre lies this close.
+constexpr double kRealFruitGate = 0.10;  // m
+
+/// The report, assembled once. `truth` null: the onboard view alone (a drone without a
+/// simulator); otherwise the truth decides delivered, dropped, grasps, energy and a crash.
+MissionReport assembleReport(const OnboardReport& onboard, const TruthReport* truth, double wall_time_s);
+
+/// Follows the harvest leaves' transitions to cut the mission into attempts. A failing leaf's
+/// reason comes from bt::TreeNode::failureReason(), which the leaves implement.
 class MissionEventLog final : public bt::TreeObserver {
  public:
   void onStatusChange(const bt::StatusChange& change) override;
-  /// Called by the runtime when Grasp finishes, with what the jaw really holds.
-  void setGraspTruth(const std::string& kind, int apple, const std::string& miss) {
-    grasp_kind_ = kind;
-    grasp_apple_ = apple;
-    if (!attempts_.empty()) {
-      attempts_.back().grasp = kind;
-      attempts_.back().apple = apple;
-      attempts_.back().miss = miss;
-    }
-  }
-  const std::vector<AttemptRecord>& attempts() const { return attempts_; }
+  const std::vector<OnboardAttempt>& attempts() const { return attempts_; }
   /// Path of the deepest leaf now RUNNING (for progress lines).
   const std::string& activeLeaf() const { return active_leaf_; }
   double takeOffStart() const { return takeoff_start_; }
   double touchDown() const { return touchdown_; }
+  /// True once after each time Grasp finished (for the composition that samples the truth).
   bool graspJustFinished() { bool f = grasp_finished_; grasp_finished_ = false; return f; }
 
  private:
-  std::vector<AttemptRecord> attempts_;
+  std::vector<OnboardAttempt> attempts_;
   bool in_attempt_ = false;
   std::string active_leaf_;
-  std::string grasp_kind_ = "none";
-  int grasp_apple_ = -1;
   bool grasp_finished_ = false;
   double takeoff_start_ = -1, touchdown_ = -1;
 };

@@ -12,4 +12,15 @@ struct BatteryState {
   double open_circuit_voltage = 0.0;  // V (ground truth; a real pack does not report it)
 };
 
+/// Energy drawn from the pack: V * I over each period, on the period's reading. One meter for
+/// every place that needs the figure (the onboard telemetry, the simulator's truth).
+class EnergyMeter {
+ public:
+  void add(const BatteryState& b, double period_s) { joules_ += b.voltage * b.current * period_s; }
+  double wattHours() const { return joules_ / 3600.0; }
+
+ private:
+  double joules_ = 0.0;
+};
+
 }  // namespace dronebee::services

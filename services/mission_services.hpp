@@ -1,7 +1,7 @@
 #pragma once
 // Every service a mission leaf may call, as the runtime composes them for one configuration (the
 // simulator or the drone). A null pointer means "not available here": trees whose leaves need it
-// do not build (checked before take-off, see actions/register_harvest_nodes.hpp).
+// do not build (checked before take-off, see runtime/harvest_leaves.hpp).
 #include "services/flight_control.hpp"
 #include "services/fruit_map.hpp"
 #include "services/fruit_perception.hpp"

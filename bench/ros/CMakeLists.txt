@@ -11,7 +11,7 @@ target_compile_definitions(bench_ros_logging PRIVATE DRONEBEE_SOURCE_DIR="${PROJ
 
 # Overhead of `dronebee run --bag` on a simulated one-apple mission (medians, ratio to no recorder).
 add_executable(bench_ros_mission bench_ros_mission.cpp)
-target_link_libraries(bench_ros_mission PRIVATE dronebee_ros dronebee_runtime dronebee_warnings)
+target_link_libraries(bench_ros_mission PRIVATE dronebee_ros_sim_telemetry dronebee_runtime_sim dronebee_warnings)
 target_include_directories(bench_ros_mission PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_ros_mission PRIVATE DRONEBEE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      DRONEBEE_ROS_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")

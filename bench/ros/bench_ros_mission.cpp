@@ -17,7 +17,7 @@
 
 #include "ros/mission_recorder.hpp"
 #include "ros/telemetry_log.hpp"
-#include "runtime/sim_mission.hpp"
+#include "runtime/sim/sim_mission.hpp"
 
 using namespace dronebee;
 using Clock = std::chrono::steady_clock;

@@ -11,8 +11,8 @@
 // ~lockstep true (with dronebee_sim): one control period per SimStep, once that period's sensor
 // messages are all in (their counts are in the SimStep), at the SimStep's time, answered with the
 // AttitudeCommand, the gripper commands and a ControlStep: the same run as SimMission.
-// The simulator's ground truth (dronebee_msgs/SimTruth, when a simulator publishes it) goes into
-// the report as SimMission's does: grasp kinds, apples in the rig, delivered, dropped, energy.
+// The simulator's ground truth (dronebee_msgs/SimTruth, when a simulator publishes it) is the
+// report's truth half, as in SimMission: grasp kinds, apples in the rig, delivered, dropped, energy.
 // Publishes the estimated pose, odometry, detections, the fruit map (MarkerArray), the recorder
 // topics (tree, status changes, ticks, blackboard, service calls), a last ControlStep with done
 // and the latched mission report. Kill switch: std_msgs/Bool, latched.
@@ -34,6 +34,7 @@
 #include "ros/nodes/lockstep.hpp"
 #include "ros/nodes/node_config.hpp"
 #include "ros/nodes/topics.hpp"
+#include "ros/nodes/truth_msg.hpp"
 #include "runtime/mission_core.hpp"
 
 namespace dr = dronebee::ros;
@@ -78,16 +79,6 @@ std::vector<dronebee::services::RgbdFrame> newestPair(Inbox& in, std::uint64_t& 
     }
   }
   return frames;
-}
-
-/// What only the simulator knows, as SimMission puts it in the report.
-void mergeTruth(rt::MissionReport& r, const dronebee_msgs::SimTruth& t) {
-  r.apples_in_world = static_cast<int>(t.apples_in_world);
-  r.delivered = static_cast<int>(t.delivered);
-  r.dropped = static_cast<int>(t.dropped);
-  r.energy_wh = t.energy_wh;
-  r.battery_start = t.battery_start;
-  r.battery_end = t.battery_end;
 }
 
 int run() {
@@ -157,7 +148,7 @@ int run() {
   double map_period_s = 0.5;
   pnh.getParam("fruit_map_period", map_period_s);
   Nanoseconds next_map = 0;
-  std::optional<dronebee_msgs::SimTruth> truth;  // the latest the core has been fed
+  rt::MissionTruthLog truth;  // the simulator's, when one publishes it; never fed to the core
   std::string outcome;
   int rc = 0;
 
@@ -168,9 +159,8 @@ int run() {
     clock->set(t);
     core.setKillSwitch(in.kill);
     const rt::ControlOutput out = core.control();
-    // What the jaw really holds when Grasp finishes, as SimMission reads it from the simulator.
-    if (core.events().graspJustFinished() && truth)
-      core.events().setGraspTruth(truth->grasp, truth->grasp_apple, truth->miss);
+    // What the jaw really holds when Grasp finishes, noted beside the core as SimMission does.
+    if (core.events().graspJustFinished() && !truth.empty()) truth.graspFinished(dronebee::bt::toSeconds(t));
 
     dronebee_msgs::ControlStep step;
     step.stamp = stamp;
@@ -195,7 +185,7 @@ int run() {
       recorder.logFruitMap(t, core.fruitMap().instances(true));
       next_map = t + dronebee::bt::fromSeconds(map_period_s);
     }
-    if (truth && !truth->crash.empty()) outcome = truth->crash;
+    if (!truth.empty() && !truth.latest().crash.empty()) outcome = truth.latest().crash;
     else if (out.status == dronebee::bt::NodeStatus::SUCCESS || out.status == dronebee::bt::NodeStatus::FAILURE)
       outcome = std::string(dronebee::bt::toString(out.status));
     else if (dronebee::bt::toSeconds(t) >= c.time_limit_s)
@@ -243,7 +233,7 @@ int run() {
     }
     core.addRgbd(frames);
     for (std::uint32_t i = 0; i < s.battery; ++i, in.battery.pop_front()) core.setBattery(dr::fromMsg(in.battery.front()));
-    for (std::uint32_t i = 0; i < s.truth; ++i, in.truth.pop_front()) truth = in.truth.front();
+    for (std::uint32_t i = 0; i < s.truth; ++i, in.truth.pop_front()) truth.observe(dr::fromMsg(in.truth.front()));
 
     dronebee_msgs::ControlStep step = controlAt(s.stamp);
     if (!s.crash.empty()) {
@@ -295,7 +285,7 @@ int run() {
     core.addRgbd(newestPair(in, frames_dropped));
     if (!in.battery.empty()) core.setBattery(dr::fromMsg(in.battery.back()));
     in.battery.clear();
-    if (!in.truth.empty()) truth = in.truth.back();
+    if (!in.truth.empty()) truth.observe(dr::fromMsg(in.truth.back()));
     in.truth.clear();
     in.steps.clear();  // a lockstep simulator's, ignored
 
@@ -317,16 +307,18 @@ int run() {
              static_cast<unsigned long long>(periods), static_cast<unsigned long long>(skipped),
              static_cast<unsigned long long>(imu_silent), static_cast<unsigned long long>(frames_dropped));
   core.halt();
-  rt::MissionReport report = core.report(outcome.empty() ? "interrupted" : outcome);
-  report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  if (truth) mergeTruth(report, *truth);
+  const rt::TruthReport truth_report = truth.report();
+  const rt::MissionReport report =
+      rt::assembleReport(core.onboardReport(outcome.empty() ? "interrupted" : outcome),
+                         truth.empty() ? nullptr : &truth_report,
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
   std::ostringstream summary;
   report.print(summary);
   recorder.logReport(clock->now(), report.outcome, summary.str(), report.toJson());
   core.setServiceCallLogger(nullptr);
   recorder.close();
   const auto rs = recorder.stats();
-  ROS_INFO_STREAM("dronebee_mission: " << summary.str() << (truth ? "" : "(no simulator truth: grasp kinds and the rig unknown)\n")
+  ROS_INFO_STREAM("dronebee_mission: " << summary.str() << (!truth.empty() ? "" : "(no simulator truth: grasp kinds and the rig unknown)\n")
                                        << "recorder: " << rs.written << " records, " << rs.dropped << " dropped"
                                        << (rs.error.empty() ? "" : ", error: " + rs.error));
   dr::spinUntil([] { return false; }, 0.5);  // the latched report and the last messages leave first

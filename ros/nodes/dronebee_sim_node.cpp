@@ -28,8 +28,9 @@
 #include "ros/nodes/lockstep.hpp"
 #include "ros/nodes/node_config.hpp"
 #include "ros/nodes/topics.hpp"
-#include "runtime/sim_setup.hpp"
-#include "runtime/sim_truth.hpp"
+#include "ros/nodes/truth_msg.hpp"
+#include "runtime/sim/sim_side.hpp"
+#include "sim/simulator.hpp"
 
 namespace dr = dronebee::ros;
 using dronebee::bt::Nanoseconds;
@@ -58,9 +59,9 @@ int run() {
   const dr::NodeMission nm = dr::loadNodeMission(pnh);
   const auto& c = nm.config;
   auto clock = std::make_shared<dronebee::bt::SimClock>();
-  dronebee::sim::Simulator sim(dronebee::runtime::simulatorConfigFor(c), c.seed, clock.get());
+  dronebee::runtime::SimSide side(c, *clock);  // the same simulator half as SimMission's
   const Nanoseconds period = dronebee::bt::fromSeconds(1.0 / c.control_hz);
-  const auto intrinsics = sim.config().sensors.rgbd.color.intrinsics;
+  const auto intrinsics = side.simulator().config().sensors.rgbd.color.intrinsics;
 
   auto pub_clock = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
   auto pub_imu = nh.advertise<sensor_msgs::Imu>(dr::topics::kImu, 10000);
@@ -110,79 +111,47 @@ int run() {
   ROS_INFO("dronebee_sim: mission connected; seed %llu, %s, %s", static_cast<unsigned long long>(c.seed),
            c.world.c_str(), nm.lockstep ? "lockstep" : ("free-running at rate " + std::to_string(nm.rate)).c_str());
 
-  std::string crash;
-  const double soc0 = sim.battery().state_of_charge;
-  double energy_j = 0;
-  auto truthNow = [&](Nanoseconds t) {
-    dronebee_msgs::SimTruth m;
-    m.stamp = dr::toRosTime(t);
-    const auto g = sim.gripper();
-    m.grasp = dronebee::runtime::graspName(g.grasp);
-    m.grasp_apple = g.apple_id;
-    m.miss = dronebee::runtime::describeMiss(sim);
-    for (const auto& a : sim.apples()) {
-      ++m.apples_in_world;
-      m.delivered += a.status == dronebee::services::AppleStatus::kDelivered;
-      m.dropped += a.status == dronebee::services::AppleStatus::kDropped;
-    }
-    m.energy_wh = energy_j / 3600.0;
-    m.battery_start = soc0;
-    m.battery_end = sim.battery().state_of_charge;
-    m.crash = crash;
-    return m;
-  };
   auto publishPeriod = [&](Nanoseconds t) {
     dronebee_msgs::SimStep step;
     step.stamp = dr::toRosTime(t);
-    for (const auto& s : sim.takeImu()) {
-      pub_imu.publish(dr::toMsg(s));
-      ++step.imu;
-    }
-    // Failure injection on the sensor link, as in SimMission (runtime/sim_setup.hpp).
-    const auto faults = dronebee::runtime::linkFaultsAt(c, dronebee::bt::toSeconds(t));
-    for (auto p : sim.takePoses()) {
-      if (faults.drop_poses) continue;
-      p.pose.position.x() += faults.pose_bias_x;
-      pub_pose.publish(dr::toMsg(p));
-      ++step.poses;
-    }
-    for (const auto& f : sim.takeGripperFeedback()) {
-      pub_feedback.publish(dr::toMsg(f));
-      ++step.gripper_feedback;
-    }
-    for (const auto& f : sim.takeRgbd()) {
-      if (faults.drop_frames) continue;
+    const dronebee::runtime::SensorBatch batch = side.takeSensors();  // link faults applied
+    for (const auto& s : batch.imu) pub_imu.publish(dr::toMsg(s));
+    for (const auto& p : batch.poses) pub_pose.publish(dr::toMsg(p));
+    for (const auto& f : batch.gripper_feedback) pub_feedback.publish(dr::toMsg(f));
+    for (const auto& f : batch.rgbd) {
       pub_color.publish(dr::toMsg(f.color));
       pub_depth.publish(dr::toMsg(f.depth));
       pub_info.publish(dr::toCameraInfo(intrinsics, f.color.stamp));
-      ++step.rgbd;
     }
-    pub_battery.publish(dr::toMsg(sim.battery()));
+    step.imu = static_cast<std::uint32_t>(batch.imu.size());
+    step.poses = static_cast<std::uint32_t>(batch.poses.size());
+    step.gripper_feedback = static_cast<std::uint32_t>(batch.gripper_feedback.size());
+    step.rgbd = static_cast<std::uint32_t>(batch.rgbd.size());
+    pub_battery.publish(dr::toMsg(batch.battery));
     step.battery = 1;
-    pub_period_truth.publish(truthNow(t));
+    pub_period_truth.publish(dr::toMsg(side.truth()));
     step.truth = 1;
-    const auto truth = sim.groundTruth();
-    pub_truth.publish(dr::toPoseMsg(t, truth.pose));
+    pub_truth.publish(dr::toPoseMsg(t, side.simulator().groundTruth().pose));
     rosgraph_msgs::Clock clk;
     clk.clock = dr::toRosTime(t);
     pub_clock.publish(clk);
-    step.crash = crash;
+    step.crash = side.crash();
     if (nm.lockstep) pub_step.publish(step);
   };
-  // Same order as SimMission: attitude command, gripper target, then arming.
   auto apply = [&](const dronebee_msgs::AttitudeCommand& cmd, std::uint32_t gripper_commands) {
-    if (cmd.valid) sim.setCommand(dr::fromMsg(cmd));
+    dronebee::runtime::ControlOutput out;
+    out.command_valid = cmd.valid;
+    out.command = dr::fromMsg(cmd);
+    out.armed = cmd.armed;
+    // Only the last target of a period reaches the actuator (MissionCore sends one at most).
     for (std::uint32_t i = 0; i < gripper_commands && !in.gripper.empty(); ++i) {
-      sim.setGripperTarget(in.gripper.front());
+      out.gripper_target = in.gripper.front();
       in.gripper.pop_front();
     }
-    sim.setArmed(cmd.armed);
+    side.apply(out);
   };
   auto advance = [&] {
-    sim.step(period);
-    const auto b = sim.battery();
-    energy_j += b.voltage * b.current * dronebee::bt::toSeconds(period);
-    crash = dronebee::runtime::crashCause(sim.groundTruth());
+    side.step(period);
     publishPeriod(clock->now());
   };
 
@@ -212,15 +181,15 @@ int run() {
     apply(in.commands.front(), step.gripper_commands);
     in.commands.pop_front();
     ++commands_applied;
-    if (step.done || !crash.empty()) break;
+    if (step.done || !side.crash().empty()) break;
     advance();
   }
   while (::ros::ok() && !nm.lockstep) {
     // Whatever the mission sent by now, in the order it came; the autopilot holds the last one.
     ::ros::getGlobalCallbackQueue()->callAvailable(::ros::WallDuration(0));
     for (; !in.commands.empty(); in.commands.pop_front(), ++commands_applied) apply(in.commands.front(), 0);
-    for (; !in.gripper.empty(); in.gripper.pop_front()) sim.setGripperTarget(in.gripper.front());
-    if (in.done || !crash.empty()) break;
+    for (; !in.gripper.empty(); in.gripper.pop_front()) side.setGripperTarget(in.gripper.front());
+    if (in.done || !side.crash().empty()) break;
     if (dronebee::bt::toSeconds(clock->now()) > c.time_limit_s + 5.0) {
       ROS_ERROR("dronebee_sim: %.1f s simulated, past the time limit, and no mission said done; stopping",
                 dronebee::bt::toSeconds(clock->now()));
@@ -232,12 +201,17 @@ int run() {
   }
   const double wall_s = (::ros::WallTime::now() - wall0).toSec();
 
-  const auto end = truthNow(clock->now());
+  const dronebee::runtime::PeriodTruth end = side.truth();
+  int delivered = 0, dropped = 0;
+  for (const auto& a : end.apples) {
+    delivered += a.status == dronebee::services::AppleStatus::kDelivered;
+    dropped += a.status == dronebee::services::AppleStatus::kDropped;
+  }
   std_msgs::String truth;
   truth.data = "{\"sim_time_s\":" + std::to_string(dronebee::bt::toSeconds(clock->now())) +
-               ",\"apples_in_world\":" + std::to_string(end.apples_in_world) +
-               ",\"delivered\":" + std::to_string(end.delivered) + ",\"dropped\":" + std::to_string(end.dropped) +
-               ",\"energy_wh\":" + std::to_string(end.energy_wh) + ",\"crash\":\"" + crash + "\"}";
+               ",\"apples_in_world\":" + std::to_string(end.apples.size()) +
+               ",\"delivered\":" + std::to_string(delivered) + ",\"dropped\":" + std::to_string(dropped) +
+               ",\"energy_wh\":" + std::to_string(end.energy_wh) + ",\"crash\":\"" + end.crash + "\"}";
   pub_sim_truth.publish(truth);
   ROS_INFO("dronebee_sim: stopped at %.2f s simulated after %.2f s wall, %llu commands applied: %s",
            dronebee::bt::toSeconds(clock->now()), wall_s, static_cast<unsigned long long>(commands_applied),

@@ -9,5 +9,5 @@ dronebee_gtest(test_actions
     test_visual_servo.cpp
     test_hold_standoff.cpp
     test_registration.cpp
-  LIBS dronebee_actions tinyxml2::tinyxml2
+  LIBS dronebee_runtime dronebee_actions dronebee_conditions tinyxml2::tinyxml2
   LABELS actions)

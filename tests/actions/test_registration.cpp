@@ -20,7 +20,7 @@ class Registration : public LeafTest {};
 
 TEST_F(Registration, RegistersEveryHarvestingLeafWithTheServicesItNeeds) {
   bt::BehaviorTreeFactory f;
-  const auto specs = actions::registerHarvestNodesWithSpecs(f, services::MissionServices{});
+  const auto specs = runtime::registerHarvestNodesWithSpecs(f, services::MissionServices{});
   std::set<std::string> ids;
   for (const auto& s : specs) {
     ids.insert(s.id);
@@ -50,7 +50,7 @@ TEST_F(Registration, ALeafWhoseServiceIsMissingFailsTheBuildNamingTheLeafTheServ
   partial.gripper = nullptr;
   partial.perception = nullptr;
   bt::BehaviorTreeFactory f;
-  actions::registerHarvestNodes(f, partial);
+  runtime::registerHarvestNodes(f, partial);
   // Leaves that do not need the missing services still build.
   EXPECT_NO_THROW(f.createTreeFromText(wrap("<Sequence><TakeOff/><Land/></Sequence>")));
   try {
@@ -86,7 +86,7 @@ TEST_F(Registration, TheMissionTreeBuildsOnTheRegisteredLeavesAndNotWithoutAServ
   services::MissionServices partial = services;
   partial.kill_switch = nullptr;
   bt::BehaviorTreeFactory f;
-  actions::registerHarvestNodes(f, partial);
+  runtime::registerHarvestNodes(f, partial);
   try {
     f.createTreeFromFile(kSource + "/trees/harvest.xml");
     FAIL() << "built without a kill switch";
@@ -131,7 +131,7 @@ std::map<std::string, DeclaredModel> readDeclaredModels(const std::string& path)
 TEST_F(Registration, RegisteredModelsAgreeWithTreesHarvestNodesXml) {
   const auto declared = readDeclaredModels(kSource + "/trees/harvest_nodes.xml");
   bt::BehaviorTreeFactory f;
-  const auto specs = actions::registerHarvestNodesWithSpecs(f, services);
+  const auto specs = runtime::registerHarvestNodesWithSpecs(f, services);
   std::set<std::string> registered;
   for (const auto& s : specs) {
     registered.insert(s.id);
@@ -189,7 +189,7 @@ TEST_F(Registration, ADisabledLoggerIsNeverHandedARecord) {
   s.logger = &quiet;
   bt::BehaviorTreeFactory f;
   f.setClock(clock);
-  actions::registerHarvestNodes(f, s);
+  runtime::registerHarvestNodes(f, s);
   auto t = f.createTreeFromText(wrap("<Sequence><KillSwitchReleased/><TakeOff/></Sequence>"));
   EXPECT_EQ(t.tickOnce(), NodeStatus::RUNNING);
 }

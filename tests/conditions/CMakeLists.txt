@@ -1,5 +1,5 @@
 dronebee_gtest(test_conditions
   SOURCES
     test_conditions.cpp
-  LIBS dronebee_actions dronebee_conditions
+  LIBS dronebee_runtime dronebee_actions dronebee_conditions
   LABELS conditions)

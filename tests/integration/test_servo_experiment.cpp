@@ -8,13 +8,13 @@
 #include <sstream>
 
 #include "runtime/mission_config.hpp"
-#include "runtime/servo_experiment.hpp"
+#include "experiments/harvest/servo_experiment.hpp"
 
-namespace dronebee::runtime {
+namespace dronebee::experiments {
 namespace {
 
 TEST(ServoExperiment, TheJawFollowsTheAppleMovedSideways) {
-  const MissionConfig base = loadMissionConfig(std::string(DRONEBEE_SOURCE_DIR) + "/configs/missions/harvest_sim.yaml");
+  const runtime::MissionConfig base = runtime::loadMissionConfig(std::string(DRONEBEE_SOURCE_DIR) + "/configs/missions/harvest_sim.yaml");
   ServoExperimentParams p;
   p.cycles = 1;
   const ServoTrial t = runServoTrial(base, p, 'y', 12);
@@ -41,4 +41,4 @@ TEST(ServoExperiment, TheJawFollowsTheAppleMovedSideways) {
 }
 
 }  // namespace
-}  // namespace dronebee::runtime
+}  // namespace dronebee::experiments

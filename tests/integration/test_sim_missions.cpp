@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "runtime/mission_core.hpp"
-#include "runtime/sim_mission.hpp"
+#include "runtime/sim/sim_mission.hpp"
 #include "sim/simulator.hpp"
 
 namespace dronebee::runtime {

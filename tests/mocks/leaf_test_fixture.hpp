@@ -10,7 +10,7 @@
 #include <memory>
 #include <string>
 
-#include "actions/register_harvest_nodes.hpp"
+#include "runtime/harvest_leaves.hpp"
 #include "actions/timed_action.hpp"
 #include "bt_core/factory.hpp"
 #include "tests/mocks/mock_battery_monitor.hpp"
@@ -58,7 +58,7 @@ class LeafTest : public ::testing::Test {
     services.battery = &battery;
     services.logger = &log;
     factory.setClock(clock);
-    actions::registerHarvestNodes(factory, services);
+    runtime::registerHarvestNodes(factory, services);
     ON_CALL(flight, phase()).WillByDefault(Return(services::FlightPhase::kFlying));
     ON_CALL(localization, estimate()).WillByDefault(Return(estimateAt({0.0, 0.0, 1.0})));
     ON_CALL(gripper, status()).WillByDefault(Return(gripAt(services::GripState::kOpen)));
@@ -80,9 +80,7 @@ class LeafTest : public ::testing::Test {
     EXPECT_EQ(nodes.size(), 1u) << id;
     return *nodes.at(0);
   }
-  const std::string& failureReason(const std::string& id) {
-    return dynamic_cast<actions::TimedAction&>(node(id)).failureReason();
-  }
+  std::string failureReason(const std::string& id) { return node(id).failureReason(); }
 
   NiceMock<mocks::MockFlightControl> flight;
   NiceMock<mocks::MockLocalization> localization;

@@ -4,5 +4,5 @@ dronebee_gtest(test_perception
     test_color_detector.cpp
     test_color_tracker.cpp
     test_depth_centroid.cpp
-  LIBS dronebee_perception_experiment dronebee_perception dronebee_sim
+  LIBS dronebee_experiments dronebee_perception dronebee_sim
   LABELS unit)

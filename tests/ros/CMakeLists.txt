@@ -33,7 +33,7 @@ target_compile_definitions(test_ros_live_master PRIVATE DRONEBEE_SOURCE_DIR="${P
 
 # dronebee_sim + dronebee_mission launched together over the fixture's master (roslaunch).
 add_executable(test_ros_node_pair test_node_pair.cpp)
-target_link_libraries(test_ros_node_pair PRIVATE dronebee_msgs dronebee_runtime GTest::gtest dronebee_warnings)
+target_link_libraries(test_ros_node_pair PRIVATE dronebee_msgs dronebee_runtime_sim GTest::gtest dronebee_warnings)
 target_include_directories(test_ros_node_pair PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_ros_node_pair PRIVATE DRONEBEE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                       DRONEBEE_ROS_TEST_DIR="${ROS_TEST_DIR}")

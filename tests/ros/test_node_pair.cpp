@@ -25,7 +25,7 @@
 #include <sstream>
 #include <thread>
 
-#include "runtime/sim_mission.hpp"
+#include "runtime/sim/sim_mission.hpp"
 #include "tests/ros/ros_test_util.hpp"
 
 namespace dronebee::ros {

@@ -1,5 +1,5 @@
 // The `dronebee run --telemetry` table: one header, one row per sample, columns that line up.
-#include "runtime/telemetry_csv.hpp"
+#include "runtime/sim/telemetry_csv.hpp"
 
 #include <cmath>
 #include <sstream>
