@@ -1,23 +1,33 @@
 #include "apps/tree_session.hpp"
 
+#include <CLI/CLI.hpp>
+
+#include "apps/option_checks.hpp"
+#include "runtime/data_files.hpp"
+
 namespace dronebee::apps {
 
-void TreeSession::load(const CliArgs& args) {
-  if (args.positionals().size() != 1) throw CliError("give exactly one tree file");
-  period_ms = args.number("tick-period-ms", period_ms);
-  max_ticks = args.integer("max-ticks", max_ticks);
-  if (period_ms <= 0) throw CliError("--tick-period-ms must be positive");
-  if (max_ticks <= 0) throw CliError("--max-ticks must be positive");
+void addTreeSessionOptions(CLI::App& app, TreeSessionOptions& o) {
+  app.add_option("FILE", o.file, "the tree XML")->required();
+  app.add_option("--mocks", o.mocks, "mock leaves from this JSON (format: bt_core/mocks.hpp)");
+  app.add_option("--tick-period-ms", o.period_ms, "simulated milliseconds between ticks")->check(checks::positive());
+  app.add_option("--max-ticks", o.max_ticks, "give up (exit 2) after this many ticks")->check(checks::count());
+  app.add_option("--tree", o.tree, "the BehaviorTree ID to run (default: the file's main tree)");
+}
+
+void TreeSession::load(const TreeSessionOptions& session_options) {
+  options = session_options;
   factory.setClock(clock);
-  if (auto m = args.value("mocks")) factory.setMocks(std::make_shared<bt::MockSet>(bt::MockSet::fromFile(*m)));
-  factory.registerBehaviorTreeFromFile(args.positionals()[0]);
-  tree = factory.createTree(args.valueOr("tree", factory.mainTreeId()));
+  if (!options.mocks.empty())
+    factory.setMocks(std::make_shared<bt::MockSet>(bt::MockSet::fromFile(runtime::findDataFile(options.mocks))));
+  factory.registerBehaviorTreeFromFile(runtime::findDataFile(options.file));
+  tree = factory.createTree(options.tree.empty() ? factory.mainTreeId() : options.tree);
 }
 
 bt::NodeStatus TreeSession::tickUntilDone() {
   bt::NodeStatus status = bt::NodeStatus::RUNNING;
-  for (long long i = 0; i < max_ticks && status == bt::NodeStatus::RUNNING; ++i) {
-    if (i > 0) clock->advance(bt::fromMillis(period_ms));
+  for (long long i = 0; i < options.max_ticks && status == bt::NodeStatus::RUNNING; ++i) {
+    if (i > 0) clock->advance(bt::fromMillis(options.period_ms));
     status = tree.tickOnce();
   }
   return status;

@@ -1,63 +1,67 @@
 // `dronebee experiment perception`: detector, depth-to-3-D and the fruit instance map on a
-// scripted pass over the rig in the simulator, scored against its ground truth (issue 5).
+// scripted pass over the rig in the simulator, scored against its ground truth.
 #include <iostream>
+#include <memory>
 #include <string>
 
-#include "apps/command_registry.hpp"
+#include <CLI/CLI.hpp>
 
-#ifdef DRONEBEE_HAVE_PERCEPTION_EXPERIMENT
-#include "perception/experiment/perception_experiment.hpp"
-#include "perception/experiment/perception_report.hpp"
-#endif
+#include "apps/command_registry.hpp"
+#include "apps/config_lookup.hpp"
+#include "apps/option_checks.hpp"
+#include "experiments/perception/perception_experiment.hpp"
+#include "experiments/perception/perception_report.hpp"
 
 namespace dronebee::apps {
 namespace {
 
-int runExperimentPerception(const CliArgs& args) {
-  args.declare({"world", "json", "seed", "speed", "pose", "vehicle", "sensors", "occupancy-every"},
-               {"no-depth-noise"});
-  if (!args.positionals().empty()) {
-    throw CliError("unexpected argument '" + args.positionals().front() + "'");
+struct PerceptionOptions {
+  experiments::PerceptionExperimentOptions experiment;
+  std::string world = "nominal";
+  std::string json;
+  std::string pose = "sensor";
+  bool no_depth_noise = false;
+};
+
+int runExperimentPerception(PerceptionOptions& p) {
+  experiments::PerceptionExperimentOptions& o = p.experiment;
+  o.world_yaml = findConfig(p.world, "worlds", "--world");
+  o.vehicle_yaml = findConfig(o.vehicle_yaml, "vehicle", "--vehicle");
+  o.sensors_yaml = findConfig(o.sensors_yaml, "sensors", "--sensors");
+  o.depth_noise = !p.no_depth_noise;
+  o.pose_from_sensor = p.pose == "sensor";
+  const experiments::PerceptionExperimentResult r = experiments::runPerceptionExperiment(o);
+  experiments::printPerceptionReport(r, std::cout);
+  if (!p.json.empty()) {
+    experiments::writePerceptionJson(r, o, p.json);
+    std::cout << "figures written to " << p.json << "\n";
   }
-#ifdef DRONEBEE_HAVE_PERCEPTION_EXPERIMENT
-  perception::PerceptionExperimentOptions o;
-  std::string world = args.valueOr("world", "nominal");
-  // A bare name means one of the shipped worlds; anything with a slash or .yaml is a path.
-  if (world.find('/') == std::string::npos && world.find(".yaml") == std::string::npos) {
-    world = "configs/worlds/" + world + ".yaml";
-  }
-  o.world_yaml = world;
-  o.vehicle_yaml = args.valueOr("vehicle", o.vehicle_yaml);
-  o.sensors_yaml = args.valueOr("sensors", o.sensors_yaml);
-  o.seed = static_cast<std::uint64_t>(args.integer("seed", 1));
-  o.speed = args.number("speed", o.speed);
-  o.occupancy_every = static_cast<int>(args.integer("occupancy-every", o.occupancy_every));
-  o.depth_noise = !args.flag("no-depth-noise");
-  const std::string pose = args.valueOr("pose", "sensor");
-  if (pose != "sensor" && pose != "truth") throw CliError("--pose must be 'sensor' or 'truth'");
-  o.pose_from_sensor = pose == "sensor";
-  if (!(o.speed > 0.0 && o.speed <= 2.0)) throw CliError("--speed must be in (0, 2] m/s");
-  const perception::PerceptionExperimentResult r = perception::runPerceptionExperiment(o);
-  perception::printPerceptionReport(r, std::cout);
-  if (const auto json = args.value("json")) {
-    perception::writePerceptionJson(r, o, *json);
-    std::cout << "figures written to " << *json << "\n";
-  }
-  return 0;
-#else
-  std::cerr << args.commandName() << ": this build has no simulator or instance map\n";
-  return 2;
-#endif
+  return kExitSuccess;
+}
+
+CommandRun definePerception(CLI::App& app) {
+  auto p = std::make_shared<PerceptionOptions>();
+  experiments::PerceptionExperimentOptions& o = p->experiment;
+  app.add_option("--world", p->world, "nominal, crowded, edges, sparse (configs/worlds/) or a YAML file");
+  app.add_option("--json", p->json, "write the figures as JSON (FILE)");
+  app.add_option("--seed", o.seed, "random seed")->check(checks::seed());
+  app.add_option("--speed", o.speed, "m/s along each row")->check(checks::number(0, 2, true));
+  app.add_option("--pose", p->pose, "where the camera pose comes from: the pose sensor or the ground truth")
+      ->check(checks::oneOf({"sensor", "truth"}));
+  app.add_flag("--no-depth-noise", p->no_depth_noise, "depth without the D435i-like error");
+  app.add_option("--occupancy-every", o.occupancy_every, "frames between depth insertions into the OctoMap (0: none)")
+      ->check(checks::wholeNumber(0));
+  app.add_option("--vehicle", o.vehicle_yaml, "vehicle: a name in configs/vehicle/ or a YAML file");
+  app.add_option("--sensors", o.sensors_yaml, "sensors: a name in configs/sensors/ or a YAML file");
+  return [p] { return runExperimentPerception(*p); };
 }
 
 }  // namespace
 
 DRONEBEE_REGISTER_COMMAND(Command{
     {"experiment", "perception"},
-    "[--world nominal|crowded|edges|sparse|FILE.yaml] [--json FILE] [--seed N] [--speed M/S] "
-    "[--pose sensor|truth] [--no-depth-noise] [--occupancy-every N] [--vehicle|--sensors YAML]",
     "colour detector, depth-to-3-D and the fruit instance map on a scripted pass over the rig: "
     "precision/recall/AP by size, centroid error vs depth, map error and count, stage timings",
-    &runExperimentPerception});
+    &definePerception});
 
 }  // namespace dronebee::apps

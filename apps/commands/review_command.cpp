@@ -2,6 +2,9 @@
 #ifdef DRONEBEE_HAVE_ROS
 #include <fstream>
 #include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
 
 #include "apps/command_registry.hpp"
 #include "ros/review.hpp"
@@ -9,41 +12,56 @@
 namespace dronebee::apps {
 namespace {
 
-int review(const CliArgs& args) {
-  args.declare({"at", "html", "topic-prefix"}, {});
-  if (args.positionals().size() != 1) throw CliError("give exactly one bag file");
-  const std::string& bag = args.positionals()[0];
+struct ReviewOptions {
+  std::string bag;
+  double at = 0.0;
+  const CLI::Option* at_given = nullptr;
+  std::string html;
+  std::string topic_prefix = "/dronebee";
+};
+
+int review(const ReviewOptions& o) {
   ros::MissionLog log;
   try {
-    log = ros::readMissionBag(bag, args.valueOr("topic-prefix", "/dronebee"));
+    log = ros::readMissionBag(o.bag, o.topic_prefix);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    return kExitUsage;
   }
   const ros::MissionReview r = ros::reviewMission(log);
   std::optional<bt::Nanoseconds> at;
-  if (args.value("at")) at = bt::fromSeconds(args.number("at", 0.0));
-  if (auto out = args.value("html")) {
-    openOutputFile(*out) << ros::reviewHtml(log, r, bag, at);
-    std::cout << "wrote " << *out << "\n";
-    return 0;
+  if (*o.at_given) at = bt::fromSeconds(o.at);
+  if (!o.html.empty()) {
+    openOutputFile(o.html) << ros::reviewHtml(log, r, o.bag, at);
+    std::cout << "wrote " << o.html << "\n";
+    return kExitSuccess;
   }
   if (at) {
     ros::printSnapshot(log, ros::snapshotAt(log, *at), std::cout);
-    return 0;
+    return kExitSuccess;
   }
-  std::cout << "Mission review: " << bag << "\n";
+  std::cout << "Mission review: " << o.bag << "\n";
   ros::printReview(log, r, std::cout);
   // `dronebee run --bag` and dronebee_mission record their harvest summary at the end.
   if (log.report) std::cout << log.report->summary;
   else std::cout << "\n(no mission report in the bag: recorded by `tree record`, or the run did not end)\n";
-  return 0;
+  return kExitSuccess;
 }
 
-DRONEBEE_REGISTER_COMMAND(Command{{"review"}, "FILE.bag [--at SECONDS] [--html OUT.html] [--topic-prefix /dronebee]",
+CommandRun defineReview(CLI::App& app) {
+  auto o = std::make_shared<ReviewOptions>();
+  app.add_option("FILE", o->bag, "the rosbag (FILE.bag)")->required();
+  o->at_given = app.add_option("--at", o->at, "the tree and blackboard at this mission time (s)")
+                    ->default_str("");
+  app.add_option("--html", o->html, "write one self-contained HTML page (OUT.html) instead");
+  app.add_option("--topic-prefix", o->topic_prefix, "the topics' namespace in the bag");
+  return [o] { return review(*o); };
+}
+
+DRONEBEE_REGISTER_COMMAND(Command{{"review"},
                                   "timeline, per-node counts and failures of a recorded mission; --at: tree and "
                                   "blackboard at a moment; --html: one self-contained page",
-                                  &review});
+                                  &defineReview});
 
 }  // namespace
 }  // namespace dronebee::apps

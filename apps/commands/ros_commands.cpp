@@ -3,7 +3,10 @@
 #ifdef DRONEBEE_HAVE_ROS
 #include <iostream>
 
+#include <CLI/CLI.hpp>
+
 #include "apps/command_registry.hpp"
+#include "apps/option_checks.hpp"
 #include "apps/tree_session.hpp"
 #include "bt_core/factory.hpp"
 #include "ros/mission_recorder.hpp"
@@ -11,21 +14,25 @@
 namespace dronebee::apps {
 namespace {
 
-int record(const CliArgs& args) {
-  args.declare({"mocks", "tick-period-ms", "max-ticks", "tree", "bag", "queue"}, {"quiet"});
-  const auto bag = args.value("bag");
-  if (!bag) throw CliError("give --bag OUT.bag");
+struct RecordOptions {
+  TreeSessionOptions session;
+  std::string bag;
+  long long queue = 1 << 16;
+  bool quiet = false;
+};
+
+int record(const RecordOptions& o) {
   TreeSession session;
   try {
-    session.load(args);
+    session.load(o.session);
   } catch (const bt::BuildError& e) {
     std::cerr << e.what() << "\n";
-    return 2;
+    return kExitUsage;
   }
   bt::Tree& tree = session.tree;
   ros::RecorderOptions options;
-  options.queue_capacity = static_cast<std::size_t>(args.integer("queue", 1 << 16));
-  auto recorder = ros::makeBagRecorder(tree, *bag, options);
+  options.queue_capacity = static_cast<std::size_t>(o.queue);
+  auto recorder = ros::makeBagRecorder(tree, o.bag, options);
   bt::NodeStatus status = bt::NodeStatus::RUNNING;
   try {
     status = session.tickUntilDone();
@@ -36,18 +43,26 @@ int record(const CliArgs& args) {
   recorder->close();
   const ros::RecorderStats s = recorder->stats();
   if (!s.error.empty()) std::cerr << "error: " << s.error << "\n";
-  if (!args.flag("quiet"))
+  if (!o.quiet)
     std::cout << "result: " << bt::toString(status) << " after " << tree.tickCount() << " ticks, "
-              << bt::toSeconds(session.clock->now()) << " s of clock; " << *bag << ": " << s.written << " records, "
+              << bt::toSeconds(session.clock->now()) << " s of clock; " << o.bag << ": " << s.written << " records, "
               << s.dropped << " dropped\n";
-  if (!s.error.empty()) return 2;
-  return status == bt::NodeStatus::SUCCESS ? 0 : 1;
+  if (!s.error.empty()) return kExitUsage;
+  return status == bt::NodeStatus::SUCCESS ? kExitSuccess : kExitFailure;
+}
+
+CommandRun defineRecord(CLI::App& app) {
+  auto o = std::make_shared<RecordOptions>();
+  addTreeSessionOptions(app, o->session);
+  app.add_option("--bag", o->bag, "the rosbag to write (OUT.bag)")->required();
+  app.add_option("--queue", o->queue, "records the recorder may hold before it drops")->check(checks::count());
+  app.add_flag("--quiet", o->quiet, "no result line");
+  return [o] { return record(*o); };
 }
 
 DRONEBEE_REGISTER_COMMAND(Command{{"tree", "record"},
-                                  "FILE --bag OUT.bag [--mocks M.json] [--tick-period-ms P] [--max-ticks N] [--tree ID] "
-                                  "[--queue N] [--quiet]",
-                                  "`tree run` recording tree, transitions, ticks and blackboard into a rosbag", &record});
+                                  "`tree run` recording tree, transitions, ticks and blackboard into a rosbag",
+                                  &defineRecord});
 
 }  // namespace
 }  // namespace dronebee::apps

@@ -3,12 +3,18 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
 
 #include "apps/command_registry.hpp"
+#include "apps/config_lookup.hpp"
+#include "apps/option_checks.hpp"
 #include "bt_core/errors.hpp"
 #include "bt_core/loggers/jsonl_trace_logger.hpp"
-#include "runtime/sim_mission.hpp"
-#include "runtime/telemetry_csv.hpp"
+#include "runtime/data_files.hpp"
+#include "runtime/sim/sim_mission.hpp"
+#include "runtime/sim/telemetry_csv.hpp"
 #ifdef DRONEBEE_HAVE_ROS
 #include "ros/mission_recorder.hpp"
 #include "ros/telemetry_log.hpp"
@@ -17,34 +23,64 @@
 namespace dronebee::apps {
 namespace {
 
-int runMission(const CliArgs& args) {
-  args.declare({"config", "tree", "world", "seed", "json", "battery", "time-limit", "kill-switch-at", "main-tree", "trace", "bag",
-                "apples", "telemetry", "telemetry-period"},
-               {"realtime", "quiet"});
-  if (!args.positionals().empty()) throw CliError("unexpected argument '" + args.positionals()[0] + "'");
+struct RunCommandOptions {
+  std::string config = "configs/missions/harvest_sim.yaml";
+  std::string tree, main_tree, world;
+  // Scenario overrides of the mission YAML: applied only when given (the YAML holds the default).
+  std::uint64_t seed = 0;
+  double battery = 1.0, time_limit = 900.0, kill_switch_at = -1.0;
+  int apples = 0;
+  const CLI::Option *seed_given = nullptr, *battery_given = nullptr, *time_limit_given = nullptr,
+                    *kill_switch_given = nullptr, *apples_given = nullptr;
+  std::string json, trace, bag, telemetry;
+  double telemetry_period = runtime::RunOptions().telemetry_period_s;
+  bool realtime = false, quiet = false;
+};
+
+/// The mission YAML with the command line's overrides, or a configuration error (exit 2).
+runtime::MissionConfig loadConfig(const RunCommandOptions& o) {
+  runtime::MissionConfig config = runtime::loadMissionConfig(runtime::findDataFile(o.config));
+  if (!o.world.empty()) {
+    // A path (looked for beside the mission YAML too, as its own paths are), else a world's name.
+    try {
+      config.world = runtime::resolveConfigPath(o.world, config.source, "--world");
+    } catch (const std::runtime_error&) {
+      config.world = findConfig(o.world, "worlds", "--world");
+    }
+  }
+  if (*o.seed_given) config.seed = o.seed;
+  if (*o.battery_given) config.battery_soc = o.battery;
+  if (*o.time_limit_given) config.time_limit_s = o.time_limit;
+  if (*o.kill_switch_given) config.kill_switch_at_s = o.kill_switch_at;
+  if (*o.apples_given) config.apple_count = o.apples;
+  return config;
+}
+
+int runMission(const RunCommandOptions& o) {
   runtime::MissionConfig config;
   try {
-    config = runtime::loadMissionConfig(args.valueOr("config", "configs/missions/harvest_sim.yaml"));
-    if (auto w = args.value("world")) config.world = runtime::resolveConfigPath(*w, config.source, "--world");
-    config.seed = static_cast<std::uint64_t>(args.integer("seed", static_cast<long long>(config.seed)));
-    config.battery_soc = args.number("battery", config.battery_soc);
-    config.time_limit_s = args.number("time-limit", config.time_limit_s);
-    config.kill_switch_at_s = args.number("kill-switch-at", config.kill_switch_at_s);
-    config.apple_count = static_cast<int>(args.integer("apples", config.apple_count));
+    config = loadConfig(o);
   } catch (const std::runtime_error& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    return kExitUsage;
   }
 #ifdef DRONEBEE_HAVE_ROS
   std::unique_ptr<ros::MissionRecorder> recorder;  // set once the tree exists
 #else
-  if (args.value("bag")) throw CliError("--bag needs the ROS layer (build with DRONEBEE_WITH_ROS=ON)");
+  if (!o.bag.empty()) throw CliError("--bag needs the ROS layer (build with DRONEBEE_WITH_ROS=ON)");
 #endif
   runtime::RunOptions options;
-  options.realtime = args.flag("realtime");
-  options.tree_override = args.valueOr("tree", "");
-  options.main_tree = args.valueOr("main-tree", "");
-  if (!args.flag("quiet")) {
+  options.realtime = o.realtime;
+  if (!o.tree.empty()) {
+    try {
+      options.tree_override = runtime::findDataFile(o.tree);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "error: --tree: " << e.what() << "\n";
+      return kExitUsage;
+    }
+  }
+  options.main_tree = o.main_tree;
+  if (!o.quiet) {
     options.on_progress = [](const runtime::MissionProgress& p) {
       std::printf("[%7.1f s] battery %5.1f %%  delivered %d  at (%5.2f %5.2f %5.2f)  %s\n", p.sim_time_s,
                   100 * p.battery_soc, p.delivered, p.position.x(), p.position.y(), p.position.z(),
@@ -54,20 +90,19 @@ int runMission(const CliArgs& args) {
   }
   // Output files are opened before the flight, so that a bad path fails at once, not after it.
   std::ofstream json_file;
-  if (auto path = args.value("json")) json_file = openOutputFile(*path);
+  if (!o.json.empty()) json_file = openOutputFile(o.json);
   std::ofstream telemetry_file;
   std::unique_ptr<runtime::TelemetryCsv> telemetry_csv;
-  if (auto path = args.value("telemetry")) {
-    telemetry_file = openOutputFile(*path);
+  if (!o.telemetry.empty()) {
+    telemetry_file = openOutputFile(o.telemetry);
     telemetry_csv = std::make_unique<runtime::TelemetryCsv>(telemetry_file);
   }
-  options.telemetry_period_s = args.number("telemetry-period", options.telemetry_period_s);
-  if (!(options.telemetry_period_s > 0)) throw CliError("--telemetry-period must be positive (seconds)");
+  options.telemetry_period_s = o.telemetry_period;
 #ifdef DRONEBEE_HAVE_ROS
   std::unique_ptr<ros::TelemetryLog> telemetry_log;  // set with the recorder
 #endif
   // Sampled only when something records it (the CSV, or the bag's telemetry log).
-  if (telemetry_csv || args.value("bag")) {
+  if (telemetry_csv || !o.bag.empty()) {
     options.on_telemetry = [&](const runtime::MissionTelemetry& t) {
       if (telemetry_csv) telemetry_csv->write(t);
 #ifdef DRONEBEE_HAVE_ROS
@@ -79,8 +114,8 @@ int runMission(const CliArgs& args) {
     runtime::SimMission mission(config, options);
     std::ofstream trace_file;
     std::unique_ptr<bt::JsonlTraceLogger> trace;
-    if (auto path = args.value("trace")) {
-      trace_file = openOutputFile(*path);
+    if (!o.trace.empty()) {
+      trace_file = openOutputFile(o.trace);
       trace = std::make_unique<bt::JsonlTraceLogger>(trace_file);
       mission.tree().addObserver(*trace);
     }
@@ -91,8 +126,8 @@ int runMission(const CliArgs& args) {
       std::unique_ptr<ros::MissionRecorder>& r;
       ~ResetFirst() { r.reset(); }
     } reset_first{recorder};
-    if (auto bag = args.value("bag")) {
-      recorder = ros::makeBagRecorder(mission.tree(), *bag);
+    if (!o.bag.empty()) {
+      recorder = ros::makeBagRecorder(mission.tree(), o.bag);
       mission.setServiceCallLogger(recorder.get());
       telemetry_log = std::make_unique<ros::TelemetryLog>(*recorder, mission);
     }
@@ -107,26 +142,55 @@ int runMission(const CliArgs& args) {
       mission.setServiceCallLogger(nullptr);
       recorder->close();
       const auto s = recorder->stats();
-      std::cout << "bag: " << *args.value("bag") << ": " << s.written << " records, " << s.dropped << " dropped"
+      std::cout << "bag: " << o.bag << ": " << s.written << " records, " << s.dropped << " dropped"
                 << (s.error.empty() ? "" : ", error: " + s.error) << "\n";
     }
 #endif
     if (json_file.is_open()) json_file << report.toJson() << "\n";
-    return report.outcome == "SUCCESS" ? 0 : 1;
+    return report.outcome == "SUCCESS" ? kExitSuccess : kExitFailure;
   } catch (const bt::BuildError& e) {
     std::cerr << e.what() << "\n";
-    return 2;
+    return kExitUsage;
   } catch (const bt::NodeError& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    return kExitUsage;
   }
 }
 
-DRONEBEE_REGISTER_COMMAND(Command{{"run"},
-                                  "[--config C] [--tree T] [--world W] [--seed S] [--battery SOC] [--kill-switch-at T] "
-                                  "[--apples N] [--time-limit S] [--realtime] [--json OUT] [--trace OUT.jsonl] [--bag OUT.bag] "
-                                  "[--telemetry OUT.csv] [--telemetry-period S] [--quiet]",
-                                  "fly the harvest mission in the embedded simulator (the main job)", &runMission});
+CommandRun defineRun(CLI::App& app) {
+  auto o = std::make_shared<RunCommandOptions>();
+  app.add_option("--config", o->config, "the mission YAML");
+  app.add_option("--tree", o->tree, "a tree file instead of the config's");
+  app.add_option("--main-tree", o->main_tree, "the BehaviorTree ID to run (default: the file's main tree)");
+  app.add_option("--world", o->world, "a world instead of the config's: a name in configs/worlds/ or a YAML file");
+  o->seed_given = app.add_option("--seed", o->seed, "random seed (default: the config's; 1 in harvest_sim.yaml)")
+                      ->default_str("")
+                      ->check(checks::seed());
+  o->apples_given = app.add_option("--apples", o->apples, "apples on the rig (default: the world's)")
+                        ->default_str("")
+                        ->check(checks::wholeNumber(0, 1000));
+  o->battery_given = app.add_option("--battery", o->battery, "start charge, 0..1 (default: the config's; 1.0)")
+                         ->default_str("")
+                         ->check(checks::fraction());
+  o->kill_switch_given =
+      app.add_option("--kill-switch-at", o->kill_switch_at,
+                     "press the kill switch at this simulated time, s; negative: never (default: the config's; -1)")
+          ->default_str("");
+  o->time_limit_given =
+      app.add_option("--time-limit", o->time_limit, "simulated seconds before the run is stopped (default: the config's; 900)")
+          ->default_str("")
+          ->check(checks::positive());
+  app.add_flag("--realtime", o->realtime, "pace the simulation to the wall clock (for watching)");
+  app.add_flag("--quiet", o->quiet, "no progress lines");
+  app.add_option("--json", o->json, "write the mission report as JSON (OUT.json)");
+  app.add_option("--trace", o->trace, "write one JSON line per tree status change (OUT.jsonl)");
+  app.add_option("--bag", o->bag, "record the mission into a rosbag (OUT.bag; needs the ROS layer)");
+  app.add_option("--telemetry", o->telemetry, "write the flight as CSV for plotting (OUT.csv)");
+  app.add_option("--telemetry-period", o->telemetry_period, "seconds between telemetry rows")->check(checks::positive());
+  return [o] { return runMission(*o); };
+}
+
+DRONEBEE_REGISTER_COMMAND(Command{{"run"}, "fly the harvest mission in the embedded simulator (the main job)", &defineRun});
 
 }  // namespace
 }  // namespace dronebee::apps

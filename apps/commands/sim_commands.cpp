@@ -4,9 +4,15 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "apps/command_registry.hpp"
+#include "apps/config_lookup.hpp"
+#include "apps/option_checks.hpp"
+#include "runtime/data_files.hpp"
 #include "sim/dataset_writer.hpp"
 #include "sim/simulator.hpp"
 #include "sim/waypoint_pilot.hpp"
@@ -16,37 +22,46 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// A config given by name (configs/<kind>/<name>.yaml) or by path.
-std::string resolveConfig(const std::string& given, const std::string& kind) {
-  if (fs::exists(given)) return given;
-  const std::string by_name = "configs/" + kind + "/" + given + ".yaml";
-  if (fs::exists(by_name)) return by_name;
-  const std::string what = kind == "worlds" ? "world" : kind;
-  throw CliError(what + " '" + given + "': no such file (tried " + given + " and " + by_name + ")");
+/// What both commands read: the simulator's three configs, by name or path.
+struct WorldOptions {
+  std::string world = "nominal";
+  std::string vehicle = "drone_bee";
+  std::string sensors = "default";
+  std::string out;
+  std::uint64_t seed = 1;
+};
+
+void addWorldOptions(CLI::App& app, WorldOptions& o) {
+  app.add_option("--world", o.world, "world: a name in configs/worlds/ or a YAML file");
+  app.add_option("--vehicle", o.vehicle, "vehicle: a name in configs/vehicle/ or a YAML file");
+  app.add_option("--sensors", o.sensors, "sensors: a name in configs/sensors/ or a YAML file");
+  app.add_option("--out", o.out, "the folder to write (made if missing)")->required();
+  app.add_option("--seed", o.seed, "random seed")->check(checks::seed());
 }
 
-sim::SimulatorConfig loadConfig(const CliArgs& args) {
-  return sim::SimulatorConfig::fromFiles(
-      resolveConfig(args.valueOr("vehicle", "drone_bee"), "vehicle"),
-      resolveConfig(args.valueOr("world", "nominal"), "worlds"),
-      resolveConfig(args.valueOr("sensors", "default"), "sensors"));
+sim::SimulatorConfig loadConfig(const WorldOptions& o) {
+  return sim::SimulatorConfig::fromFiles(findConfig(o.vehicle, "vehicle", "vehicle"),
+                                         findConfig(o.world, "worlds", "world"),
+                                         findConfig(o.sensors, "sensors", "sensors"));
 }
 
-std::string outDir(const CliArgs& args) {
-  const auto out = args.value("out");
-  if (!out) throw CliError("--out DIR is required");
+std::string outDir(const WorldOptions& o) {
   std::error_code ec;
-  fs::create_directories(*out, ec);
-  if (ec) throw CliError(*out + ": cannot create directory: " + ec.message());
-  return *out;
+  fs::create_directories(o.out, ec);
+  if (ec) throw CliError(o.out + ": cannot create directory: " + ec.message());
+  return o.out;
 }
 
-int runRender(const CliArgs& args) {
-  args.declare({"world", "vehicle", "sensors", "out", "seed", "views"}, {});
-  sim::SimulatorConfig config = loadConfig(args);
-  const std::string out = outDir(args);
-  const auto seed = static_cast<std::uint64_t>(args.integer("seed", 1));
-  const int views = static_cast<int>(args.integer("views", 3));
+struct RenderOptions {
+  WorldOptions world;
+  int views = 3;
+};
+
+int runRender(const RenderOptions& o) {
+  sim::SimulatorConfig config = loadConfig(o.world);
+  const std::string out = outDir(o.world);
+  const std::uint64_t seed = o.world.seed;
+  const int views = o.views;
   config.start_height = 1.15;
   config.world.turbulence.enabled = false;
   sim::Simulator sim(config, seed);
@@ -81,21 +96,45 @@ int runRender(const CliArgs& args) {
   }
   sim::writeOpenCvStereoCalibration(out + "/stereo_calibration_opencv.yaml", config.sensors.stereo);
   std::cout << "wrote " << views << " views to " << out << "\n";
-  return 0;
+  return kExitSuccess;
 }
 
-int runRecord(const CliArgs& args) {
-  args.declare({"world", "vehicle", "sensors", "trajectory", "duration", "out", "seed", "skew"},
-               {"no-rgbd", "quiet"});
-  sim::SimulatorConfig config = loadConfig(args);
-  const std::string traj_name = args.valueOr("trajectory", "survey");
-  const sim::Trajectory trajectory = sim::Trajectory::load(traj_name, config.world);
-  const double duration = args.number("duration", std::min(trajectory.duration(), 40.0));
-  if (!(duration > 0)) throw CliError("--duration must be positive");
-  if (args.value("skew")) config.sensors.stereo.skew = args.number("skew", 0.0);
-  if (args.flag("no-rgbd")) config.sensors.rgbd.enabled = false;
-  const std::string out = outDir(args);
-  const auto seed = static_cast<std::uint64_t>(args.integer("seed", 1));
+CommandRun defineRender(CLI::App& app) {
+  auto o = std::make_shared<RenderOptions>();
+  addWorldOptions(app, o->world);
+  app.add_option("--views", o->views, "viewpoints, approaching the trellis")->check(checks::count());
+  return [o] { return runRender(*o); };
+}
+
+struct RecordOptions {
+  WorldOptions world;
+  std::string trajectory = "survey";
+  double duration = 40.0;
+  const CLI::Option* duration_given = nullptr;
+  double skew = 0.0;
+  const CLI::Option* skew_given = nullptr;
+  bool no_rgbd = false;
+  bool quiet = false;
+};
+
+/// A built-in trajectory's name as it is, a trajectory file found as configs are.
+std::string findTrajectory(const std::string& name) {
+  if (name == "hover" || name == "approach" || name == "survey") return name;
+  try {
+    return runtime::findDataFile(name);
+  } catch (const std::runtime_error& e) {
+    throw CliError(std::string("--trajectory: not hover, approach or survey, and ") + e.what());
+  }
+}
+
+int runRecord(const RecordOptions& o) {
+  sim::SimulatorConfig config = loadConfig(o.world);
+  const sim::Trajectory trajectory = sim::Trajectory::load(findTrajectory(o.trajectory), config.world);
+  const double duration = *o.duration_given ? o.duration : std::min(trajectory.duration(), 40.0);
+  if (*o.skew_given) config.sensors.stereo.skew = o.skew;
+  if (o.no_rgbd) config.sensors.rgbd.enabled = false;
+  const std::string out = outDir(o.world);
+  const std::uint64_t seed = o.world.seed;
   sim::Simulator sim(config, seed);
   sim::EurocWriter writer(out, config.sensors);
   const sim::WaypointPilot pilot(trajectory);
@@ -113,28 +152,38 @@ int runRecord(const CliArgs& args) {
     for (const auto& f : sim.takeRgbd()) writer.addRgbd(f);
     sim.takePoses();
     sim.takeGripperFeedback();
-    if (!args.flag("quiet") && i >= next_report) {
+    if (!o.quiet && i >= next_report) {
       std::cerr << "\rrecord: " << std::fixed << std::setprecision(1) << i * 1e-3 << " / "
                 << duration << " s (" << (100 * i / steps) << " %), " << writer.stereoCount()
                 << " stereo, " << writer.rgbdCount() << " RGB-D frames" << std::flush;
       next_report += 1000;
     }
   }
-  if (!args.flag("quiet")) std::cerr << "\n";
+  if (!o.quiet) std::cerr << "\n";
   std::cout << "wrote " << writer.stereoCount() << " stereo pairs and " << writer.rgbdCount()
             << " RGB-D frames (" << duration << " s) to " << out << "/mav0\n";
-  return 0;
+  return kExitSuccess;
+}
+
+CommandRun defineRecord(CLI::App& app) {
+  auto o = std::make_shared<RecordOptions>();
+  addWorldOptions(app, o->world);
+  app.add_option("--trajectory", o->trajectory, "hover, approach, survey, or a waypoint YAML file");
+  o->duration_given = app.add_option("--duration", o->duration, "seconds to record (default: the trajectory's, at most 40)")
+                          ->default_str("")
+                          ->check(checks::positive());
+  o->skew_given = app.add_option("--skew", o->skew, "stereo time skew, s (default: the sensors file's)")->default_str("");
+  app.add_flag("--no-rgbd", o->no_rgbd, "no RGB-D frames (stereo and IMU only)");
+  app.add_flag("--quiet", o->quiet, "no progress line");
+  return [o] { return runRecord(*o); };
 }
 
 DRONEBEE_REGISTER_COMMAND(Command{{"sim", "render"},
-                                  "--world W --out DIR [--vehicle V --sensors S --seed N --views K]",
-                                  "render a few frames from each camera (PNG) of a simulated world",
-                                  &runRender});
+                                  "render a few frames from each camera (PNG) of a simulated world", &defineRender});
 DRONEBEE_REGISTER_COMMAND(Command{
     {"sim", "record"},
-    "--world W --trajectory T --duration S --out DIR [--seed N --skew S --no-rgbd --quiet]",
     "fly a trajectory (hover|approach|survey|FILE.yaml) and write a EuRoC-layout dataset + RGB-D labels",
-    &runRecord});
+    &defineRecord});
 
 }  // namespace
 }  // namespace dronebee::apps

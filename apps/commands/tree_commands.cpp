@@ -3,6 +3,8 @@
 #include <iostream>
 #include <memory>
 
+#include <CLI/CLI.hpp>
+
 #include "apps/command_registry.hpp"
 #include "apps/tree_session.hpp"
 #include "bt_core/factory.hpp"
@@ -10,6 +12,7 @@
 #include "bt_core/loggers/jsonl_trace_logger.hpp"
 #include "bt_core/model_export.hpp"
 #include "bt_core/tree_printer.hpp"
+#include "runtime/data_files.hpp"
 
 namespace dronebee::apps {
 namespace {
@@ -18,14 +21,18 @@ using bt::BehaviorTreeFactory;
 using bt::BuildError;
 using bt::NodeStatus;
 
-int validate(const CliArgs& args) {
-  args.declare({}, {"quiet"});
-  if (args.positionals().empty()) throw CliError("give at least one tree file");
+struct ValidateOptions {
+  std::vector<std::string> files;
+  bool quiet = false;
+};
+
+int validate(const ValidateOptions& o) {
   int failures = 0;
-  for (const std::string& file : args.positionals()) {
+  for (const std::string& given : o.files) {
     BehaviorTreeFactory factory;
     factory.allowUnimplementedNodes(true);  // leaves declared in <TreeNodesModel> are fine here
     try {
+      const std::string file = runtime::findDataFile(given);
       factory.registerBehaviorTreeFromFile(file);
       std::size_t nodes = 0;
       std::vector<std::string> warnings;
@@ -35,35 +42,48 @@ int validate(const CliArgs& args) {
         for (const auto& w : tree.warnings()) warnings.push_back(id + ": " + w);
       }
       for (const auto& w : warnings) std::cerr << file << ": warning: " << w << "\n";
-      if (!args.flag("quiet"))
+      if (!o.quiet)
         std::cout << file << ": OK (" << factory.registeredBehaviorTrees().size() << " trees, " << nodes
                   << " nodes as instantiated)\n";
-    } catch (const BuildError& e) {
+    } catch (const std::runtime_error& e) {  // a BuildError, or a file found nowhere
       std::cerr << e.what() << "\n";
       ++failures;
     }
   }
-  return failures ? 1 : 0;
+  return failures ? kExitFailure : kExitSuccess;
 }
 
-int run(const CliArgs& args) {
-  args.declare({"mocks", "tick-period-ms", "max-ticks", "trace", "tree"}, {"quiet", "show-idle"});
+CommandRun defineValidate(CLI::App& app) {
+  auto o = std::make_shared<ValidateOptions>();
+  app.add_option("FILE", o->files, "tree XML files")->default_str("")->required();
+  app.add_flag("--quiet", o->quiet, "print only errors and warnings");
+  return [o] { return validate(*o); };
+}
+
+struct RunOptions {
+  TreeSessionOptions session;
+  std::string trace;
+  bool quiet = false;
+  bool show_idle = false;
+};
+
+int run(const RunOptions& o) {
   TreeSession session;
   try {
-    session.load(args);
+    session.load(o.session);
   } catch (const BuildError& e) {
     std::cerr << e.what() << "\n";
-    return 2;
+    return kExitUsage;
   }
   bt::Tree& tree = session.tree;
   for (const auto& w : tree.warnings()) std::cerr << "warning: " << w << "\n";
 
-  bt::ConsoleLogger console(std::cout, args.flag("show-idle"));
-  if (!args.flag("quiet")) tree.addObserver(console);
+  bt::ConsoleLogger console(std::cout, o.show_idle);
+  if (!o.quiet) tree.addObserver(console);
   std::ofstream trace_file;
   std::unique_ptr<bt::JsonlTraceLogger> trace;
-  if (auto path = args.value("trace")) {
-    trace_file = openOutputFile(*path);
+  if (!o.trace.empty()) {
+    trace_file = openOutputFile(o.trace);
     trace = std::make_unique<bt::JsonlTraceLogger>(trace_file);
     tree.addObserver(*trace);
   }
@@ -73,50 +93,77 @@ int run(const CliArgs& args) {
     status = session.tickUntilDone();
   } catch (const bt::NodeError& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    return kExitUsage;
   }
   const double t = bt::toSeconds(session.clock->now());
   if (status == NodeStatus::RUNNING) {
     tree.haltTree();
-    std::cerr << "error: still RUNNING after " << session.max_ticks << " ticks (" << t << " s of clock); halted\n";
-    return 2;
+    std::cerr << "error: still RUNNING after " << o.session.max_ticks << " ticks (" << t << " s of clock); halted\n";
+    return kExitUsage;
   }
   std::cout << "result: " << bt::toString(status) << " after " << tree.tickCount() << " ticks, " << t
             << " s of clock\n";
-  return status == NodeStatus::SUCCESS ? 0 : 1;
+  return status == NodeStatus::SUCCESS ? kExitSuccess : kExitFailure;
 }
 
-int models(const CliArgs& args) {
-  args.declare({}, {"builtin"});
-  BehaviorTreeFactory factory;
-  for (const std::string& file : args.positionals()) factory.registerBehaviorTreeFromFile(file);
-  std::cout << bt::writeTreeNodesModel(factory, args.flag("builtin"));
-  return 0;
+CommandRun defineRun(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  addTreeSessionOptions(app, o->session);
+  app.add_option("--trace", o->trace, "write one JSON line per status change (OUT.jsonl)");
+  app.add_flag("--quiet", o->quiet, "no transitions on the console");
+  app.add_flag("--show-idle", o->show_idle, "print transitions to IDLE too");
+  return [o] { return run(*o); };
 }
 
-int print(const CliArgs& args) {
-  args.declare({"tree"}, {});
-  if (args.positionals().size() != 1) throw CliError("give exactly one tree file");
+struct ModelsOptions {
+  std::vector<std::string> files;
+  bool builtin = false;
+};
+
+CommandRun defineModels(CLI::App& app) {
+  auto o = std::make_shared<ModelsOptions>();
+  app.add_option("FILE", o->files, "tree XML files whose <TreeNodesModel> to include")->default_str("");
+  app.add_flag("--builtin", o->builtin, "include the built-in nodes' models");
+  return [o] {
+    BehaviorTreeFactory factory;
+    for (const std::string& file : o->files) factory.registerBehaviorTreeFromFile(runtime::findDataFile(file));
+    std::cout << bt::writeTreeNodesModel(factory, o->builtin);
+    return kExitSuccess;
+  };
+}
+
+struct PrintOptions {
+  std::string file;
+  std::string tree;
+};
+
+int print(const PrintOptions& o) {
   BehaviorTreeFactory factory;
   factory.allowUnimplementedNodes(true);
   try {
-    factory.registerBehaviorTreeFromFile(args.positionals()[0]);
-    bt::printTree(factory.createTree(args.valueOr("tree", factory.mainTreeId())), std::cout);
-  } catch (const BuildError& e) {
+    factory.registerBehaviorTreeFromFile(runtime::findDataFile(o.file));
+    bt::printTree(factory.createTree(o.tree.empty() ? factory.mainTreeId() : o.tree), std::cout);
+  } catch (const std::runtime_error& e) {  // a BuildError, or a file found nowhere
     std::cerr << e.what() << "\n";
-    return 1;
+    return kExitFailure;
   }
-  return 0;
+  return kExitSuccess;
 }
 
-DRONEBEE_REGISTER_COMMAND(Command{{"tree", "validate"}, "FILE... [--quiet]",
-                                  "check trees when they are built: errors as file:line: error: ...", &validate});
+CommandRun definePrint(CLI::App& app) {
+  auto o = std::make_shared<PrintOptions>();
+  app.add_option("FILE", o->file, "the tree XML")->required();
+  app.add_option("--tree", o->tree, "the BehaviorTree ID to print (default: the file's main tree)");
+  return [o] { return print(*o); };
+}
+
+DRONEBEE_REGISTER_COMMAND(Command{{"tree", "validate"}, "check trees when they are built: errors as file:line: error: ... (exit 1)",
+                                  &defineValidate});
 DRONEBEE_REGISTER_COMMAND(Command{{"tree", "run"},
-                                  "FILE [--mocks M.json] [--tick-period-ms P] [--max-ticks N] [--trace OUT.jsonl] [--tree ID] [--quiet]",
-                                  "tick a tree on a simulated clock; exit 0 SUCCESS, 1 FAILURE, 2 error", &run});
-DRONEBEE_REGISTER_COMMAND(Command{{"tree", "models"}, "[FILE...] [--builtin]",
-                                  "write the node models as a <TreeNodesModel> for Groot2", &models});
-DRONEBEE_REGISTER_COMMAND(Command{{"tree", "print"}, "FILE [--tree ID]", "outline of a tree with its ports", &print});
+                                  "tick a tree on a simulated clock; exit 0 SUCCESS, 1 FAILURE, 2 error", &defineRun});
+DRONEBEE_REGISTER_COMMAND(Command{{"tree", "models"}, "write the node models as a <TreeNodesModel> for Groot2",
+                                  &defineModels});
+DRONEBEE_REGISTER_COMMAND(Command{{"tree", "print"}, "outline of a tree with its ports", &definePrint});
 
 }  // namespace
 }  // namespace dronebee::apps

@@ -1,0 +1,105 @@
+#include "apps/option_checks.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+
+namespace dronebee::apps::checks {
+namespace {
+
+std::string show(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
+
+bool parseWhole(const std::string& s, long long& out) {
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtoll(s.c_str(), &end, 10);
+  return !s.empty() && end != s.c_str() && *end == '\0' && errno == 0;
+}
+
+bool parseNumber(const std::string& s, double& out) {
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtod(s.c_str(), &end);
+  return !s.empty() && end != s.c_str() && *end == '\0' && errno == 0 && std::isfinite(out);
+}
+
+std::string wholeBounds(long long lo, long long hi) {
+  if (hi == LLONG_MAX) return ">= " + std::to_string(lo);
+  return "in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+}
+
+std::string numberBounds(double lo, double hi, bool lo_open, bool hi_open) {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (hi == inf) return (lo_open ? "> " : ">= ") + show(lo);
+  if (lo == -inf) return (hi_open ? "< " : "<= ") + show(hi);
+  return std::string("in ") + (lo_open ? "(" : "[") + show(lo) + ", " + show(hi) + (hi_open ? ")" : "]");
+}
+
+}  // namespace
+
+CLI::Validator wholeNumber(long long lo, long long hi) {
+  const std::string bounds = wholeBounds(lo, hi);
+  return CLI::Validator(
+      [lo, hi, bounds](std::string& s) -> std::string {
+        long long n = 0;
+        if (!parseWhole(s, n)) return "must be a whole number " + bounds + ", got '" + s + "'";
+        if (n < lo || n > hi) return "must be " + bounds + ", got " + s;
+        return {};
+      },
+      bounds);
+}
+
+CLI::Validator count() { return wholeNumber(1); }
+
+CLI::Validator seed() { return wholeNumber(0); }
+
+CLI::Validator number(double lo, double hi, bool lo_open, bool hi_open) {
+  const std::string bounds = numberBounds(lo, hi, lo_open, hi_open);
+  return CLI::Validator(
+      [=](std::string& s) -> std::string {
+        double x = 0;
+        if (!parseNumber(s, x)) return "must be a number " + bounds + ", got '" + s + "'";
+        if (x < lo || x > hi || (lo_open && x == lo) || (hi_open && x == hi)) return "must be " + bounds + ", got " + s;
+        return {};
+      },
+      bounds);
+}
+
+CLI::Validator positive() { return number(0, std::numeric_limits<double>::infinity(), true); }
+
+CLI::Validator nonNegative() { return number(0, std::numeric_limits<double>::infinity()); }
+
+CLI::Validator fraction() { return number(0, 1); }
+
+CLI::Validator oneOf(std::vector<std::string> names) {
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : "|") + n;
+  return CLI::Validator(
+      [names, list](std::string& s) -> std::string {
+        for (const std::string& n : names)
+          if (s == n) return {};
+        return "must be one of " + list + ", got '" + s + "'";
+      },
+      list);
+}
+
+CLI::Validator shard() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        const auto slash = s.find('/');
+        long long i = 0, n = 0;
+        if (slash == std::string::npos || !parseWhole(s.substr(0, slash), i) || !parseWhole(s.substr(slash + 1), n) ||
+            n < 1 || i < 1 || i > n)
+          return "must be I/N with 1 <= I <= N (part I of N), got '" + s + "'";
+        return {};
+      },
+      "I/N");
+}
+
+}  // namespace dronebee::apps::checks

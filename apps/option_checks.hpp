@@ -1,0 +1,36 @@
+#pragma once
+// The checks on option values, declared with each option (`->check(checks::positive())`), so
+// that --help shows the bounds and every command words its errors alike ("--missions: must be a
+// whole number >= 1, got '0'"). A stricter check (a range, a choice) is added here, once.
+// Included by apps/ .cpp files only: it brings in CLI11.
+#include <climits>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace dronebee::apps::checks {
+
+/// A whole number in [lo, hi].
+CLI::Validator wholeNumber(long long lo, long long hi = LLONG_MAX);
+/// A whole number >= 1: counts (missions, trials, jobs, ticks, views).
+CLI::Validator count();
+/// A whole number >= 0: random seeds.
+CLI::Validator seed();
+
+/// A number in the interval from lo to hi; `lo_open` / `hi_open` leave the bound out.
+CLI::Validator number(double lo, double hi, bool lo_open = false, bool hi_open = false);
+/// A number > 0: durations, periods, speeds.
+CLI::Validator positive();
+/// A number >= 0.
+CLI::Validator nonNegative();
+/// A number in [0, 1]: a battery charge.
+CLI::Validator fraction();
+
+/// One of `names`.
+CLI::Validator oneOf(std::vector<std::string> names);
+
+/// "I/N": part I (1-based) of N.
+CLI::Validator shard();
+
+}  // namespace dronebee::apps::checks
