@@ -39,3 +39,98 @@ add_test(NAME cli_run_unwritable_json_fails_before_flying
          COMMAND ${DB} run --config ${SRC}/configs/missions/harvest_sim.yaml --quiet --json ${CMAKE_CURRENT_BINARY_DIR}/no/such/dir/m.json)
 set_tests_properties(cli_run_unwritable_json_fails_before_flying PROPERTIES
   PASS_REGULAR_EXPRESSION "cannot write .*m.json" FAIL_REGULAR_EXPRESSION "Harvest summary")
+
+# ---- The parser: help, usage errors, checks (fast: nothing is flown) -------------------------
+# cli_expect(NAME EXIT CODES... [MATCH REGEX] [NOMATCH REGEX] ARGS ARGS...): dronebee ARGS exits
+# with one of CODES, and its output matches MATCH and not NOMATCH.
+function(cli_expect name)
+  cmake_parse_arguments(PARSE_ARGV 1 T "" "MATCH;NOMATCH" "EXIT;ARGS")
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DCMD=${DB} "-DARGS=${T_ARGS}" "-DEXPECT=${T_EXIT}"
+           "-DMATCH=${T_MATCH}" "-DNOMATCH=${T_NOMATCH}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+endfunction()
+
+# Every command and group answers --help (and -h) with its options and their defaults, exit 0.
+cli_expect(cli_help EXIT 0 ARGS --help
+  MATCH "Usage: dronebee.*run.*DRONEBEE_CONFIG_DIR.*Exit codes:.*2  usage or configuration error")
+cli_expect(cli_help_short EXIT 0 ARGS -h MATCH "Subcommands:.*experiment.*sim.*tree")
+cli_expect(cli_help_word EXIT 0 ARGS help run MATCH "Usage: dronebee run")
+cli_expect(cli_help_run EXIT 0 ARGS run --help
+  MATCH "--config TEXT=configs/missions/harvest_sim.yaml.*--seed UINT:>= 0.*--telemetry-period FLOAT:> 0=0.1")
+cli_expect(cli_help_run_short EXIT 0 ARGS run -h MATCH "--time-limit FLOAT:> 0")
+cli_expect(cli_help_sim EXIT 0 ARGS sim --help MATCH "Usage: dronebee sim.*record.*render")
+cli_expect(cli_help_sim_record EXIT 0 ARGS sim record --help
+  MATCH "Usage: dronebee sim record.*--world TEXT=nominal.*--out TEXT REQUIRED.*--trajectory TEXT=survey")
+cli_expect(cli_help_sim_render EXIT 0 ARGS sim render -h MATCH "--views INT:>= 1=3")
+cli_expect(cli_help_tree_validate EXIT 0 ARGS tree validate --help MATCH "Usage: dronebee tree validate.*FILE.*--quiet")
+cli_expect(cli_help_tree_run EXIT 0 ARGS tree run --help MATCH "--tick-period-ms FLOAT:> 0=20.*--max-ticks INT:>= 1=100000")
+cli_expect(cli_help_experiment_harvest EXIT 0 ARGS experiment harvest --help
+  MATCH "--missions INT:>= 1=100.*--seed-base UINT:>= 0=1.*--shard TEXT:I/N.*--resume.*--jobs.*--shape TEXT:sine\\|steps=sine")
+cli_expect(cli_help_experiment_merge EXIT 0 ARGS experiment merge --help MATCH "PARTS.*--json.*--campaign")
+cli_expect(cli_help_experiment_control EXIT 0 ARGS experiment control --help MATCH "--pulse-seconds FLOAT:>= 100=120")
+cli_expect(cli_help_experiment_perception EXIT 0 ARGS experiment perception --help MATCH "--pose TEXT:sensor\\|truth=sensor")
+
+# Nothing to run: the list of what there is, on stderr, exit 2.
+cli_expect(cli_no_command EXIT 2 ARGS "" MATCH "Subcommands:")
+cli_expect(cli_group_lists_its_commands EXIT 2 ARGS sim MATCH "Usage: dronebee sim.*record.*render")
+cli_expect(cli_experiment_group_lists_its_commands EXIT 2 ARGS experiment MATCH "harvest.*merge")
+
+# A mistyped option or command is named with the nearest valid one.
+cli_expect(cli_unknown_option_suggests EXIT 2 ARGS run --sed 3
+  MATCH "dronebee run: unknown option --sed; did you mean --seed\\?")
+cli_expect(cli_unknown_option_with_value_suggests EXIT 2 ARGS sim record --trajectroy=hover --out x
+  MATCH "unknown option --trajectroy; did you mean --trajectory\\?")
+# ... and first, when it also leaves a required option missing.
+cli_expect(cli_unknown_option_before_missing_one EXIT 2 ARGS sim render --ot x MATCH "unknown option --ot; did you mean --out\\?")
+cli_expect(cli_unknown_command_suggests EXIT 2 ARGS rnu MATCH "unknown command 'rnu'; did you mean 'run'\\?")
+cli_expect(cli_unexpected_argument EXIT 2 ARGS run extra MATCH "dronebee run: unexpected argument 'extra'")
+# A word after a command is never taken for another command.
+cli_expect(cli_no_second_command EXIT 1 ARGS tree print run MATCH "run: no such file")
+
+# Values are checked where the option is declared, before anything is loaded or flown.
+cli_expect(cli_check_missions EXIT 2 ARGS experiment harvest --campaign --missions 0
+  MATCH "--missions: must be >= 1, got 0")
+cli_expect(cli_check_battery EXIT 2 ARGS run --battery 1.5 MATCH "--battery: must be in \\[0, 1\\], got 1.5")
+cli_expect(cli_check_seed EXIT 2 ARGS run --seed x MATCH "--seed: must be a whole number >= 0, got 'x'")
+cli_expect(cli_check_time_limit EXIT 2 ARGS run --time-limit 0 MATCH "--time-limit: must be > 0")
+cli_expect(cli_check_jobs EXIT 2 ARGS experiment harvest --jobs 0 MATCH "--jobs: must be >= 1")
+cli_expect(cli_check_tick_period EXIT 2 ARGS tree run x.xml --tick-period-ms -1 MATCH "--tick-period-ms: must be > 0")
+cli_expect(cli_check_shape EXIT 2 ARGS experiment harvest --servo --shape square MATCH "--shape: must be one of sine\\|steps")
+cli_expect(cli_check_shard EXIT 2 ARGS experiment harvest --shard 3/2 MATCH "--shard: must be I/N")
+cli_expect(cli_seed_base_needs_campaign EXIT 2 ARGS experiment harvest --seed-base 101 MATCH "--seed-base requires --campaign")
+cli_expect(cli_resume_needs_jsonl EXIT 2 ARGS experiment harvest --resume MATCH "--resume requires --jsonl")
+cli_expect(cli_experiments_list_checked EXIT 2 ARGS experiment control --experiments hover,hovr
+  MATCH "--experiments: must be one of hover\\|pulses")
+
+# ---- Files found wherever the user stands ------------------------------------------------------
+# cli_elsewhere(NAME EXIT CODES... [MATCH R] [NOMATCH R] [CONFIG_SEED N] ARGS ARGS...): as
+# cli_expect, run from a fresh folder outside the repository (run_elsewhere.cmake).
+function(cli_elsewhere name)
+  cmake_parse_arguments(PARSE_ARGV 1 T "" "MATCH;NOMATCH;CONFIG_SEED" "EXIT;ARGS")
+  set(seed "")
+  if(DEFINED T_CONFIG_SEED)
+    set(seed -DCONFIG_SEED=${T_CONFIG_SEED})
+  endif()
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DCMD=${DB} -DSRC=${SRC} "-DARGS=${T_ARGS}" "-DEXPECT=${T_EXIT}"
+           "-DMATCH=${T_MATCH}" "-DNOMATCH=${T_NOMATCH}" ${seed} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_elsewhere.cmake)
+endfunction()
+
+# The default --config and everything the mission YAML names come from the source tree: the
+# mission flies (FAILURE or time limit are fine; a configuration error, 2, is not).
+cli_elsewhere(cli_run_outside_the_repository EXIT 0 1 ARGS run --seed 2 --quiet --time-limit 5
+  MATCH "mission: .*configs/missions/harvest_sim.yaml.*seed: 2.*Harvest summary")
+cli_elsewhere(cli_run_world_by_name_outside EXIT 0 1 ARGS run --world crowded --quiet --time-limit 1
+  MATCH "world: [^ ]*configs/worlds/crowded.yaml")
+# $DRONEBEE_CONFIG_DIR comes before the source tree.
+cli_elsewhere(cli_config_dir_honoured EXIT 0 1 CONFIG_SEED 77 ARGS run --quiet --time-limit 1
+  MATCH "mission: [^ ]*/data/configs/missions/harvest_sim.yaml .*seed: 77")
+# A file found nowhere: where it was looked for.
+cli_elsewhere(cli_config_not_found_says_where EXIT 2 ARGS run --config configs/missions/nope.yaml
+  MATCH "configs/missions/nope.yaml: no such file; looked in configs/missions/nope.yaml \\(the working directory, .*\\), .*/configs/missions/nope.yaml \\(the source tree\\)")
+cli_elsewhere(cli_tree_validate_outside EXIT 0 ARGS tree validate trees/harvest.xml MATCH "harvest.xml: OK")
+
+# ---- Campaigns in shards, resumed, merged (5 short missions, flown four times) ------------------
+add_test(NAME cli_experiment_shards_resume_merge
+         COMMAND ${CMAKE_COMMAND} -DCMD=${DB} -DSRC=${SRC} -P ${CMAKE_CURRENT_SOURCE_DIR}/shards.cmake)
+
+get_property(cli_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${cli_tests} PROPERTIES LABELS cli)

@@ -1,7 +1,16 @@
-# Runs CMD ARGS and checks its exit code (and, with TRACE, that the JSONL trace is well formed).
+# Runs CMD ARGS and checks its exit code (EXPECT: one code or a list of the acceptable ones), and:
+# with MATCH / NOMATCH, a regex its stdout and stderr together must / must not match; with TRACE,
+# that the JSONL trace is well formed.
+cmake_minimum_required(VERSION 3.16)  # IN_LIST, in script mode too
 execute_process(COMMAND ${CMD} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL EXPECT)
+if(NOT rc IN_LIST EXPECT)
   message(FATAL_ERROR "exit code ${rc}, expected ${EXPECT}\nstdout:\n${out}\nstderr:\n${err}")
+endif()
+if(NOT "${MATCH}" STREQUAL "" AND NOT "${out}${err}" MATCHES "${MATCH}")
+  message(FATAL_ERROR "output does not match '${MATCH}'\nstdout:\n${out}\nstderr:\n${err}")
+endif()
+if(NOT "${NOMATCH}" STREQUAL "" AND "${out}${err}" MATCHES "${NOMATCH}")
+  message(FATAL_ERROR "output matches '${NOMATCH}'\nstdout:\n${out}\nstderr:\n${err}")
 endif()
 if(TRACE)
   file(STRINGS ${TRACE} lines)
