@@ -1,5 +1,7 @@
 // Whole missions flown in the simulator with fixed seeds: the nominal harvest and the failure
 // cases of the mission issue. Each asserts on the outcome the vehicle and the fruit end up in.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "runtime/mission_core.hpp"
@@ -114,13 +116,51 @@ TEST(SimMission, LowBatteryReturnsAndLands) {
 }
 
 TEST(SimMission, LostLocalizationHoversThenLands) {
+  // SLAM lost at 15 s, hovering at the observation pose: the LocalizationHealthy guard gives it
+  // its 1.5 s of grace (the estimate goes stale ~0.4 s after the last pose), meanwhile the
+  // vehicle holds where it was on the IMU alone; then SafeLanding lands it blind and disarms.
   MissionConfig c = baseConfig();
-  c.pose_outage_at_s = 15.0;  // SLAM lost after take-off
-  SimMission mission(c);
+  c.pose_outage_at_s = 15.0;
+  RunOptions o;
+  std::vector<MissionTelemetry> flight;  // truth and running leaf every 0.1 s
+  o.on_telemetry = [&flight](const MissionTelemetry& t) { flight.push_back(t); };
+  SimMission mission(c, o);
   const MissionReport r = mission.run();
   EXPECT_EQ(r.outcome, "FAILURE");
   EXPECT_EQ(mission.tree().rootBlackboard()->get<bool>("aborted"), true);
-  EXPECT_FALSE(r.outcome.rfind("crash", 0) == 0) << r.outcome;
+
+  auto landing = [](const MissionTelemetry& t) {
+    const std::string suffix = "/safe_landing/Land";
+    return t.active_leaf.size() >= suffix.size() &&
+           t.active_leaf.compare(t.active_leaf.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  double land_start = -1, held_off = 0;
+  Eigen::Vector3d at_loss = Eigen::Vector3d::Zero();
+  for (const MissionTelemetry& t : flight) {
+    if (t.sim_time_s <= c.pose_outage_at_s) at_loss = t.position_truth;
+    if (t.sim_time_s <= c.pose_outage_at_s || land_start >= 0) continue;
+    if (landing(t)) {
+      land_start = t.sim_time_s;
+    } else {
+      held_off = std::max(held_off, (t.position_truth - at_loss).norm());
+    }
+  }
+  // Hovered: landing began after the grace, and until then the vehicle stayed within 5 cm.
+  ASSERT_GT(land_start, 0) << "SafeLanding's Land never ran";
+  EXPECT_GE(land_start, c.pose_outage_at_s + 1.5);
+  EXPECT_LT(land_start, c.pose_outage_at_s + 3.0);
+  EXPECT_LT(held_off, 0.05);
+  // Landed: Land's success (touch-down) after it began, the flight time ending there, the
+  // airframe on its landing gear at rest below where it hovered, the motors stopped.
+  const double touchdown = mission.core().events().touchDown();
+  EXPECT_GT(touchdown, land_start);
+  EXPECT_LE(touchdown, r.sim_time_s);
+  EXPECT_NEAR(r.flight_time_s, touchdown - mission.core().events().takeOffStart(), 1e-9);
+  const services::VehicleState& g = mission.simulator().groundTruth();
+  EXPECT_TRUE(onTheGround(mission)) << g.pose.position.z();
+  EXPECT_LT(g.velocity.norm(), 0.05);
+  EXPECT_LT((g.pose.position - at_loss).head<2>().norm(), 0.10) << "came down where it hovered";
+  EXPECT_EQ(mission.core().phase(), services::FlightPhase::kDisarmed);
 }
 
 TEST(SimMission, SameSeedSameMission) {
