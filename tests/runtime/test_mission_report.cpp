@@ -295,7 +295,7 @@ TEST(AssembleReport, TheTruthDecidesDeliveredAndDroppedNotTheTreesBelief) {
   EXPECT_EQ(r.attempts[2].failure, "Grasp failed: jaw closed empty");
   // Over the truly delivered attempts only: (16 - 10 + 47 - 35) / 2; the dropped one's 15 s not.
   EXPECT_DOUBLE_EQ(r.time_per_fruit_s, 9.0);
-  EXPECT_DOUBLE_EQ(r.mission_time_per_fruit_s, 30.0);  // 60 s / 2 delivered
+  EXPECT_DOUBLE_EQ(r.mission_time_per_fruit_s, 25.0);  // 50 s of flight / 2 delivered
   // Instances: the first on apple 0 and the one 9 cm from apple 3 are real; the second on apple
   // 0, the one 11 cm from apple 5 and the stray are not. Judged where the apples hung at the
   // start (apple 0 ended in the basket, far from its instance).
@@ -360,7 +360,7 @@ TEST(AssembleReport, WithoutTruthTheReportIsTheOnboardView) {
     EXPECT_EQ(a.grasp, "");
   }
   EXPECT_DOUBLE_EQ(r.time_per_fruit_s, (6.0 + 15.0 + 12.0) / 3.0);
-  EXPECT_DOUBLE_EQ(r.mission_time_per_fruit_s, 20.0);
+  EXPECT_DOUBLE_EQ(r.mission_time_per_fruit_s, 50.0 / 3.0);  // flight time / delivered
   EXPECT_EQ(r.fruit_detected, 5);
   EXPECT_EQ(r.fruit_detected_real, 5);
   EXPECT_DOUBLE_EQ(r.energy_wh, 1.0);
