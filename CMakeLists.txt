@@ -22,6 +22,15 @@ set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Debian python3 (catkin)")
 option(DRONEBEE_BUILD_TESTS "Build the unit, conformance and integration tests" ON)
 option(DRONEBEE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(DRONEBEE_WITH_ROS "Build the ROS 1 layer (ros/) and its tests" ON)
+option(DRONEBEE_WERROR "Treat compiler warnings as errors (CI turns it on)" OFF)
+
+# Sanitizers for the whole build: "address,undefined" or "thread" (scripts/sanitize.sh uses a
+# build folder of its own for each).
+set(DRONEBEE_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined | thread | empty")
+if(DRONEBEE_SANITIZE)
+  add_compile_options(-fsanitize=${DRONEBEE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${DRONEBEE_SANITIZE})
+endif()
 
 # Coverage-guided fuzzing (tests/fuzz): every target is instrumented, the drivers link libFuzzer.
 option(DRONEBEE_FUZZ "Build libFuzzer targets (clang and libclang-rt-dev; instruments everything)" OFF)
@@ -34,7 +43,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DronebeeTargets)
 
 # ---- One folder, one library (see ARCHITECTURE.md); order follows the dependency arrows ------
-foreach(component bt_core services control estimation sim perception leaf_support conditions actions runtime experiments ros apps)
+foreach(component bt_core config services description control estimation sim perception leaf_support conditions actions runtime experiments ros apps)
   if(component STREQUAL "ros" AND NOT DRONEBEE_WITH_ROS)
     continue()
   endif()

@@ -15,4 +15,4 @@ dronebee_library(dronebee_control
     flight_controller.cpp
     gripper_judge.cpp
   PUBLIC_LIBS dronebee_services Eigen3::Eigen
-  PRIVATE_LIBS yaml-cpp)
+  PRIVATE_LIBS dronebee_config yaml-cpp)

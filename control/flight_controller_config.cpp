@@ -3,12 +3,12 @@
 #include <stdexcept>
 
 #include "services/so3.hpp"
-#include "services/yaml_config.hpp"
+#include "config/yaml_reader.hpp"
 
 namespace dronebee::control {
 namespace {
 
-void readAxis(const services::YamlConfig& yaml, const std::string& prefix, AxisGains& gains) {
+void readAxis(const config::YamlReader& yaml, const std::string& prefix, AxisGains& gains) {
   yaml.readInRange(prefix + ".kp", gains.kp, 0.0, 50.0);
   yaml.readInRange(prefix + ".kv", gains.kv, 0.0, 50.0);
   yaml.readInRange(prefix + ".max_velocity", gains.max_velocity, 0.0, 20.0);
@@ -22,7 +22,7 @@ const char* toString(ThrustLawKind kind) {
 }
 
 FlightControllerConfig loadFlightControllerConfig(const std::string& path) {
-  const services::YamlConfig yaml(path);
+  const config::YamlReader yaml(path);
   FlightControllerConfig c;
 
   std::string law = "tmaf";

@@ -23,6 +23,6 @@ dronebee_library(dronebee_estimation
     ${DRONEBEE_ESTIMATION_EKF_SOURCES}
     ${DRONEBEE_ESTIMATION_FRUIT_MAP_SOURCES}
   PUBLIC_LIBS dronebee_services Eigen3::Eigen
-  PRIVATE_LIBS yaml-cpp ${OCTOMAP_LIBRARIES})
+  PRIVATE_LIBS dronebee_config yaml-cpp ${OCTOMAP_LIBRARIES})
 # OctoMap's headers stay private: only rig_occupancy.cpp includes them.
 target_include_directories(dronebee_estimation SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

@@ -3,12 +3,12 @@
 #include <vector>
 
 #include "services/so3.hpp"
-#include "services/yaml_config.hpp"
+#include "config/yaml_reader.hpp"
 
 namespace dronebee::estimation {
 
 EkfConfig loadEkfConfig(const std::string& path) {
-  const services::YamlConfig yaml(path);
+  const config::YamlReader yaml(path);
   EkfConfig c;
   yaml.readInRange("imu.accel_noise_density", c.accel_noise_density, 0.0, 10.0);
   yaml.readInRange("imu.gyro_noise_density", c.gyro_noise_density, 0.0, 10.0);

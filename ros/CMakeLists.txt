@@ -89,7 +89,7 @@ set(NODE_PKG dronebee_ros)
 configure_file(launch/package.xml ${DRONEBEE_DEVEL}/share/${NODE_PKG}/package.xml COPYONLY)
 # Targets <node>_node (the library dronebee_sim has the plain name), executables <node>.
 # dronebee_mission is the onboard binary: it links the runtime, never the simulator.
-set(dronebee_mission_LIBS dronebee_runtime dronebee_runtime_sim)  # onboard geometry: until the description library
+set(dronebee_mission_LIBS dronebee_runtime)
 set(dronebee_sim_LIBS dronebee_runtime_sim)
 foreach(node dronebee_sim dronebee_mission)
   add_executable(${node}_node nodes/${node}_node.cpp nodes/node_config.cpp nodes/truth_msg.cpp)

@@ -6,10 +6,11 @@ dronebee_library(dronebee_runtime
     mission_config.cpp
     data_files.cpp
     mission_truth.cpp
+    onboard_geometry.cpp
     mission_report.cpp
     harvest_leaves.cpp
     mission_core.cpp
   PUBLIC_LIBS dronebee_bt dronebee_services
-  PRIVATE_LIBS dronebee_actions dronebee_conditions dronebee_control dronebee_estimation dronebee_perception yaml-cpp)
+  PRIVATE_LIBS dronebee_config dronebee_description dronebee_actions dronebee_conditions dronebee_control dronebee_estimation dronebee_perception yaml-cpp)
 
 add_subdirectory(sim)

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "runtime/data_files.hpp"
-#include "services/yaml_config.hpp"
+#include "config/yaml_reader.hpp"
 
 namespace dronebee::runtime {
 
@@ -25,7 +25,7 @@ std::string resolveConfigPath(const std::string& relative, const std::string& co
 }
 
 MissionConfig loadMissionConfig(const std::string& path) {
-  services::YamlConfig yaml(path);
+  config::YamlReader yaml(path);
   MissionConfig c;
   c.source = path;
   std::string vehicle = "configs/vehicle/drone_bee.yaml", world = "configs/worlds/nominal.yaml",

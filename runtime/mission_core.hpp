@@ -31,25 +31,10 @@
 #include "services/sensor_data.hpp"
 #include "services/service_call_logger.hpp"
 #include "runtime/mission_config.hpp"
+#include "runtime/onboard_geometry.hpp"
 #include "runtime/mission_report.hpp"
 
 namespace dronebee::runtime {
-
-/// What the onboard stack must know of the airframe and its sensors (from the vehicle and sensor
-/// description files, see onboardGeometryFromFiles()).
-struct OnboardGeometry {
-  services::CameraIntrinsics color_intrinsics;
-  Eigen::Vector3d camera_position_body = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond body_to_camera = Eigen::Quaterniond::Identity();
-  double depth_noise_coeff = 0.03;  // 1/m, sigma_z = coeff * z^2
-  Eigen::Vector3d jaw_center_body = Eigen::Vector3d(0.84, 0, 0);
-  double stroke_max = 0.10;  // m
-  double jaw_open_radius = 0.09;     // m, fingertip circle at stroke 0
-  double jaw_closed_radius = 0.012;  // m, at stroke_max
-};
-
-/// Reads the geometry from the vehicle and sensor YAML files of a mission configuration.
-OnboardGeometry onboardGeometryFromFiles(const std::string& vehicle_yaml, const std::string& sensors_yaml);
 
 /// The detector's boxes for one RGB image.
 struct DetectionSet {

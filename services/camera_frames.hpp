@@ -1,8 +1,8 @@
 #pragma once
 // Camera frames as the stack receives them: a stereo pair (grey, possibly captured with a skew
-// between the two cameras) and an RGB-D frame (colour, depth registered to it and, in simulation,
-// ground-truth labels). Plain buffers; see sensor_data.hpp.
-#include "services/ground_truth.hpp"
+// between the two cameras) and an RGB-D frame (colour and depth registered to it). What a drone's
+// cameras give, nothing more: the simulator's ground-truth labels travel apart
+// (sim::LabelledRgbdFrame), to experiments only. Plain buffers; see sensor_data.hpp.
 #include "services/sensor_data.hpp"
 
 namespace dronebee::services {
@@ -16,7 +16,6 @@ struct StereoFrame {
 struct RgbdFrame {
   Image color;         // channels = 3, RGB
   DepthImage depth;    // registered to color, metres, 0 = invalid
-  FrameLabels labels;  // ground truth (simulation only; empty on the drone)
 };
 
 }  // namespace dronebee::services

@@ -26,6 +26,5 @@ dronebee_library(dronebee_sim
     textures.cpp
     waypoint_pilot.cpp
     world.cpp
-    yaml_reader.cpp
-  PUBLIC_LIBS dronebee_services Eigen3::Eigen
-  PRIVATE_LIBS yaml-cpp ${OpenCV_LIBS})
+  PUBLIC_LIBS dronebee_services dronebee_description Eigen3::Eigen
+  PRIVATE_LIBS dronebee_config yaml-cpp ${OpenCV_LIBS})

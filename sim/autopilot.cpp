@@ -13,10 +13,10 @@ double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 }  // namespace
 
-Autopilot::Autopilot(const AutopilotParams& params, const Rotors& rotors,
+Autopilot::Autopilot(const description::AutopilotParams& params, const Rotors& rotors,
                      const Eigen::Matrix3d& nominal_inertia)
     : p_(params), rotors_(rotors), inertia_(nominal_inertia), duty_(rotors.count(), 0.0) {
-  const RotorParams& rp = rotors.params();
+  const description::RotorParams& rp = rotors.params();
   const std::size_t n = rotors.count();
   Eigen::MatrixXd a(4, n);
   for (std::size_t i = 0; i < n; ++i) {

@@ -14,14 +14,14 @@
 
 #include "services/attitude_command.hpp"
 #include "sim/rotors.hpp"
-#include "sim/vehicle_params.hpp"
+#include "description/vehicle_params.hpp"
 
 namespace dronebee::sim {
 
 class Autopilot {
  public:
   /// `nominal_inertia`: about the origin, the empty vehicle (the FC does not know the payload).
-  Autopilot(const AutopilotParams& params, const Rotors& rotors,
+  Autopilot(const description::AutopilotParams& params, const Rotors& rotors,
             const Eigen::Matrix3d& nominal_inertia);
 
   void setCommand(const services::AttitudeCommand& command);
@@ -34,7 +34,7 @@ class Autopilot {
   double thrustForPercent(double percent) const;
 
  private:
-  AutopilotParams p_;
+  description::AutopilotParams p_;
   const Rotors& rotors_;
   Eigen::Matrix3d inertia_;
   Eigen::MatrixXd allocation_inverse_;  // n x 4: [T, tau_x, tau_y, tau_z] -> rotor thrusts

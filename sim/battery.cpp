@@ -5,7 +5,7 @@
 
 namespace dronebee::sim {
 
-Battery::Battery(const BatteryParams& params) : p_(params), soc_(params.initial_soc) {
+Battery::Battery(const description::BatteryParams& params) : p_(params), soc_(params.initial_soc) {
   voltage_ = terminalVoltageAt(0.0);
 }
 

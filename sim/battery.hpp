@@ -3,13 +3,13 @@
 // and charge drawn by the electrical power of the rotors plus a constant avionics load. The
 // terminal voltage solves V = OCV - I R with I = P / V (constant-power load).
 #include "services/battery_state.hpp"
-#include "sim/vehicle_params.hpp"
+#include "description/vehicle_params.hpp"
 
 namespace dronebee::sim {
 
 class Battery {
  public:
-  explicit Battery(const BatteryParams& params);
+  explicit Battery(const description::BatteryParams& params);
 
   /// Draws `shaft_power` (W, all rotors) for dt seconds.
   void update(double dt, double shaft_power);
@@ -23,7 +23,7 @@ class Battery {
   services::BatteryState state(bt::Nanoseconds stamp) const;
 
  private:
-  BatteryParams p_;
+  description::BatteryParams p_;
   double soc_;
   double voltage_;
   double current_ = 0.0;

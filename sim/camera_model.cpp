@@ -2,7 +2,7 @@
 
 namespace dronebee::sim {
 
-CameraPose cameraPose(const services::Pose& body, const CameraParams& mount) {
+CameraPose cameraPose(const services::Pose& body, const description::CameraParams& mount) {
   CameraPose c;
   const Eigen::Matrix3d r_wb = body.orientation.toRotationMatrix();
   c.rotation = r_wb * mount.body_to_camera.conjugate().toRotationMatrix();

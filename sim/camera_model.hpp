@@ -6,7 +6,7 @@
 
 #include "services/geometry.hpp"
 #include "services/sensor_data.hpp"
-#include "sim/sensor_params.hpp"
+#include "description/sensor_params.hpp"
 
 namespace dronebee::sim {
 
@@ -19,7 +19,7 @@ struct CameraPose {
   }
 };
 
-CameraPose cameraPose(const services::Pose& body, const CameraParams& mount);
+CameraPose cameraPose(const services::Pose& body, const description::CameraParams& mount);
 
 /// Distorts normalised image coordinates (x/z, y/z) with k1, k2, p1, p2, k3.
 Eigen::Vector2d distortNormalised(const services::CameraIntrinsics& k, const Eigen::Vector2d& xy);

@@ -43,14 +43,14 @@ inline std::uint8_t toByte(const float* gamma, float linear, float noise) {
 }  // namespace
 
 struct CameraSensors::Channel {
-  CameraParams params;
+  description::CameraParams params;
   PinholeView canvas;
   bool distorted = false;
   std::vector<float> map_x, map_y;  // output pixel -> canvas pixel
   RenderBuffers buffers;
   PixelNoise noise;
 
-  Channel(const CameraParams& p, std::uint64_t seed, const char* stream)
+  Channel(const description::CameraParams& p, std::uint64_t seed, const char* stream)
       : params(p), noise(seed, stream) {
     const services::CameraIntrinsics& k = p.intrinsics;
     distorted = hasDistortion(k);
@@ -135,7 +135,7 @@ struct CameraSensors::Channel {
   }
 };
 
-CameraSensors::CameraSensors(const SensorParams& params, const World& world, std::uint64_t seed)
+CameraSensors::CameraSensors(const description::SensorParams& params, const World& world, std::uint64_t seed)
     : renderer_(std::make_unique<Renderer>(world, seed)),
       params_(params),
       world_(world),
@@ -181,7 +181,7 @@ services::Image CameraSensors::renderGrey(int camera_index, const services::Pose
   return img;
 }
 
-services::RgbdFrame CameraSensors::renderRgbd(const services::Pose& body, bt::Nanoseconds stamp,
+LabelledRgbdFrame CameraSensors::renderRgbd(const services::Pose& body, bt::Nanoseconds stamp,
                                               bool labels) {
   Channel& ch = *channels_[2];
   const CameraPose pose = cameraPose(body, ch.params);
@@ -189,7 +189,7 @@ services::RgbdFrame CameraSensors::renderRgbd(const services::Pose& body, bt::Na
                     partsAt(body, params_.rgbd.draw_vehicle));
   const int w = ch.params.intrinsics.width, h = ch.params.intrinsics.height;
   const std::size_t n = static_cast<std::size_t>(w * h);
-  services::RgbdFrame f;
+  LabelledRgbdFrame f;
   f.color.stamp = f.depth.stamp = f.labels.stamp = stamp;
   f.color.width = f.depth.width = w;
   f.color.height = f.depth.height = h;
@@ -285,7 +285,7 @@ const std::vector<PaintedBox>& CameraSensors::partsAt(const services::Pose& body
   return parts_world_;
 }
 
-std::vector<PaintedBox> vehicleParts(const GripperParams& jaw, double jaw_radius) {
+std::vector<PaintedBox> vehicleParts(const description::GripperParams& jaw, double jaw_radius) {
   std::vector<PaintedBox> parts;
   const Eigen::Vector3d c = jaw.jaw_center;
   const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();

@@ -9,23 +9,24 @@
 
 #include "services/camera_frames.hpp"
 #include "services/geometry.hpp"
+#include "sim/labelled_frame.hpp"
 #include "sim/random.hpp"
 #include "sim/renderer.hpp"
-#include "sim/sensor_params.hpp"
-#include "sim/vehicle_params.hpp"
+#include "description/sensor_params.hpp"
+#include "description/vehicle_params.hpp"
 #include "sim/world.hpp"
 
 namespace dronebee::sim {
 
 class CameraSensors {
  public:
-  CameraSensors(const SensorParams& params, const World& world, std::uint64_t seed);
+  CameraSensors(const description::SensorParams& params, const World& world, std::uint64_t seed);
   ~CameraSensors();
 
   /// One grey image from `mount` at the body pose (stereo cameras).
   services::Image renderGrey(int camera_index, const services::Pose& body, bt::Nanoseconds stamp);
   /// Colour + depth (+ labels) from the RGB-D camera at the body pose.
-  services::RgbdFrame renderRgbd(const services::Pose& body, bt::Nanoseconds stamp, bool labels);
+  LabelledRgbdFrame renderRgbd(const services::Pose& body, bt::Nanoseconds stamp, bool labels);
   /// Noise-free optical-axis depth (m) of the RGB-D camera, for tests (same geometry as frames).
   std::vector<float> renderTrueDepth(const services::Pose& body);
   /// The vehicle's own visible parts (arm, jaw) in the body frame; drawn by the cameras whose
@@ -37,7 +38,7 @@ class CameraSensors {
   const Renderer& renderer() const { return *renderer_; }
   std::unique_ptr<Renderer> renderer_;
   std::vector<std::unique_ptr<Channel>> channels_;  // 0 = cam0, 1 = cam1, 2 = RGB-D colour
-  SensorParams params_;
+  description::SensorParams params_;
   const World& world_;
   PixelNoise depth_noise_;
   std::vector<PaintedBox> vehicle_parts_;  // body frame
@@ -49,6 +50,6 @@ class CameraSensors {
 /// circle radius: a 25 mm square carbon tube along body x from the frame to the jaw hub, the hub,
 /// and three fingers (at 90, 210, 330 deg about the jaw axis) spanning the jaw's grasp length
 /// just outside the fingertip circle, each with a spoke back to the hub.
-std::vector<PaintedBox> vehicleParts(const GripperParams& jaw, double jaw_radius);
+std::vector<PaintedBox> vehicleParts(const description::GripperParams& jaw, double jaw_radius);
 
 }  // namespace dronebee::sim

@@ -42,14 +42,14 @@ std::string matrixYaml(const Eigen::Matrix4d& t) {
 }
 
 /// Camera -> body transform (EuRoC T_BS; our body frame is the IMU frame).
-Eigen::Matrix4d cameraToBody(const CameraParams& c) {
+Eigen::Matrix4d cameraToBody(const description::CameraParams& c) {
   Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
   t.topLeftCorner<3, 3>() = c.body_to_camera.conjugate().toRotationMatrix();
   t.topRightCorner<3, 1>() = c.position;
   return t;
 }
 
-void writeCameraYaml(const std::string& path, const std::string& comment, const CameraParams& c,
+void writeCameraYaml(const std::string& path, const std::string& comment, const description::CameraParams& c,
                      double rate) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot create file");
@@ -83,7 +83,7 @@ void writeDepthPreviewPng(const std::string& path, const services::DepthImage& d
   writePng(path, colour);
 }
 
-void writeLabelPreviewPng(const std::string& path, const services::RgbdFrame& frame) {
+void writeLabelPreviewPng(const std::string& path, const LabelledRgbdFrame& frame) {
   cv::Mat bgr = rgbToBgr(frame.color);
   for (const services::AppleBox& b : frame.labels.boxes) {
     const cv::Scalar colour = b.visible_fraction > 0.6 ? cv::Scalar(255, 255, 0) : cv::Scalar(0, 255, 255);
@@ -94,7 +94,7 @@ void writeLabelPreviewPng(const std::string& path, const services::RgbdFrame& fr
   writePng(path, bgr);
 }
 
-void writeOpenCvStereoCalibration(const std::string& path, const StereoParams& stereo) {
+void writeOpenCvStereoCalibration(const std::string& path, const description::StereoParams& stereo) {
   cv::FileStorage fs(path, cv::FileStorage::WRITE);
   if (!fs.isOpened()) throw std::runtime_error(path + ": cannot create file");
   auto k = [](const services::CameraIntrinsics& i) {
@@ -115,7 +115,7 @@ void writeOpenCvStereoCalibration(const std::string& path, const StereoParams& s
   fs << "R" << r << "T" << tr << "capture_skew_s" << stereo.skew;
 }
 
-EurocWriter::EurocWriter(const std::string& root, const SensorParams& sensors) : mav0_(root + "/mav0") {
+EurocWriter::EurocWriter(const std::string& root, const description::SensorParams& sensors) : mav0_(root + "/mav0") {
   for (const char* sub : {"cam0/data", "cam1/data", "imu0", "state_groundtruth_estimate0",
                           "rgbd0/color", "rgbd0/depth", "rgbd0/mask"}) {
     std::error_code ec;
@@ -129,7 +129,7 @@ EurocWriter::EurocWriter(const std::string& root, const SensorParams& sensors) :
   writeOpenCvStereoCalibration(mav0_ + "/stereo_calibration_opencv.yaml", sensors.stereo);
   {
     std::ofstream imu(mav0_ + "/imu0/sensor.yaml");
-    const ImuParams& p = sensors.imu;
+    const description::ImuParams& p = sensors.imu;
     imu << std::setprecision(9) << "%YAML:1.0\nsensor_type: imu\ncomment: Drone-Bee sim IMU (MPU-class)\n"
         << matrixYaml(Eigen::Matrix4d::Identity()) << "rate_hz: " << p.rate_hz
         << "\ngyroscope_noise_density: " << p.gyro_noise_density
@@ -184,7 +184,7 @@ void EurocWriter::addGroundTruth(const services::VehicleState& s, const Eigen::V
           << bg.y() << "," << bg.z() << "," << ba.x() << "," << ba.y() << "," << ba.z() << "\n";
 }
 
-void EurocWriter::addRgbd(const services::RgbdFrame& f) {
+void EurocWriter::addRgbd(const LabelledRgbdFrame& f) {
   const std::string name = stampName(f.color.stamp);
   writeColorPng(mav0_ + "/rgbd0/color/" + name, f.color);
   cv::Mat mm(f.depth.height, f.depth.width, CV_16UC1);

@@ -9,9 +9,10 @@
 #include <string>
 
 #include "services/camera_frames.hpp"
+#include "sim/labelled_frame.hpp"
 #include "services/geometry.hpp"
 #include "services/sensor_data.hpp"
-#include "sim/sensor_params.hpp"
+#include "description/sensor_params.hpp"
 
 namespace dronebee::sim {
 
@@ -21,20 +22,20 @@ void writeColorPng(const std::string& path, const services::Image& image);
 /// Depth as a false-colour picture for people (near = red, far = blue, invalid = black).
 void writeDepthPreviewPng(const std::string& path, const services::DepthImage& depth, double max_depth);
 /// Colour image with the ground-truth boxes drawn on it.
-void writeLabelPreviewPng(const std::string& path, const services::RgbdFrame& frame);
+void writeLabelPreviewPng(const std::string& path, const LabelledRgbdFrame& frame);
 /// Stereo calibration in OpenCV FileStorage YAML (K1, D1, K2, D2, R, T, image size).
-void writeOpenCvStereoCalibration(const std::string& path, const StereoParams& stereo);
+void writeOpenCvStereoCalibration(const std::string& path, const description::StereoParams& stereo);
 
 class EurocWriter {
  public:
   /// Creates `root`/mav0/... and writes the calibration files.
-  EurocWriter(const std::string& root, const SensorParams& sensors);
+  EurocWriter(const std::string& root, const description::SensorParams& sensors);
   ~EurocWriter();
   void addStereo(const services::StereoFrame& frame);
   void addImu(const services::ImuSample& sample);
   void addGroundTruth(const services::VehicleState& state, const Eigen::Vector3d& gyro_bias,
                       const Eigen::Vector3d& accel_bias);
-  void addRgbd(const services::RgbdFrame& frame);
+  void addRgbd(const LabelledRgbdFrame& frame);
   int stereoCount() const { return stereo_count_; }
   int rgbdCount() const { return rgbd_count_; }
 

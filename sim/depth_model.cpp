@@ -26,7 +26,7 @@ inline void largestJump(double z, const double zn[4], double& jump, double& othe
 }  // namespace
 
 std::vector<float> applyDepthNoise(const std::vector<float>& truth, int width, int height,
-                                   const DepthNoiseParams& p, PixelNoise& rng) {
+                                   const description::DepthNoiseParams& p, PixelNoise& rng) {
   std::vector<float> out(truth.size(), 0.0f);
   const float* t = truth.data();
   float* o = out.data();

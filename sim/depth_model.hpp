@@ -6,15 +6,15 @@
 #include <vector>
 
 #include "sim/random.hpp"
-#include "sim/sensor_params.hpp"
+#include "description/sensor_params.hpp"
 
 namespace dronebee::sim {
 
 /// sigma_z (m) of the model at depth z (m).
-inline double depthSigma(const DepthNoiseParams& p, double z) { return p.coeff * z * z; }
+inline double depthSigma(const description::DepthNoiseParams& p, double z) { return p.coeff * z * z; }
 
 /// `truth`: row-major optical-axis depth (m), +inf or <= 0 where nothing was hit.
 std::vector<float> applyDepthNoise(const std::vector<float>& truth, int width, int height,
-                                   const DepthNoiseParams& params, PixelNoise& noise);
+                                   const description::DepthNoiseParams& params, PixelNoise& noise);
 
 }  // namespace dronebee::sim

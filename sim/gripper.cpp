@@ -40,7 +40,7 @@ Eigen::Vector3d closestOnSecondSegment(const Eigen::Vector3d& p0, const Eigen::V
   return q0 + d2 * t;
 }
 
-Gripper::Gripper(const GripperParams& params, double detach_force, std::uint64_t seed)
+Gripper::Gripper(const description::GripperParams& params, double detach_force, std::uint64_t seed)
     : p_(params), detach_force_(detach_force), rng_(seed, "gripper") {}
 
 void Gripper::setTarget(double stroke) { target_ = std::clamp(stroke, 0.0, p_.stroke_max); }

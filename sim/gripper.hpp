@@ -19,7 +19,7 @@
 #include "services/gripper_feedback.hpp"
 #include "sim/random.hpp"
 #include "sim/rigid_body.hpp"
-#include "sim/vehicle_params.hpp"
+#include "description/vehicle_params.hpp"
 #include "sim/world.hpp"
 
 namespace dronebee::sim {
@@ -30,7 +30,7 @@ Eigen::Vector3d closestOnSecondSegment(const Eigen::Vector3d& p0, const Eigen::V
 
 class Gripper {
  public:
-  Gripper(const GripperParams& params, double detach_force, std::uint64_t seed);
+  Gripper(const description::GripperParams& params, double detach_force, std::uint64_t seed);
 
   void setTarget(double stroke);
   double target() const { return target_; }
@@ -57,7 +57,7 @@ class Gripper {
   void release(const BodyState& s, World& world);
   Eigen::Vector3d jawWorld(const BodyState& s) const;
 
-  GripperParams p_;
+  description::GripperParams p_;
   double detach_force_;
   Rng rng_;
   double stroke_ = 0.0;

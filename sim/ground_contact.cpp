@@ -4,7 +4,7 @@
 
 namespace dronebee::sim {
 
-Wrench groundWrench(const GroundContactParams& params, const BodyState& s) {
+Wrench groundWrench(const description::GroundContactParams& params, const BodyState& s) {
   Wrench out;
   const Eigen::Matrix3d r = s.orientation.toRotationMatrix();
   for (const Eigen::Vector3d& foot : params.feet) {
@@ -22,7 +22,7 @@ Wrench groundWrench(const GroundContactParams& params, const BodyState& s) {
   return out;
 }
 
-bool onGround(const GroundContactParams& params, const BodyState& s) {
+bool onGround(const description::GroundContactParams& params, const BodyState& s) {
   const Eigen::Matrix3d r = s.orientation.toRotationMatrix();
   for (const Eigen::Vector3d& foot : params.feet) {
     if ((s.position + r * foot).z() < 1e-3) return true;

@@ -2,14 +2,14 @@
 // Landing gear on the floor (z = 0): a spring-damper per foot, pushing only, with regularised
 // Coulomb friction (viscous below the friction cone, clipped to mu N).
 #include "sim/rigid_body.hpp"
-#include "sim/vehicle_params.hpp"
+#include "description/vehicle_params.hpp"
 
 namespace dronebee::sim {
 
 /// Wrench (body axes, about the origin) of the floor on the feet in state `s`.
-Wrench groundWrench(const GroundContactParams& params, const BodyState& s);
+Wrench groundWrench(const description::GroundContactParams& params, const BodyState& s);
 
 /// True when any foot touches the floor.
-bool onGround(const GroundContactParams& params, const BodyState& s);
+bool onGround(const description::GroundContactParams& params, const BodyState& s);
 
 }  // namespace dronebee::sim

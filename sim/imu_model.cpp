@@ -4,7 +4,7 @@
 
 namespace dronebee::sim {
 
-ImuModel::ImuModel(const ImuParams& params, std::size_t rotor_count, std::uint64_t seed)
+ImuModel::ImuModel(const description::ImuParams& params, std::size_t rotor_count, std::uint64_t seed)
     : p_(params), rng_(seed, "imu") {
   accel_bias_ = p_.accel_turn_on_bias * rng_.gaussian3();
   gyro_bias_ = p_.gyro_turn_on_bias * rng_.gaussian3();

@@ -10,13 +10,13 @@
 
 #include "services/sensor_data.hpp"
 #include "sim/random.hpp"
-#include "sim/sensor_params.hpp"
+#include "description/sensor_params.hpp"
 
 namespace dronebee::sim {
 
 class ImuModel {
  public:
-  ImuModel(const ImuParams& params, std::size_t rotor_count, std::uint64_t seed);
+  ImuModel(const description::ImuParams& params, std::size_t rotor_count, std::uint64_t seed);
 
   /// `rotor_phase` (rad) and `rotor_speed_ratio` (speed / max speed) describe the vibration source.
   services::ImuSample sample(bt::Nanoseconds stamp, const Eigen::Vector3d& specific_force,
@@ -27,7 +27,7 @@ class ImuModel {
   double period() const { return 1.0 / p_.rate_hz; }
 
  private:
-  ImuParams p_;
+  description::ImuParams p_;
   Rng rng_;
   Eigen::Vector3d accel_bias_;
   Eigen::Vector3d gyro_bias_;

@@ -8,8 +8,8 @@ Eigen::Matrix3d parallelAxis(const Eigen::Matrix3d& inertia_com, double mass,
          mass * (offset.squaredNorm() * Eigen::Matrix3d::Identity() - offset * offset.transpose());
 }
 
-RigidPart solidSphere(double mass, double radius, const Eigen::Vector3d& center) {
-  RigidPart p;
+description::RigidPart solidSphere(double mass, double radius, const Eigen::Vector3d& center) {
+  description::RigidPart p;
   p.name = "sphere";
   p.mass = mass;
   p.com = center;
@@ -17,10 +17,10 @@ RigidPart solidSphere(double mass, double radius, const Eigen::Vector3d& center)
   return p;
 }
 
-MassProperties combine(const std::vector<RigidPart>& parts) {
+MassProperties combine(const std::vector<description::RigidPart>& parts) {
   MassProperties out;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-  for (const RigidPart& p : parts) {
+  for (const description::RigidPart& p : parts) {
     out.mass += p.mass;
     moment += p.mass * p.com;
     out.inertia_origin += parallelAxis(p.inertia, p.mass, p.com);

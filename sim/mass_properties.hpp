@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "sim/vehicle_params.hpp"
+#include "description/vehicle_params.hpp"
 
 namespace dronebee::sim {
 
@@ -19,8 +19,8 @@ Eigen::Matrix3d parallelAxis(const Eigen::Matrix3d& inertia_com, double mass,
                              const Eigen::Vector3d& offset);
 
 /// A solid sphere (an apple) as a rigid part.
-RigidPart solidSphere(double mass, double radius, const Eigen::Vector3d& center);
+description::RigidPart solidSphere(double mass, double radius, const Eigen::Vector3d& center);
 
-MassProperties combine(const std::vector<RigidPart>& parts);
+MassProperties combine(const std::vector<description::RigidPart>& parts);
 
 }  // namespace dronebee::sim

@@ -5,7 +5,7 @@
 
 namespace dronebee::sim {
 
-SlamLikePoseSensor::SlamLikePoseSensor(const PoseSensorParams& params, std::uint64_t seed)
+SlamLikePoseSensor::SlamLikePoseSensor(const description::PoseSensorParams& params, std::uint64_t seed)
     : p_(params), rng_(seed, "pose_sensor") {}
 
 void SlamLikePoseSensor::capture(bt::Nanoseconds stamp, const services::Pose& truth) {

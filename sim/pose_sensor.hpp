@@ -10,13 +10,13 @@
 
 #include "services/geometry.hpp"
 #include "sim/random.hpp"
-#include "sim/sensor_params.hpp"
+#include "description/sensor_params.hpp"
 
 namespace dronebee::sim {
 
 class SlamLikePoseSensor {
  public:
-  SlamLikePoseSensor(const PoseSensorParams& params, std::uint64_t seed);
+  SlamLikePoseSensor(const description::PoseSensorParams& params, std::uint64_t seed);
 
   /// Captures the true pose at `stamp` (one call per capture time; see period()).
   void capture(bt::Nanoseconds stamp, const services::Pose& truth);
@@ -30,7 +30,7 @@ class SlamLikePoseSensor {
     bt::Nanoseconds deliver_at;
     services::PoseStamped pose;
   };
-  PoseSensorParams p_;
+  description::PoseSensorParams p_;
   Rng rng_;
   std::deque<Pending> pending_;
   Eigen::Vector3d drift_ = Eigen::Vector3d::Zero();

@@ -5,7 +5,7 @@
 
 namespace dronebee::sim {
 
-Rotors::Rotors(const RotorParams& params) : p_(params), speeds_(params.positions.size(), 0.0) {}
+Rotors::Rotors(const description::RotorParams& params) : p_(params), speeds_(params.positions.size(), 0.0) {}
 
 void Rotors::update(double dt, const std::vector<double>& duty, double voltage, bool armed) {
   const double up = 1.0 - std::exp(-dt / p_.tau_up);

@@ -8,13 +8,13 @@
 #include <Eigen/Core>
 
 #include "sim/rigid_body.hpp"
-#include "sim/vehicle_params.hpp"
+#include "description/vehicle_params.hpp"
 
 namespace dronebee::sim {
 
 class Rotors {
  public:
-  explicit Rotors(const RotorParams& params);
+  explicit Rotors(const description::RotorParams& params);
 
   std::size_t count() const { return speeds_.size(); }
   /// Advances the motor lag by dt towards the speeds set by `duty` (0..1 each) at `voltage`.
@@ -30,10 +30,10 @@ class Rotors {
   double maxThrust() const;
   /// Rotor speed that gives `thrust` N on one rotor.
   double speedForThrust(double thrust) const;
-  const RotorParams& params() const { return p_; }
+  const description::RotorParams& params() const { return p_; }
 
  private:
-  RotorParams p_;
+  description::RotorParams p_;
   std::vector<double> speeds_;
 };
 

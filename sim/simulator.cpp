@@ -9,6 +9,7 @@
 #include "sim/autopilot.hpp"
 #include "sim/battery.hpp"
 #include "sim/camera_sensors.hpp"
+#include "description/description_files.hpp"
 #include "sim/config_loader.hpp"
 #include "sim/dryden.hpp"
 #include "sim/gripper.hpp"
@@ -27,9 +28,9 @@ SimulatorConfig SimulatorConfig::fromFiles(const std::string& vehicle_yaml,
                                            const std::string& world_yaml,
                                            const std::string& sensors_yaml) {
   SimulatorConfig c;
-  c.vehicle = loadVehicleParams(vehicle_yaml);
+  c.vehicle = description::loadVehicleParams(vehicle_yaml);
   c.world = loadWorldParams(world_yaml);
-  c.sensors = loadSensorParams(sensors_yaml);
+  c.sensors = description::loadSensorParams(sensors_yaml);
   return c;
 }
 
@@ -135,7 +136,7 @@ struct Simulator::Impl {
   Wrench wrenchAt(const BodyState& s, const Eigen::Vector3d& f_ext_world) const {
     Wrench w = rotors.wrench(s, wind);
     const Eigen::Vector3d v_air = s.orientation.conjugate() * (s.velocity - wind);
-    const AeroParams& aero = config.vehicle.aero;
+    const description::AeroParams& aero = config.vehicle.aero;
     const Eigen::Vector3d drag = -0.5 * aero.air_density *
                                  aero.drag_area.cwiseProduct(v_air.cwiseAbs()).cwiseProduct(v_air);
     w.force += drag;  // at the origin (simplification: no aerodynamic moment)
@@ -148,7 +149,7 @@ struct Simulator::Impl {
   }
 
   void updateMass() {
-    std::vector<RigidPart> parts{config.vehicle.airframe, config.vehicle.gripper};
+    std::vector<description::RigidPart> parts{config.vehicle.airframe, config.vehicle.gripper};
     if (gripper.appleId() >= 0) {
       const Apple& a = world.apples()[static_cast<std::size_t>(gripper.appleId())];
       parts.push_back(solidSphere(a.mass, a.radius, gripper.appleOffset()));
@@ -159,7 +160,7 @@ struct Simulator::Impl {
 
   double hoverPercent() const {
     const double weight = body.massProperties().mass * kGravity;
-    const RotorParams& rp = config.vehicle.rotors;
+    const description::RotorParams& rp = config.vehicle.rotors;
     const double n = static_cast<double>(rotors.count());
     const double w_hover = rotors.speedForThrust(weight / n);
     const double shaft = n * rp.torque_coeff * w_hover * w_hover * w_hover;
@@ -335,7 +336,7 @@ struct Simulator::Impl {
   SensorClock imu_clock, pose_clock, gripper_clock, stereo_clock, rgbd_clock;
   bool stereo_on = false, rgbd_on = false;
   std::unique_ptr<CameraSensors> cameras;
-  std::optional<RigidPart> payload;  // attachPayload()
+  std::optional<description::RigidPart> payload;  // attachPayload()
   struct StickHold {
     int id;
     StickMotion motion;
@@ -345,7 +346,7 @@ struct Simulator::Impl {
   std::vector<services::ImuSample> imu_queue;
   std::vector<services::PoseStamped> pose_queue;
   std::vector<services::StereoFrame> stereo_queue;
-  std::vector<services::RgbdFrame> rgbd_queue;
+  std::vector<LabelledRgbdFrame> rgbd_queue;
   std::vector<services::GripperFeedback> gripper_queue;
 };
 
@@ -447,7 +448,7 @@ std::vector<T> drain(std::vector<T>& queue) {
 std::vector<services::ImuSample> Simulator::takeImu() { return drain(impl_->imu_queue); }
 std::vector<services::PoseStamped> Simulator::takePoses() { return drain(impl_->pose_queue); }
 std::vector<services::StereoFrame> Simulator::takeStereo() { return drain(impl_->stereo_queue); }
-std::vector<services::RgbdFrame> Simulator::takeRgbd() { return drain(impl_->rgbd_queue); }
+std::vector<LabelledRgbdFrame> Simulator::takeRgbd() { return drain(impl_->rgbd_queue); }
 std::vector<services::GripperFeedback> Simulator::takeGripperFeedback() {
   return drain(impl_->gripper_queue);
 }

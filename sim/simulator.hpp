@@ -38,9 +38,10 @@
 #include "services/gripper_feedback.hpp"
 #include "services/sensor_data.hpp"
 #include "sim/disturbances.hpp"
-#include "sim/sensor_params.hpp"
+#include "sim/labelled_frame.hpp"
+#include "description/sensor_params.hpp"
 #include "sim/stick_motion.hpp"
-#include "sim/vehicle_params.hpp"
+#include "description/vehicle_params.hpp"
 #include "sim/world_params.hpp"
 
 namespace dronebee::sim {
@@ -49,9 +50,9 @@ namespace dronebee::sim {
 constexpr bt::Nanoseconds kPhysicsStep = 1'000'000;
 
 struct SimulatorConfig {
-  VehicleParams vehicle;
+  description::VehicleParams vehicle;
   WorldParams world;
-  SensorParams sensors;
+  description::SensorParams sensors;
   bool enable_imu = true;
   bool enable_pose_sensor = true;
   bool enable_gripper_feedback = true;
@@ -62,7 +63,7 @@ struct SimulatorConfig {
   /// speed). Negative: start landed on the take-off point, disarmed.
   double start_height = -1.0;
 
-  /// Loads the three YAML files; throws ConfigError naming the file and the offending key.
+  /// Loads the three YAML files; throws config::ConfigError naming the file and the offending key.
   static SimulatorConfig fromFiles(const std::string& vehicle_yaml, const std::string& world_yaml,
                                    const std::string& sensors_yaml);
 };
@@ -144,10 +145,12 @@ class Simulator {
 
   // ---- Sensor outputs that became due (each call drains its queue) ------------------------------
   std::vector<services::ImuSample> takeImu();
-  /// The SLAM-like pose sensor (PoseSensorParams): stamp = capture time, delivered late.
+  /// The SLAM-like pose sensor (description::PoseSensorParams): stamp = capture time, delivered late.
   std::vector<services::PoseStamped> takePoses();
   std::vector<services::StereoFrame> takeStereo();
-  std::vector<services::RgbdFrame> takeRgbd();
+  /// RGB-D frames with their ground-truth labels (when enable_labels): slice to
+  /// services::RgbdFrame before anything onboard sees them.
+  std::vector<LabelledRgbdFrame> takeRgbd();
   std::vector<services::GripperFeedback> takeGripperFeedback();
   services::BatteryState battery() const;
 

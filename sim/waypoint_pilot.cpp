@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/config_loader.hpp"
-#include "sim/yaml_reader.hpp"
+#include "config/config_error.hpp"
+#include "config/yaml_reader.hpp"
 
 namespace dronebee::sim {
 
 Trajectory::Trajectory(std::vector<Waypoint> waypoints) : waypoints_(std::move(waypoints)) {
-  if (waypoints_.empty()) throw ConfigError("trajectory: no waypoints");
+  if (waypoints_.empty()) throw config::ConfigError("trajectory: no waypoints");
   std::stable_sort(waypoints_.begin(), waypoints_.end(),
                    [](const Waypoint& a, const Waypoint& b) { return a.t < b.t; });
 }
@@ -34,9 +34,9 @@ Trajectory Trajectory::load(const std::string& name, const WorldParams& w) {
                        at(14, stand, y, lo), at(19, stand, y, hi), at(27, stand, -y, hi),
                        at(32, stand, -y, lo), at(37, stand, 0, lo), at(1e6, stand, 0, lo)});
   }
-  YamlReader file(name);
+  config::YamlReader file(name);
   std::vector<Waypoint> wps;
-  for (const YamlReader::Section& s : file.root().list("waypoints")) {
+  for (const config::YamlReader::Section& s : file.root().list("waypoints")) {
     wps.push_back(Waypoint{s.number("t", 0.0, 1e6), s.vec3("position"), s.number("yaw_deg", 0.0) * M_PI / 180});
   }
   if (wps.empty()) file.root().fail("waypoints", "missing or empty (or use hover, approach, survey)");

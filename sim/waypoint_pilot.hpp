@@ -25,7 +25,7 @@ class Trajectory {
  public:
   explicit Trajectory(std::vector<Waypoint> waypoints);
   /// Built-in names: "hover", "approach", "survey"; otherwise a YAML file with
-  /// `waypoints: [{t: s, position: [x, y, z], yaw_deg: d}, ...]`. Throws ConfigError.
+  /// `waypoints: [{t: s, position: [x, y, z], yaw_deg: d}, ...]`. Throws config::ConfigError.
   static Trajectory load(const std::string& name_or_file, const WorldParams& world);
   void sample(double t, Eigen::Vector3d* p, Eigen::Vector3d* v, Eigen::Vector3d* a, double* yaw) const;
   double duration() const { return waypoints_.back().t; }

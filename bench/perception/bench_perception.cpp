@@ -12,7 +12,7 @@ namespace {
 using namespace dronebee;
 
 struct Scene {
-  services::RgbdFrame frame;
+  sim::LabelledRgbdFrame frame;
   perception::CameraMount mount;
   services::Pose body;
 };
@@ -32,7 +32,7 @@ const Scene& scene() {
       simulator.step(sim::kPhysicsStep);
     }
     out.frame = simulator.takeRgbd().back();
-    const sim::CameraParams& c = cfg.sensors.rgbd.color;
+    const description::CameraParams& c = cfg.sensors.rgbd.color;
     out.mount = {c.intrinsics, c.position, c.body_to_camera};
     out.body = v.pose;
     return out;

@@ -58,7 +58,7 @@ std::vector<services::Pose> views(const SimulatorConfig& c) {
 
 struct Frames {
   services::Image left, right;
-  services::RgbdFrame rgbd;
+  sim::LabelledRgbdFrame rgbd;
 };
 
 // Kept out of line so that callgrind can collect exactly the rendering (no hashing, no I/O).
@@ -78,7 +78,7 @@ std::uint64_t run(CameraSensors& cams, const std::vector<services::Pose>& poses,
       const Frames fr = renderViews(cams, poses[i]);
       const services::Image& l = fr.left;
       const services::Image& rr = fr.right;
-      const services::RgbdFrame& f = fr.rgbd;
+      const sim::LabelledRgbdFrame& f = fr.rgbd;
       h = fnv(l.data, h);
       h = fnv(rr.data, h);
       h = fnv(f.color.data, h);

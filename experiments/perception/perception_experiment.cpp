@@ -42,7 +42,7 @@ struct Row {
 };
 
 struct PendingFrame {
-  services::RgbdFrame frame;
+  sim::LabelledRgbdFrame frame;
   services::Pose truth_pose;
   Eigen::Vector3d velocity;
   std::vector<services::AppleTruth> apples;
@@ -64,7 +64,7 @@ PerceptionExperimentResult runPerceptionExperiment(const PerceptionExperimentOpt
   }
   sim::Simulator simulator(cfg, o.seed);
 
-  const sim::CameraParams& cam = cfg.sensors.rgbd.color;
+  const description::CameraParams& cam = cfg.sensors.rgbd.color;
   perception::CameraMount mount{cam.intrinsics, cam.position, cam.body_to_camera};
   perception::DepthCentroidParams dcp;
   dcp.depth_noise_coeff = std::max(cfg.sensors.rgbd.depth.coeff, 0.002);
@@ -95,7 +95,7 @@ PerceptionExperimentResult runPerceptionExperiment(const PerceptionExperimentOpt
   int frame_index = 0;
 
   auto processFrame = [&](const PendingFrame& pf) {
-    const services::RgbdFrame& f = pf.frame;
+    const sim::LabelledRgbdFrame& f = pf.frame;
     const bt::Nanoseconds stamp = f.color.stamp;
     // The pose the stack would have: the pose sensor's reading nearest in time, carried to the
     // frame's stamp with the vehicle's velocity (the EKF would do this), or the truth.

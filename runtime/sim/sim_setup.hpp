@@ -1,8 +1,7 @@
 #pragma once
-// How a mission configuration sets up the simulator and the onboard stack's view of it: the
-// simulator config with the scenario's overrides, and the onboard geometry from the same vehicle
-// and sensor descriptions (one source of truth for the jaw and the RGB-D camera). Used by
-// SimMission and by the dronebee_sim / dronebee_mission ROS nodes.
+// How a mission configuration sets up the simulator: its files with the scenario's overrides, and
+// the scenario's failure injection on the sensor link. Used by SimSide (SimMission and the
+// dronebee_sim ROS node).
 #include "runtime/mission_config.hpp"
 #include "runtime/mission_core.hpp"
 #include "sim/simulator.hpp"
@@ -22,6 +21,5 @@ struct LinkFaults {
 };
 LinkFaults linkFaultsAt(const MissionConfig& c, double now_s);
 
-OnboardGeometry onboardGeometry(const sim::VehicleParams& vehicle, const sim::SensorParams& sensors);
 
 }  // namespace dronebee::runtime

@@ -39,7 +39,8 @@ SensorBatch SimSide::takeSensors() {
   }
   b.gripper_feedback = simulator_->takeGripperFeedback();
   auto frames = simulator_->takeRgbd();  // rendered either way: the simulator's state stays the same
-  if (!faults.drop_frames) b.rgbd = std::move(frames);
+  if (!faults.drop_frames)
+    for (auto& f : frames) b.rgbd.push_back(std::move(static_cast<services::RgbdFrame&>(f)));  // no labels onboard
   b.battery = simulator_->battery();
   return b;
 }

@@ -34,9 +34,9 @@ struct RigScene {
     const sim::CameraPose cp = sim::cameraPose(body, config.sensors.rgbd.color);
     world.apples()[i].center = cp.position + cp.rotation * p_cam;
   }
-  services::RgbdFrame render() { return cameras->renderRgbd(body, 0, true); }
+  sim::LabelledRgbdFrame render() { return cameras->renderRgbd(body, 0, true); }
   CameraMount mount() const {
-    const sim::CameraParams& c = config.sensors.rgbd.color;
+    const description::CameraParams& c = config.sensors.rgbd.color;
     return {c.intrinsics, c.position, c.body_to_camera};
   }
 

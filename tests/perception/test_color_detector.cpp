@@ -67,7 +67,7 @@ TEST(ColorDetector, ManyApplesAllFound) {
 
 /// Paints artificial-leaf green over every pixel of `f` for which `covered(x, y)` holds.
 template <class Covered>
-void paintLeaf(services::RgbdFrame& f, Covered covered) {
+void paintLeaf(sim::LabelledRgbdFrame& f, Covered covered) {
   for (int y = 0; y < f.color.height; ++y) {
     for (int x = 0; x < f.color.width; ++x) {
       if (!covered(x, y)) continue;
@@ -103,7 +103,7 @@ TEST(ColorDetector, PartlyOccludedApplesAreFound) {
 }
 
 // The box of the pixels of apple `g` that are still apple-coloured after leaves were painted on.
-services::AppleBox visibleBox(const services::RgbdFrame& f, const services::AppleBox& g,
+services::AppleBox visibleBox(const sim::LabelledRgbdFrame& f, const services::AppleBox& g,
                               const std::function<bool(int, int)>& covered) {
   services::AppleBox v = g;
   v.x_min = v.y_min = 1 << 20;

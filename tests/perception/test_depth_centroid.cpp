@@ -14,10 +14,10 @@ namespace {
 
 // A synthetic RGB-D frame of one sphere (centre c, camera frame) in front of a wall at `wall` m:
 // exact ray-sphere depth, red skin, grey wall.
-services::RgbdFrame sphereFrame(const services::CameraIntrinsics& k, const Eigen::Vector3d& c,
+sim::LabelledRgbdFrame sphereFrame(const services::CameraIntrinsics& k, const Eigen::Vector3d& c,
                                 double r, double wall, double noise_coeff, std::mt19937* rng,
                                 services::FruitDetection* det) {
-  services::RgbdFrame f;
+  sim::LabelledRgbdFrame f;
   f.color.width = f.depth.width = k.width;
   f.color.height = f.depth.height = k.height;
   f.color.channels = 3;

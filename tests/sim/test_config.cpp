@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "config/config_error.hpp"
+#include "description/description_files.hpp"
 #include "sim/config_loader.hpp"
 #include "sim_test_util.hpp"
 
@@ -18,7 +20,7 @@ std::string writeTemp(const std::string& name, const std::string& text) {
 std::string errorOf(const std::function<void()>& f) {
   try {
     f();
-  } catch (const ConfigError& e) {
+  } catch (const config::ConfigError& e) {
     return e.what();
   }
   return "";

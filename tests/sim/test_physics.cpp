@@ -63,7 +63,7 @@ TEST(SimPhysics, FreeFallFollowsGravity) {
 TEST(SimPhysics, AppleAtTheJawPitchesWithTwoPointFourSevenNewtonMetres) {
   const SimulatorConfig c = defaultConfig();
   const MassProperties empty = combine({c.vehicle.airframe, c.vehicle.gripper});
-  const RigidPart apple = solidSphere(0.300, 0.04, Eigen::Vector3d(0.84, 0, 0));
+  const description::RigidPart apple = solidSphere(0.300, 0.04, Eigen::Vector3d(0.84, 0, 0));
   const MassProperties loaded = combine({c.vehicle.airframe, c.vehicle.gripper, apple});
   // Gravity torque about the origin is (sum m_i c_i) x g; only the apple's share changes.
   const Eigen::Vector3d g(0, 0, -kG);
@@ -164,7 +164,7 @@ TEST(SimPhysics, HalfChargedBatteryGivesVisiblyLessThrustForTheSameCommand) {
 
 TEST(SimPhysics, BatteryFollowsTheOcvCurveAndSagsUnderLoad) {
   const SimulatorConfig c = defaultConfig();
-  BatteryParams p = c.vehicle.battery;
+  description::BatteryParams p = c.vehicle.battery;
   Battery b(p);
   EXPECT_NEAR(b.openCircuitVoltage(), 6 * 4.20, 1e-9);
   b.setStateOfCharge(0.5);
@@ -178,7 +178,7 @@ TEST(SimPhysics, BatteryFollowsTheOcvCurveAndSagsUnderLoad) {
 }
 
 TEST(SimPhysics, RotorsLagWithSeparateUpAndDownConstants) {
-  RotorParams p = defaultConfig().vehicle.rotors;
+  description::RotorParams p = defaultConfig().vehicle.rotors;
   Rotors r(p);
   const std::vector<double> full(4, 1.0), none(4, 0.0);
   r.update(p.tau_up, full, p.reference_voltage, true);  // one time constant from rest

@@ -65,8 +65,8 @@ TEST(SimCamera, RenderedAppleLandsOnItsProjectionAndDisparityIsFocalTimesBaselin
   World world(cfg.world, 3);
   ASSERT_FALSE(world.apples().empty());
   Renderer renderer(world, 3);
-  const CameraParams& c0 = cfg.sensors.stereo.cam0;
-  const CameraParams& c1 = cfg.sensors.stereo.cam1;
+  const description::CameraParams& c0 = cfg.sensors.stereo.cam0;
+  const description::CameraParams& c1 = cfg.sensors.stereo.cam1;
   const double baseline = (c0.position - c1.position).norm();
   EXPECT_NEAR(baseline, 0.10, 1e-12);
   const services::CameraIntrinsics& k = c0.intrinsics;
@@ -106,7 +106,7 @@ TEST(SimCamera, DepthNoiseGrowsWithTheSquareOfDepthAsModelled) {
     body.orientation = Eigen::AngleAxisd(-pitch_down, Eigen::Vector3d::UnitY());
     const CameraPose cp = cameraPose(body, cfg.sensors.rgbd.color);
     body.position = Eigen::Vector3d(cfg.world.room.x_max - z - cp.position.x(), 1.0, 2.4);
-    const services::RgbdFrame f = cams.renderRgbd(body, 0, false);
+    const sim::LabelledRgbdFrame f = cams.renderRgbd(body, 0, false);
     double sum = 0, sq = 0;
     int n = 0;
     for (int y = 80; y < 160; ++y) {
@@ -127,7 +127,7 @@ TEST(SimCamera, DepthNoiseGrowsWithTheSquareOfDepthAsModelled) {
 }
 
 TEST(SimCamera, DepthTooNearOrTooFarIsInvalid) {
-  DepthNoiseParams p = defaultConfig().sensors.rgbd.depth;
+  description::DepthNoiseParams p = defaultConfig().sensors.rgbd.depth;
   PixelNoise rng(1, "t");
   const std::vector<float> truth = {0.1f, 0.2f, 5.0f, 9.0f};
   for (float d : applyDepthNoise(truth, 4, 1, p, rng)) EXPECT_EQ(d, 0.0f);
@@ -146,7 +146,7 @@ TEST(SimCamera, RgbdFramesCarryBoxesForTheApplesInView) {
   sim.step(bt::fromMillis(40));
   const auto frames = sim.takeRgbd();
   ASSERT_EQ(frames.size(), 1u);
-  const services::RgbdFrame& f = frames[0];
+  const sim::LabelledRgbdFrame& f = frames[0];
   EXPECT_EQ(f.color.width, 320);
   EXPECT_EQ(f.color.height, 240);
   EXPECT_EQ(f.labels.instance_mask.size(), 320u * 240u);
@@ -173,7 +173,7 @@ TEST(SimCamera, RgbdCameraSeesTheOwnArmAndJawWhenEnabled) {
     return m;
   };
   EXPECT_GT(nearest(cams.renderTrueDepth(body)), 1.5f);  // no parts set: nothing near
-  const GripperParams& jaw = cfg.vehicle.jaw;
+  const description::GripperParams& jaw = cfg.vehicle.jaw;
   cams.setVehicleParts(vehicleParts(jaw, jaw.jaw_open_radius));
   const std::vector<float> d = cams.renderTrueDepth(body);
   const int w = cfg.sensors.rgbd.color.intrinsics.width, h = cfg.sensors.rgbd.color.intrinsics.height;
@@ -193,7 +193,7 @@ TEST(SimCamera, RgbdCameraSeesTheOwnArmAndJawWhenEnabled) {
   EXPECT_GT(at, q.z() - jaw.finger_length);
   EXPECT_LT(at, q.z() + 0.02);
   // Labels never mark the vehicle as fruit, and the colour frame still renders.
-  const services::RgbdFrame f = cams.renderRgbd(body, 0, true);
+  const sim::LabelledRgbdFrame f = cams.renderRgbd(body, 0, true);
   EXPECT_TRUE(f.labels.boxes.empty());
   // Off in the config: not drawn.
   cfg.sensors.rgbd.draw_vehicle = false;

@@ -15,7 +15,7 @@ using testing::defaultConfig;
 using testing::run;
 
 TEST(SimImu, RatesStampsAndWhiteNoiseMatchTheParameters) {
-  ImuParams p = defaultConfig().sensors.imu;
+  description::ImuParams p = defaultConfig().sensors.imu;
   p.accel_random_walk = p.gyro_random_walk = 0.0;
   p.vibration_accel = p.vibration_gyro = 0.0;
   ImuModel imu(p, 4, 7);
@@ -56,7 +56,7 @@ TEST(SimImu, HoveringVehicleReadsGravityAt400Hz) {
 }
 
 TEST(SimPoseSensor, LateNoisyAndInOrderWithDropouts) {
-  PoseSensorParams p = defaultConfig().sensors.pose;
+  description::PoseSensorParams p = defaultConfig().sensors.pose;
   p.drift_random_walk = 0.0;
   p.dropout_rate = 0.5;
   SlamLikePoseSensor sensor(p, 11);
@@ -100,7 +100,7 @@ struct DriftSamples {
   std::vector<Eigen::Vector3d> at_25s, at_100s;
 };
 
-DriftSamples driftOverSeeds(const PoseSensorParams& p, double rate_hz, int seeds) {
+DriftSamples driftOverSeeds(const description::PoseSensorParams& p, double rate_hz, int seeds) {
   DriftSamples out;
   services::Pose still;
   const auto period = static_cast<bt::Nanoseconds>(1e9 / rate_hz + 0.5);
@@ -123,7 +123,7 @@ double perAxisSd(const std::vector<Eigen::Vector3d>& v) {
 }
 
 TEST(SimPoseSensor, DriftGrowsAsTheConfiguredRandomWalk) {
-  PoseSensorParams p = defaultConfig().sensors.pose;
+  description::PoseSensorParams p = defaultConfig().sensors.pose;
   p.drift_random_walk = 0.004;  // m/sqrt(s): twice the shipped value, so the test reads this one
   const DriftSamples s = driftOverSeeds(p, 30.0, 300);
   ASSERT_EQ(s.at_25s.size(), 300u);
@@ -150,13 +150,13 @@ TEST(SimPoseSensor, DriftGrowsAsTheConfiguredRandomWalk) {
 TEST(SimPoseSensor, DriftDoesNotDependOnTheCaptureRate) {
   // Each capture adds rw sqrt(dt) N(0, 1): at 10 Hz the steps are larger and fewer, the spread
   // after 100 s the same.
-  PoseSensorParams p = defaultConfig().sensors.pose;
+  description::PoseSensorParams p = defaultConfig().sensors.pose;
   p.drift_random_walk = 0.004;
   EXPECT_NEAR(perAxisSd(driftOverSeeds(p, 10.0, 300).at_100s), 0.04, 0.004);
 }
 
 TEST(SimPoseSensor, DeliveredPosesCarryTheDriftOfTheirCaptureAndNoneWhenOff) {
-  PoseSensorParams p = defaultConfig().sensors.pose;
+  description::PoseSensorParams p = defaultConfig().sensors.pose;
   p.drift_random_walk = 0.004;
   p.position_noise = 0.0;  // what is left between a pose and the truth is the drift
   p.dropout_rate = 0.0;

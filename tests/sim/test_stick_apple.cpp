@@ -72,7 +72,7 @@ TEST(SimStickApple, RejectsAnIdThatIsNotOnAStickAndABadSpec) {
 }
 
 // Pixel centroid of apple `id` in a frame's instance mask (label = id + 1).
-Eigen::Vector2d maskCentroid(const services::RgbdFrame& f, int id, int& pixels) {
+Eigen::Vector2d maskCentroid(const sim::LabelledRgbdFrame& f, int id, int& pixels) {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   pixels = 0;
   for (int v = 0; v < f.labels.height; ++v) {

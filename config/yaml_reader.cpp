@@ -1,14 +1,12 @@
-#include "sim/yaml_reader.hpp"
+#include "config/yaml_reader.hpp"
 
 #include <fstream>
 
-#include "sim/config_loader.hpp"
-
-namespace dronebee::sim {
+namespace dronebee::config {
 
 YamlReader::YamlReader(const std::string& path) : path_(path) {
   std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open file");
+  if (!in) throw ConfigError(path + ": cannot open the file");
   try {
     root_ = YAML::Load(in);
   } catch (const YAML::Exception& e) {
@@ -163,4 +161,31 @@ Eigen::Vector3d YamlReader::Section::vec3(const std::string& key,
   return has(key) ? vec3(key) : fallback;
 }
 
-}  // namespace dronebee::sim
+YAML::Node YamlReader::find(const std::string& dotted) const {
+  // A chain, not `node = node[key]`: yaml-cpp's Node::operator= writes through to the tree.
+  std::vector<YAML::Node> chain{root_};
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t end = dotted.find('.', begin);
+    const std::string key = dotted.substr(begin, end == std::string::npos ? end : end - begin);
+    const YAML::Node& parent = chain.back();
+    if (!parent.IsMap() || !parent[key]) return YAML::Node(YAML::NodeType::Undefined);
+    chain.push_back(parent[key]);
+    if (end == std::string::npos) return chain.back();
+    begin = end + 1;
+  }
+}
+
+void YamlReader::readInRange(const std::string& dotted, double& value, double lo, double hi) const {
+  read(dotted, value);
+  if (!(value >= lo && value <= hi))
+    fail(dotted, find(dotted),
+         "value " + std::to_string(value) + " outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
+
+void YamlReader::fail(const std::string& dotted, const YAML::Node& node, const std::string& why) const {
+  const int line = node.IsDefined() ? node.Mark().line + 1 : 0;
+  throw ConfigError(path_ + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + dotted + ": " + why);
+}
+
+}  // namespace dronebee::config

@@ -1,13 +1,19 @@
 #pragma once
-// Internal to sim/: typed, located access to a YAML file, so that every loader reports errors the
-// same way ("file:line: key: what is wrong"). Only sim/*.cpp include this (it pulls in yaml-cpp).
+// The one YAML reader of the project: typed, located access to a configuration file, so that
+// every loader (vehicle and sensor descriptions, worlds, controller, estimator, missions) reports
+// errors the same way ("file:line: key: what is wrong", as ConfigError). Two ways in: sections
+// with required keys and bounds (root().section("rotors").number("mass", 0, 10)), or dotted keys
+// that overwrite a default when present (read("tmaf.alpha", alpha)). Only .cpp files that load
+// configs include this (it pulls in yaml-cpp).
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
-namespace dronebee::sim {
+#include "config/config_error.hpp"
+
+namespace dronebee::config {
 
 class YamlReader {
  public:
@@ -48,9 +54,28 @@ class YamlReader {
   Section root() const { return Section(this, root_, ""); }
   const std::string& path() const { return path_; }
 
+  // ---- dotted keys ("tmaf.alpha"): optional values over defaults ----------------------------
+  /// The node at a dotted key, or an undefined node when absent.
+  YAML::Node find(const std::string& dotted) const;
+  /// Overwrites `value` with the key's value when present; a wrong type is an error.
+  template <typename T>
+  void read(const std::string& dotted, T& value) const {
+    const YAML::Node node = find(dotted);
+    if (!node.IsDefined()) return;
+    try {
+      value = node.as<T>();
+    } catch (const YAML::Exception&) {
+      fail(dotted, node, "cannot read the value as the expected type");
+    }
+  }
+  /// Like read(), and then the value must satisfy `lo <= value <= hi`.
+  void readInRange(const std::string& dotted, double& value, double lo, double hi) const;
+  /// Throws ConfigError located at `node` (or the file when it is undefined).
+  [[noreturn]] void fail(const std::string& dotted, const YAML::Node& node, const std::string& why) const;
+
  private:
   std::string path_;
   YAML::Node root_;
 };
 
-}  // namespace dronebee::sim
+}  // namespace dronebee::config

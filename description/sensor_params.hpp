@@ -9,7 +9,7 @@
 
 #include "services/sensor_data.hpp"
 
-namespace dronebee::sim {
+namespace dronebee::description {
 
 struct ImuParams {
   double rate_hz = 400.0;
@@ -81,4 +81,4 @@ struct SensorParams {
   RgbdParams rgbd;
 };
 
-}  // namespace dronebee::sim
+}  // namespace dronebee::description

@@ -1,5 +1,6 @@
 #pragma once
-// Parameters of the simulated Drone-Bee vehicle, one struct per physical part. Values come from
+// The Drone-Bee vehicle's description, one struct per physical part: what the simulator models
+// and what the onboard stack knows of its own airframe (the jaw). Values come from
 // configs/vehicle/*.yaml (each documented there with its source or marked as an assumption); the
 // defaults here only make a default-constructed struct well formed.
 #include <string>
@@ -7,7 +8,7 @@
 
 #include <Eigen/Core>
 
-namespace dronebee::sim {
+namespace dronebee::description {
 
 /// A rigid part of the vehicle: mass, centre of mass and inertia about its own CoM (body FLU).
 struct RigidPart {
@@ -102,4 +103,4 @@ struct VehicleParams {
   Eigen::Vector3d imu_position = Eigen::Vector3d::Zero();  // m, body
 };
 
-}  // namespace dronebee::sim
+}  // namespace dronebee::description
