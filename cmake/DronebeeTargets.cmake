@@ -3,6 +3,9 @@
 add_library(dronebee_warnings INTERFACE)
 target_compile_options(dronebee_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual)
+if(DRONEBEE_WERROR)
+  target_compile_options(dronebee_warnings INTERFACE -Werror)
+endif()
 
 # dronebee_library(NAME SOURCES ... [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
 # Includes are rooted at the repository: #include "bt_core/tree.hpp".

@@ -4,7 +4,9 @@
 # go to `dronebee run` (e.g. --seed 3, --world configs/worlds/crowded.yaml, --bag out.bag).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-"$ROOT/scripts/build.sh"
+# Only what the main job needs (the CLI and its libraries): the tests and benchmarks are built by
+# scripts/test.sh, so the first harvest does not wait for them.
+"$ROOT/scripts/build.sh" dronebee
 BUILD="${DRONEBEE_BUILD_DIR:-$ROOT/build}"
 cd "$ROOT"
 exec "$BUILD/dronebee" run "$@"

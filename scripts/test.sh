@@ -1,9 +1,23 @@
 #!/usr/bin/env bash
-# One command for all tests: installs, builds, then runs every CTest test (unit, conformance,
-# fuzz corpus, integration missions, ROS tests with their own master).
+# One command for all tests: installs, builds, then
+#   1. scripts/format.sh --check      every C++ file clang-formatted
+#      scripts/check_layers.py        no library depends upward (from CMake's target graph)
+#   2. every CTest test               unit, conformance, fuzz corpus, CLI, integration missions,
+#                                     ROS tests with their own master
+#   3. scripts/tidy.sh                clang-tidy on the libraries (cached per file)
+#   4. scripts/sanitize.sh            ASan+UBSan (unit, bt_core, ros labels) and TSan (recorder,
+#                                     live master) in build folders of their own
+# DRONEBEE_SKIP="tidy sanitize" leaves stages out while iterating locally; CI runs them all.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-"$ROOT/scripts/build.sh"
+SKIP=" ${DRONEBEE_SKIP:-} "
+stage() { echo "== test.sh: $* ($(date -u +%H:%M:%S))"; }
+"$ROOT/scripts/install_deps.sh"
+if [[ "$SKIP" != *" format "* ]]; then stage format; "$ROOT/scripts/format.sh" --check; fi
+stage build; "$ROOT/scripts/build.sh"
 BUILD="${DRONEBEE_BUILD_DIR:-$ROOT/build}"
-cd "$BUILD"
-ctest -j "${DRONEBEE_JOBS:-$(nproc)}" --output-on-failure --timeout 600
+stage layers; /usr/bin/python3 "$ROOT/scripts/check_layers.py" "$BUILD"
+stage ctest; (cd "$BUILD" && ctest -j "${DRONEBEE_JOBS:-$(nproc)}" --output-on-failure --timeout 600)
+if [[ "$SKIP" != *" tidy "* ]]; then stage tidy; "$ROOT/scripts/tidy.sh"; fi
+if [[ "$SKIP" != *" sanitize "* ]]; then stage sanitize; "$ROOT/scripts/sanitize.sh"; fi
+stage done
