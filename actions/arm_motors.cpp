@@ -15,6 +15,8 @@ bt::NodeStatus ArmMotors::update() {
   return srv().phase() != FlightPhase::kDisarmed ? bt::NodeStatus::SUCCESS : bt::NodeStatus::RUNNING;
 }
 
-void ArmMotors::makeSafe() { srv().disarm(); }
+void ArmMotors::makeSafe() {
+  srv().disarm();
+}
 
 }  // namespace dronebee::actions

@@ -22,16 +22,15 @@ std::optional<services::SetpointTolerance> Deliver::arrival() {
 
 std::optional<FlyToAction::Goal> Deliver::goal() {
   const auto spot = input<std::vector<double>>("spot");
-  if (spot && spot->size() != 3)
-    reject("spot must be x;y;z, got " + std::to_string(spot->size()) + " numbers");
+  if (spot && spot->size() != 3) reject("spot must be x;y;z, got " + std::to_string(spot->size()) + " numbers");
   const auto radius = spot && spot->size() == 3 ? input<double>("radius") : std::nullopt;
   const auto pose = radius ? vehiclePose() : std::nullopt;
   if (!pose) return std::nullopt;
   Eigen::Vector3d goal((*spot)[0], (*spot)[1], (*spot)[2]);
   const Eigen::Vector2d off = pose->position.head<2>() - goal.head<2>();
   if (*radius > 0.0) {  // the nearest point of the disc (where the vehicle is, when inside it)
-    goal.head<2>() = off.norm() > *radius ? (goal.head<2>() + *radius * off.normalized()).eval()
-                                          : pose->position.head<2>();
+    goal.head<2>() =
+        off.norm() > *radius ? (goal.head<2>() + *radius * off.normalized()).eval() : pose->position.head<2>();
   }
   return Goal{goal, services::yawOf(pose->orientation)};
 }

@@ -10,8 +10,7 @@ bt::NodeStatus Disarm::start() {
 }
 
 bt::NodeStatus Disarm::update() {
-  return srv().phase() == services::FlightPhase::kDisarmed ? bt::NodeStatus::SUCCESS
-                                                           : bt::NodeStatus::RUNNING;
+  return srv().phase() == services::FlightPhase::kDisarmed ? bt::NodeStatus::SUCCESS : bt::NodeStatus::RUNNING;
 }
 
 }  // namespace dronebee::actions

@@ -3,8 +3,7 @@
 namespace dronebee::actions {
 
 bt::PortsList FlyToAction::flyToPorts(double tolerance, double timeout) {
-  return {bt::InputPort<double>("tolerance", tolerance, "arrival position tolerance [m]"),
-          timeoutPort(timeout)};
+  return {bt::InputPort<double>("tolerance", tolerance, "arrival position tolerance [m]"), timeoutPort(timeout)};
 }
 
 std::optional<services::SetpointTolerance> FlyToAction::arrival() {
@@ -30,7 +29,7 @@ bt::NodeStatus FlyToAction::command() {
   const auto g = tolerance ? goal() : std::nullopt;
   if (!g) {
     if (!waiting_for_pose_) return bt::NodeStatus::FAILURE;  // the reason is recorded
-    return bt::NodeStatus::RUNNING;  // retried on the next tick; the timeout bounds the wait
+    return bt::NodeStatus::RUNNING;                          // retried on the next tick; the timeout bounds the wait
   }
   goal_ = *g;
   tolerance_ = *tolerance;
@@ -55,6 +54,8 @@ bt::NodeStatus FlyToAction::update() {
   return bt::NodeStatus::SUCCESS;
 }
 
-void FlyToAction::makeSafe() { srv().holdPosition(); }
+void FlyToAction::makeSafe() {
+  srv().holdPosition();
+}
 
 }  // namespace dronebee::actions

@@ -16,6 +16,8 @@ bt::NodeStatus GripperAction::update() {
   return bt::NodeStatus::SUCCESS;
 }
 
-void GripperAction::makeSafe() { srv().freezeGripper(); }
+void GripperAction::makeSafe() {
+  srv().freezeGripper();
+}
 
 }  // namespace dronebee::actions

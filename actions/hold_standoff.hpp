@@ -6,15 +6,14 @@
 namespace dronebee::actions {
 
 /// Keeps the JAW centre `standoff` metres before apple `target` along the heading it started
-/// with (and `below` metres lower than the apple centre: 0 holds it level), for `duration` seconds, while the apple moves (the paper's servoing experiment: an apple
-/// on a stick moved in x, y and z in front of the hovering vehicle). Every tick it reads the
-/// target from perception (the colour track, or the instance map's estimate, which mapping keeps
-/// fusing from the detector while the track is lost), estimates the apple's velocity from
-/// successive sightings (the estimate's stamp advancing; low-pass filtered), extrapolates the
-/// estimate to now over its age plus `lead` (the lag of the instance map's static-point fusion
-/// behind a moving apple, which the leaf cannot see), and flies all three axes in position mode to the airframe
-/// position that puts the jaw at the goal, with the apple's velocity as feed-forward; yaw holds
-/// the starting heading. SUCCESS after `duration` (then it holds position). FAILURE when
+/// with (and `below` metres lower than the apple centre: 0 holds it level), for `duration` seconds, while the apple
+/// moves (the paper's servoing experiment: an apple on a stick moved in x, y and z in front of the hovering vehicle).
+/// Every tick it reads the target from perception (the colour track, or the instance map's estimate, which mapping
+/// keeps fusing from the detector while the track is lost), estimates the apple's velocity from successive sightings
+/// (the estimate's stamp advancing; low-pass filtered), extrapolates the estimate to now over its age plus `lead` (the
+/// lag of the instance map's static-point fusion behind a moving apple, which the leaf cannot see), and flies all three
+/// axes in position mode to the airframe position that puts the jaw at the goal, with the apple's velocity as
+/// feed-forward; yaw holds the starting heading. SUCCESS after `duration` (then it holds position). FAILURE when
 /// perception cannot track the id, when the target is gone (no track and no map estimate), or
 /// when the apple has not been seen (the estimate's stamp) for longer than `max_lost` (until then
 /// it coasts at its last velocity): it holds position. An instance map built for hanging apples
@@ -29,9 +28,8 @@ class HoldStandoff final : public LeafAction<HoldStandoff> {
   static constexpr const char* kDescription =
       "keep the jaw a standoff before a moving tracked apple for a while: position in x, y, z "
       "with the apple's velocity fed forward";
-  static constexpr leaf_support::ServiceSet kServices =
-      leaf_support::kNeedFlight | leaf_support::kNeedLocalization | leaf_support::kNeedPerception |
-      leaf_support::kNeedFruitMap;
+  static constexpr leaf_support::ServiceSet kServices = leaf_support::kNeedFlight | leaf_support::kNeedLocalization |
+                                                        leaf_support::kNeedPerception | leaf_support::kNeedFruitMap;
   /// Time constant of the low-pass on the apple's finite-difference velocity [s].
   static constexpr double kVelocityFilterTau = 0.3;
   /// Sightings further apart than this restart the velocity estimate [s] (at zero).

@@ -9,8 +9,7 @@ MarkTarget::MarkTarget(const std::string& name, bt::NodeConfig config, const ser
   const bt::PortBinding* b = binding("state");
   services::FruitState state;
   if (b && !b->entry && !services::fruitStateFromString(b->text, state))
-    throw std::runtime_error("state=\"" + b->text +
-                             "\" is not one of seen, targeted, grasped, failed, delivered");
+    throw std::runtime_error("state=\"" + b->text + "\" is not one of seen, targeted, grasped, failed, delivered");
 }
 
 bt::PortsList MarkTarget::providedPorts() {

@@ -2,7 +2,9 @@
 
 namespace dronebee::actions {
 
-void OpenGripper::command() { srv().openGripper(); }
+void OpenGripper::command() {
+  srv().openGripper();
+}
 
 std::optional<bool> OpenGripper::settled(const services::GripperStatus& status, std::string&) {
   if (status.state == services::GripState::kOpen) return true;

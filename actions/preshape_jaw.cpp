@@ -30,7 +30,9 @@ bt::NodeStatus PreshapeJaw::start() {
   return GripperAction::start();
 }
 
-void PreshapeJaw::command() { srv().setStroke(stroke_); }
+void PreshapeJaw::command() {
+  srv().setStroke(stroke_);
+}
 
 bool PreshapeJaw::jawNear(const services::FruitInstance& apple) {
   const services::Pose pose = srv().estimate().state.pose;

@@ -37,8 +37,8 @@ class PreshapeJaw final : public LeafAction<PreshapeJaw, GripperAction> {
 
   int target_ = -1;
   double min_distance_ = 0.0;  // m
-  double stroke_ = 0.0;       // m, commanded
-  double from_stroke_ = 0.0;  // m, where the jaw was when the leaf started
+  double stroke_ = 0.0;        // m, commanded
+  double from_stroke_ = 0.0;   // m, where the jaw was when the leaf started
 };
 
 }  // namespace dronebee::actions

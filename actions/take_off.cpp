@@ -3,8 +3,7 @@
 namespace dronebee::actions {
 
 bt::PortsList TakeOff::providedPorts() {
-  return {bt::InputPort<double>("altitude", 1.0, "target altitude above the take-off point [m]"),
-          timeoutPort(20.0)};
+  return {bt::InputPort<double>("altitude", 1.0, "target altitude above the take-off point [m]"), timeoutPort(20.0)};
 }
 
 bt::NodeStatus TakeOff::start() {
@@ -16,10 +15,11 @@ bt::NodeStatus TakeOff::start() {
 }
 
 bt::NodeStatus TakeOff::update() {
-  return srv().phase() == services::FlightPhase::kFlying ? bt::NodeStatus::SUCCESS
-                                                          : bt::NodeStatus::RUNNING;
+  return srv().phase() == services::FlightPhase::kFlying ? bt::NodeStatus::SUCCESS : bt::NodeStatus::RUNNING;
 }
 
-void TakeOff::makeSafe() { srv().holdPosition(); }
+void TakeOff::makeSafe() {
+  srv().holdPosition();
+}
 
 }  // namespace dronebee::actions

@@ -4,13 +4,12 @@
 
 namespace dronebee::actions {
 
-TimedAction::TimedAction(const std::string& name, bt::NodeConfig config,
-                         const services::MissionServices& services, leaf_support::ServiceSet needs)
+TimedAction::TimedAction(const std::string& name, bt::NodeConfig config, const services::MissionServices& services,
+                         leaf_support::ServiceSet needs)
     : bt::StatefulActionNode(name, std::move(config)), services_(services, *this, needs) {}
 
 bt::PortInfo TimedAction::timeoutPort(double default_seconds) {
-  return bt::InputPort<double>("timeout", default_seconds,
-                               "give up (vehicle left safe) after this long [s]");
+  return bt::InputPort<double>("timeout", default_seconds, "give up (vehicle left safe) after this long [s]");
 }
 
 bt::NodeStatus TimedAction::fail(std::string why) {
@@ -23,7 +22,9 @@ bt::NodeStatus TimedAction::failSafe(std::string why) {
   return fail(std::move(why));
 }
 
-double TimedAction::elapsed() const { return bt::toSeconds(now() - started_); }
+double TimedAction::elapsed() const {
+  return bt::toSeconds(now() - started_);
+}
 
 bt::NodeStatus TimedAction::onStart() {
   failure_.clear();
@@ -40,6 +41,8 @@ bt::NodeStatus TimedAction::onRunning() {
   return failSafe("timed out after " + leaf_support::formatNumber(timeout_) + " s");
 }
 
-void TimedAction::onHalted() { makeSafe(); }
+void TimedAction::onHalted() {
+  makeSafe();
+}
 
 }  // namespace dronebee::actions

@@ -27,8 +27,7 @@ namespace dronebee::actions {
 /// apple's far side.
 class VisualServo final : public LeafAction<VisualServo> {
  public:
-  static constexpr const char* kDescription =
-      "bring the jaw to the target apple: velocity in x, position in y and z";
+  static constexpr const char* kDescription = "bring the jaw to the target apple: velocity in x, position in y and z";
   static constexpr leaf_support::ServiceSet kServices =
       leaf_support::kNeedFlight | leaf_support::kNeedLocalization | leaf_support::kNeedPerception;
   /// Default slow-down gain of the x velocity near the goal [1/s] (port `gain`).

@@ -38,6 +38,5 @@ struct CommandRegistrar {
 #define DRONEBEE_CONCAT_INNER(a, b) a##b
 #define DRONEBEE_CONCAT(a, b) DRONEBEE_CONCAT_INNER(a, b)
 /// DRONEBEE_REGISTER_COMMAND(Command{{"tree", "validate"}, "check trees", &defineValidate});
-#define DRONEBEE_REGISTER_COMMAND(...)                                                   \
-  static const ::dronebee::apps::CommandRegistrar DRONEBEE_CONCAT(dronebee_command_, \
-                                                                  __LINE__)(__VA_ARGS__)
+#define DRONEBEE_REGISTER_COMMAND(...) \
+  static const ::dronebee::apps::CommandRegistrar DRONEBEE_CONCAT(dronebee_command_, __LINE__)(__VA_ARGS__)

@@ -8,8 +8,8 @@ namespace dronebee::apps {
 std::string findConfig(const std::string& given, const std::string& folder, const std::string& what) {
   if (auto found = runtime::tryFindDataFile(given)) return *found;
   auto candidates = runtime::dataFileCandidates(given);
-  const bool bare = given.find('/') == std::string::npos &&
-                    (given.size() < 5 || given.compare(given.size() - 5, 5, ".yaml") != 0);
+  const bool bare =
+      given.find('/') == std::string::npos && (given.size() < 5 || given.compare(given.size() - 5, 5, ".yaml") != 0);
   if (bare && !given.empty()) {
     const std::string by_name = "configs/" + folder + "/" + given + ".yaml";
     if (auto found = runtime::tryFindDataFile(by_name)) return *found;

@@ -16,15 +16,19 @@ namespace dronebee::apps {
 void addTrialListOptions(CLI::App& app, TrialListOptions& o, const std::string& trials_help) {
   app.add_option("--config", o.config, "the mission YAML every trial starts from");
   o.trials_given = app.add_option("--trials", o.trials, trials_help)->default_str("")->check(checks::count());
-  CLI::Option* campaign = app.add_flag("--campaign", o.campaign, "a seeded campaign over worlds, battery levels and wind, "
-                                                                 "instead of the paper's experiments");
+  CLI::Option* campaign = app.add_flag("--campaign", o.campaign,
+                                       "a seeded campaign over worlds, battery levels and wind, "
+                                       "instead of the paper's experiments");
   o.missions_given = app.add_option("--missions", o.missions, "missions in the campaign")->check(checks::count());
-  o.seed_base_given = app.add_option("--seed-base", o.seed_base, "the campaign's first seed (mission i flies seed-base + i)")
-                          ->check(checks::seed())
-                          ->needs(campaign);
+  o.seed_base_given =
+      app.add_option("--seed-base", o.seed_base, "the campaign's first seed (mission i flies seed-base + i)")
+          ->check(checks::seed())
+          ->needs(campaign);
 }
 
-bool TrialListOptions::named() const { return campaign || *trials_given || *missions_given || *seed_base_given; }
+bool TrialListOptions::named() const {
+  return campaign || *trials_given || *missions_given || *seed_base_given;
+}
 
 runtime::MissionConfig loadTrialBase(const TrialListOptions& o) {
   return runtime::loadMissionConfig(runtime::findDataFile(o.config));

@@ -37,9 +37,10 @@ std::string filesHelp() {
 void build(CommandTree& tree) {
   std::vector<Command> commands = commandRegistry();
   // By path: groups before their commands, and one order whatever the link order of the files.
-  std::stable_sort(commands.begin(), commands.end(), [](const Command& a, const Command& b) { return a.path < b.path; });
+  std::stable_sort(commands.begin(), commands.end(),
+                   [](const Command& a, const Command& b) { return a.path < b.path; });
   CLI::App& root = tree.root;
-  root.allow_extras();  // inherited: main.cpp reports what no option took, with the nearest name
+  root.allow_extras();            // inherited: main.cpp reports what no option took, with the nearest name
   root.require_subcommand(0, 1);  // one command; a later word is never read as a second one
   root.get_formatter()->column_width(36);
   root.option_defaults()->always_capture_default();  // --help shows each option's default
@@ -101,7 +102,8 @@ std::string describeUnknown(const CLI::App& app, const std::string& arg) {
   }
   if (has_subcommands) {
     std::vector<std::string> words;
-    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) words.push_back(sub->get_name());
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+      words.push_back(sub->get_name());
     std::string msg = name + ": unknown command '" + arg + "'";
     if (auto near = nearestName(arg, words)) msg += "; did you mean '" + *near + "'?";
     return msg;

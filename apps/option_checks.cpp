@@ -55,9 +55,13 @@ CLI::Validator wholeNumber(long long lo, long long hi) {
       bounds);
 }
 
-CLI::Validator count() { return wholeNumber(1); }
+CLI::Validator count() {
+  return wholeNumber(1);
+}
 
-CLI::Validator seed() { return wholeNumber(0); }
+CLI::Validator seed() {
+  return wholeNumber(0);
+}
 
 CLI::Validator number(double lo, double hi, bool lo_open, bool hi_open) {
   const std::string bounds = numberBounds(lo, hi, lo_open, hi_open);
@@ -71,11 +75,17 @@ CLI::Validator number(double lo, double hi, bool lo_open, bool hi_open) {
       bounds);
 }
 
-CLI::Validator positive() { return number(0, std::numeric_limits<double>::infinity(), true); }
+CLI::Validator positive() {
+  return number(0, std::numeric_limits<double>::infinity(), true);
+}
 
-CLI::Validator nonNegative() { return number(0, std::numeric_limits<double>::infinity()); }
+CLI::Validator nonNegative() {
+  return number(0, std::numeric_limits<double>::infinity());
+}
 
-CLI::Validator fraction() { return number(0, 1); }
+CLI::Validator fraction() {
+  return number(0, 1);
+}
 
 CLI::Validator oneOf(std::vector<std::string> names) {
   std::string list;

@@ -19,8 +19,8 @@ void Entry::touched(ScriptValue script_number) {
 }
 
 void Entry::throwTypeChange(const std::string& given) const {
-  throw RuntimeError("blackboard entry '" + key_ + "' has type " + type_->name +
-                     "; a value of type " + given + " cannot be stored in it");
+  throw RuntimeError("blackboard entry '" + key_ + "' has type " + type_->name + "; a value of type " + given +
+                     " cannot be stored in it");
 }
 
 void Entry::setFromText(std::string_view text) {
@@ -42,8 +42,8 @@ void Entry::setFromScript(const ScriptValue& v) {
     const bool same = (old.isNumber() && v.isNumber()) || (old.isBool() && v.isBool()) ||
                       (old.isString() && v.isString()) || old.empty();
     if (!same)
-      throw RuntimeError("script: variable '" + key_ + "' holds a " + old.typeName() +
-                         "; assigning a " + v.typeName() + " would change its type");
+      throw RuntimeError("script: variable '" + key_ + "' holds a " + old.typeName() + "; assigning a " + v.typeName() +
+                         " would change its type");
   }
   type_->fromScript(v, *holder_, owner_->context_ ? owner_->context_->enums : nullptr);
   touched();
@@ -69,8 +69,7 @@ ScriptValue Entry::toScript() const {
   if (!has_value_) return out;
   if (!script_number_.empty()) return script_number_;
   if (!type_->toScript(*holder_, out))
-    throw RuntimeError("blackboard entry '" + key_ + "' of type " + type_->name +
-                       " cannot be used in a script");
+    throw RuntimeError("blackboard entry '" + key_ + "' of type " + type_->name + " cannot be used in a script");
   return out;
 }
 
@@ -117,16 +116,18 @@ Entry& Blackboard::declare(std::string_view key, const TypeInfo& type, bool mate
     if (auto r = remaps_.find(k); r != remaps_.end()) return parent_->declare(r->second, type, materialize);
   }
   Entry* existing = nullptr;
-  if (auto it = entries_.find(k); it != entries_.end()) existing = it->second.get();
-  else if (parent_ && autoremap_) return parent_->declare(key, type, materialize);
+  if (auto it = entries_.find(k); it != entries_.end())
+    existing = it->second.get();
+  else if (parent_ && autoremap_)
+    return parent_->declare(key, type, materialize);
   if (!existing) {
     auto entry = std::make_unique<Entry>(k, type, this);
     existing = entry.get();
     entries_.emplace(k, std::move(entry));
   } else if (&existing->type() != &type && &type != &anyTypeInfo()) {
     if (&existing->type() != &anyTypeInfo())
-      throw RuntimeError("blackboard key '" + k + "' is used with type " + existing->type().name +
-                         " and with type " + type.name);
+      throw RuntimeError("blackboard key '" + k + "' is used with type " + existing->type().name + " and with type " +
+                         type.name);
     existing->retype(type);
   }
   if (materialize) existing->markExisting();

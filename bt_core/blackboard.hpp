@@ -47,9 +47,8 @@ class Entry {
   /// Pointer to the value when the entry holds exactly T, else null (no conversion).
   template <class T>
   const T* exact() const {
-    return (type_ == &typeInfoOf<T>() && has_value_)
-               ? &static_cast<const TypedHolder<T>*>(holder_.get())->value
-               : nullptr;
+    return (type_ == &typeInfoOf<T>() && has_value_) ? &static_cast<const TypedHolder<T>*>(holder_.get())->value
+                                                     : nullptr;
   }
   /// Reads the value as T, converting from text or script values where that is meaningful.
   /// Throws RuntimeError when unset or not convertible.
@@ -113,9 +112,7 @@ class Blackboard {
 
   /// Resolves a key through '@', local entries, remaps and autoremap. Null when absent.
   Entry* getEntry(std::string_view key);
-  const Entry* getEntry(std::string_view key) const {
-    return const_cast<Blackboard*>(this)->getEntry(key);
-  }
+  const Entry* getEntry(std::string_view key) const { return const_cast<Blackboard*>(this)->getEntry(key); }
   /// Finds or creates the entry a key resolves to. An "any" entry is retyped to a concrete type;
   /// two concrete types conflict (RuntimeError).
   /// `materialize` = false only for script pre-resolution (see Entry::exists()).
@@ -178,12 +175,10 @@ T Entry::get() const {
     return toText();
   } else {
     if (type_ == &typeInfoOf<std::string>())
-      return convertFromString<T>(static_cast<const TypedHolder<std::string>*>(holder_.get())->value,
-                                  enums);
+      return convertFromString<T>(static_cast<const TypedHolder<std::string>*>(holder_.get())->value, enums);
     if (type_ == &anyTypeInfo()) {
       TypedHolder<T> out;
-      typeInfoOf<T>().fromScript(static_cast<const TypedHolder<ScriptValue>*>(holder_.get())->value,
-                                 out, enums);
+      typeInfoOf<T>().fromScript(static_cast<const TypedHolder<ScriptValue>*>(holder_.get())->value, out, enums);
       return out.value;
     }
     if constexpr (detail::kScriptable<T>) {
@@ -194,8 +189,7 @@ T Entry::get() const {
         return out.value;
       }
     }
-    throw RuntimeError("blackboard entry '" + key_ + "' holds " + type_->name + ", not " +
-                       portTypeName<T>());
+    throw RuntimeError("blackboard entry '" + key_ + "' holds " + type_->name + ", not " + portTypeName<T>());
   }
 }
 

@@ -28,8 +28,8 @@ namespace dronebee::bt {
 
 namespace {
 template <class T>
-void add(BehaviorTreeFactory& f, const std::string& id, const std::string& description,
-         int min_children = -1, int max_children = -1) {
+void add(BehaviorTreeFactory& f, const std::string& id, const std::string& description, int min_children = -1,
+         int max_children = -1) {
   NodeManifest m;
   m.id = id;
   m.kind = T::kKind;

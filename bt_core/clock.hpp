@@ -16,8 +16,12 @@ constexpr Nanoseconds kNanosPerMilli = 1'000'000;
 constexpr Nanoseconds fromSeconds(double seconds) {
   return static_cast<Nanoseconds>(seconds * 1e9 + (seconds >= 0 ? 0.5 : -0.5));
 }
-constexpr Nanoseconds fromMillis(double millis) { return fromSeconds(millis * 1e-3); }
-constexpr double toSeconds(Nanoseconds ns) { return static_cast<double>(ns) * 1e-9; }
+constexpr Nanoseconds fromMillis(double millis) {
+  return fromSeconds(millis * 1e-3);
+}
+constexpr double toSeconds(Nanoseconds ns) {
+  return static_cast<double>(ns) * 1e-9;
+}
 
 class Clock {
  public:

@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <cstdlib>
 #include <deque>
-#include <memory>
 #include <limits>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -82,8 +82,7 @@ T convertFromStringDefault(std::string_view raw, const EnumTable* enums) {
     while (true) {
       const std::size_t end = text.find(';', start);
       out.push_back(convertFromString<typename T::value_type>(
-          text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start),
-          enums));
+          text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start), enums));
       if (end == std::string_view::npos) break;
       start = end + 1;
     }

@@ -10,10 +10,7 @@ namespace dronebee::bt {
 class BuildError : public std::runtime_error {
  public:
   BuildError(std::string file, int line, const std::string& message)
-      : std::runtime_error(format(file, line, message)),
-        file_(std::move(file)),
-        line_(line),
-        message_(message) {}
+      : std::runtime_error(format(file, line, message)), file_(std::move(file)), line_(line), message_(message) {}
   const std::string& file() const { return file_; }
   int line() const { return line_; }
   const std::string& message() const { return message_; }

@@ -15,8 +15,8 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
     row[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
       const std::size_t up = row[j];
-      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      const bool same =
+          std::tolower(static_cast<unsigned char>(a[i - 1])) == std::tolower(static_cast<unsigned char>(b[j - 1]));
       row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
       diag = up;
     }
@@ -51,8 +51,7 @@ void BehaviorTreeFactory::registerBuilder(NodeManifest manifest, NodeBuilder bui
       id, RegisteredNode{std::make_shared<const NodeManifest>(std::move(manifest)), std::move(builder)});
 }
 
-void BehaviorTreeFactory::registerSimpleAction(const std::string& id, SimpleActionNode::Function fn,
-                                               PortsList ports) {
+void BehaviorTreeFactory::registerSimpleAction(const std::string& id, SimpleActionNode::Function fn, PortsList ports) {
   NodeManifest m{id, NodeKind::Action, std::move(ports)};
   registerBuilder(std::move(m), [fn](const std::string& name, NodeConfig config) {
     return std::make_unique<SimpleActionNode>(name, std::move(config), fn);
@@ -67,7 +66,9 @@ void BehaviorTreeFactory::registerSimpleCondition(const std::string& id, SimpleC
   });
 }
 
-void BehaviorTreeFactory::unregisterNode(const std::string& id) { impl_->registered.erase(id); }
+void BehaviorTreeFactory::unregisterNode(const std::string& id) {
+  impl_->registered.erase(id);
+}
 
 void BehaviorTreeFactory::registerScriptingEnum(const std::string& name, std::int64_t value) {
   impl_->enums[name] = value;
@@ -93,7 +94,9 @@ std::string BehaviorTreeFactory::mainTreeId() const {
   throw RuntimeError("no main tree: set main_tree_to_execute or name the tree to create");
 }
 
-void BehaviorTreeFactory::clearRegisteredBehaviorTrees() { impl_->library.clear(); }
+void BehaviorTreeFactory::clearRegisteredBehaviorTrees() {
+  impl_->library.clear();
+}
 
 Tree BehaviorTreeFactory::createTree(const std::string& tree_id, Blackboard::Ptr root_blackboard) const {
   Tree tree;
@@ -118,9 +121,13 @@ void BehaviorTreeFactory::setClock(std::shared_ptr<const Clock> clock) {
   impl_->clock = std::move(clock);
 }
 
-void BehaviorTreeFactory::setMocks(std::shared_ptr<const MockSet> mocks) { impl_->mocks = std::move(mocks); }
+void BehaviorTreeFactory::setMocks(std::shared_ptr<const MockSet> mocks) {
+  impl_->mocks = std::move(mocks);
+}
 
-void BehaviorTreeFactory::allowUnimplementedNodes(bool allow) { impl_->allow_unimplemented = allow; }
+void BehaviorTreeFactory::allowUnimplementedNodes(bool allow) {
+  impl_->allow_unimplemented = allow;
+}
 
 std::vector<NodeManifest> BehaviorTreeFactory::manifests() const {
   std::vector<NodeManifest> out;
@@ -137,7 +144,9 @@ const NodeManifest* BehaviorTreeFactory::manifest(const std::string& id) const {
   return nullptr;
 }
 
-const EnumTable& BehaviorTreeFactory::enums() const { return impl_->enums; }
+const EnumTable& BehaviorTreeFactory::enums() const {
+  return impl_->enums;
+}
 
 std::vector<std::string> BehaviorTreeFactory::closestIds(const std::string& id) const {
   std::vector<std::string> names;

@@ -52,8 +52,7 @@ class BehaviorTreeFactory {
   }
   void registerBuilder(NodeManifest manifest, NodeBuilder builder);
   void registerSimpleAction(const std::string& id, SimpleActionNode::Function fn, PortsList ports = {});
-  void registerSimpleCondition(const std::string& id, SimpleConditionNode::Function fn,
-                               PortsList ports = {});
+  void registerSimpleCondition(const std::string& id, SimpleConditionNode::Function fn, PortsList ports = {});
   void unregisterNode(const std::string& id);
 
   /// Names usable in scripts and by enum-typed ports, e.g. registerScriptingEnum("RED", 0).
@@ -72,7 +71,9 @@ class BehaviorTreeFactory {
   void clearRegisteredBehaviorTrees();
 
   Tree createTree(const std::string& tree_id, Blackboard::Ptr root_blackboard = nullptr) const;
-  Tree createMainTree(Blackboard::Ptr root_blackboard = nullptr) const { return createTree(mainTreeId(), std::move(root_blackboard)); }
+  Tree createMainTree(Blackboard::Ptr root_blackboard = nullptr) const {
+    return createTree(mainTreeId(), std::move(root_blackboard));
+  }
   Tree createTreeFromText(const std::string& xml, Blackboard::Ptr root_blackboard = nullptr);
   Tree createTreeFromFile(const std::string& path, Blackboard::Ptr root_blackboard = nullptr);
 

@@ -37,9 +37,7 @@ class StatefulActionNode : public ActionNodeBase {
   virtual void onHalted() = 0;
 
  private:
-  NodeStatus tick() final {
-    return status() == NodeStatus::RUNNING ? onRunning() : onStart();
-  }
+  NodeStatus tick() final { return status() == NodeStatus::RUNNING ? onRunning() : onStart(); }
   void halt() final { onHalted(); }
 };
 

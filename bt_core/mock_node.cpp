@@ -11,8 +11,7 @@ MockNode::MockNode(std::string name, NodeConfig config, MockBehaviour behaviour)
   for (const auto& [port, text] : behaviour_.outputs) {
     const PortBinding* b = binding(port);
     if (!b || b->info->direction == PortDirection::Input)
-      throw RuntimeError("mock writes '" + port + "', which is not an output port of " +
-                         registrationId());
+      throw RuntimeError("mock writes '" + port + "', which is not an output port of " + registrationId());
   }
 }
 
@@ -35,17 +34,14 @@ NodeStatus MockNode::tick() {
   }
   ++ticks_in_activation_;
   if (first_tick_ < 0) first_tick_ = now();
-  if (behaviour_.switch_after >= 0 && now() - first_tick_ >= behaviour_.switch_after)
-    return complete(behaviour_.then);
+  if (behaviour_.switch_after >= 0 && now() - first_tick_ >= behaviour_.switch_after) return complete(behaviour_.then);
   if (!behaviour_.sequence.empty()) {
     const std::size_t i = std::min(sequence_index_, behaviour_.sequence.size() - 1);
     ++sequence_index_;
     return complete(behaviour_.sequence[i]);
   }
-  if (behaviour_.running_ticks > 0 && ticks_in_activation_ <= behaviour_.running_ticks)
-    return NodeStatus::RUNNING;
-  if (behaviour_.running_time > 0 && now() - activation_start_ < behaviour_.running_time)
-    return NodeStatus::RUNNING;
+  if (behaviour_.running_ticks > 0 && ticks_in_activation_ <= behaviour_.running_ticks) return NodeStatus::RUNNING;
+  if (behaviour_.running_time > 0 && now() - activation_start_ < behaviour_.running_time) return NodeStatus::RUNNING;
   return complete(behaviour_.status);
 }
 

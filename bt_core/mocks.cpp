@@ -65,9 +65,12 @@ MockSet MockSet::fromJson(const std::string& text, const std::string& origin) {
     MockRule rule;
     rule.origin = where;
     for (const auto& [key, value] : r.items()) {
-      if (key == "id" && value.is_string()) rule.id_glob = value.get<std::string>();
-      else if (key == "path" && value.is_string()) rule.path_glob = value.get<std::string>();
-      else if (key == "status") rule.behaviour.status = parseStatus(value, where);
+      if (key == "id" && value.is_string())
+        rule.id_glob = value.get<std::string>();
+      else if (key == "path" && value.is_string())
+        rule.path_glob = value.get<std::string>();
+      else if (key == "status")
+        rule.behaviour.status = parseStatus(value, where);
       else if (key == "sequence" && value.is_array()) {
         for (const auto& s : value) rule.behaviour.sequence.push_back(parseStatus(s, where));
         if (rule.behaviour.sequence.empty()) throw BuildError(where, 0, "\"sequence\" is empty");

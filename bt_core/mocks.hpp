@@ -47,7 +47,7 @@ struct MockRule {
   std::string id_glob;    // empty: not matched on ID
   std::string path_glob;  // empty: not matched on path
   MockBehaviour behaviour;
-  std::string origin;     // "file.json: mocks[2]", for messages
+  std::string origin;  // "file.json: mocks[2]", for messages
 };
 
 class MockSet {

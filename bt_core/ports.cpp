@@ -4,9 +4,12 @@ namespace dronebee::bt {
 
 const char* toString(PortDirection d) {
   switch (d) {
-    case PortDirection::Input: return "input";
-    case PortDirection::Output: return "output";
-    case PortDirection::InOut: return "inout";
+    case PortDirection::Input:
+      return "input";
+    case PortDirection::Output:
+      return "output";
+    case PortDirection::InOut:
+      return "inout";
   }
   return "?";
 }

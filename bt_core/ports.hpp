@@ -26,7 +26,7 @@ struct AnyValue {};
 struct PortInfo {
   std::string name;
   PortDirection direction = PortDirection::Input;
-  const TypeInfo* type = nullptr;  // null: any type
+  const TypeInfo* type = nullptr;           // null: any type
   std::optional<std::string> default_text;  // literal or "{key}"
   std::string description;
   bool required = false;
@@ -40,52 +40,74 @@ using PortsList = std::vector<PortInfo>;
 namespace detail {
 template <class T>
 const TypeInfo* portType() {
-  if constexpr (std::is_same_v<T, AnyTypeAllowed> || std::is_same_v<T, AnyValue>) return nullptr;
-  else return &typeInfoOf<T>();
+  if constexpr (std::is_same_v<T, AnyTypeAllowed> || std::is_same_v<T, AnyValue>)
+    return nullptr;
+  else
+    return &typeInfoOf<T>();
 }
 template <class T, class D>
 std::string defaultText(const D& value) {
-  if constexpr (std::is_convertible_v<D, std::string>) return std::string(value);
-  else return valueToText(static_cast<T>(value));
+  if constexpr (std::is_convertible_v<D, std::string>)
+    return std::string(value);
+  else
+    return valueToText(static_cast<T>(value));
 }
 }  // namespace detail
 
 template <class T = AnyTypeAllowed>
 PortInfo InputPort(std::string name, std::string description = {}) {
-  return {std::move(name), PortDirection::Input, detail::portType<T>(), std::nullopt,
-          std::move(description), true, std::is_same_v<T, AnyValue>};
+  return {std::move(name),
+          PortDirection::Input,
+          detail::portType<T>(),
+          std::nullopt,
+          std::move(description),
+          true,
+          std::is_same_v<T, AnyValue>};
 }
 template <class T, class D>
 PortInfo InputPort(std::string name, const D& default_value, std::string description) {
-  return {std::move(name), PortDirection::Input, detail::portType<T>(),
-          detail::defaultText<T>(default_value), std::move(description), false,
+  return {std::move(name),
+          PortDirection::Input,
+          detail::portType<T>(),
+          detail::defaultText<T>(default_value),
+          std::move(description),
+          false,
           std::is_same_v<T, AnyValue>};
 }
 template <class T = AnyTypeAllowed>
 PortInfo OptionalInputPort(std::string name, std::string description = {}) {
-  return {std::move(name), PortDirection::Input, detail::portType<T>(), std::nullopt,
-          std::move(description), false, std::is_same_v<T, AnyValue>};
+  return {std::move(name), PortDirection::Input,       detail::portType<T>(), std::nullopt, std::move(description),
+          false,           std::is_same_v<T, AnyValue>};
 }
 template <class T = AnyTypeAllowed>
 PortInfo OutputPort(std::string name, std::string description = {}) {
-  return {std::move(name), PortDirection::Output, detail::portType<T>(), std::nullopt,
-          std::move(description), false, std::is_same_v<T, AnyValue>};
+  return {std::move(name), PortDirection::Output,      detail::portType<T>(), std::nullopt, std::move(description),
+          false,           std::is_same_v<T, AnyValue>};
 }
 /// An output with a default key, e.g. OutputPort<int>("count", "{apple_count}", "...").
 template <class T>
 PortInfo OutputPort(std::string name, std::string default_key, std::string description) {
-  return {std::move(name), PortDirection::Output, detail::portType<T>(), std::move(default_key),
-          std::move(description), false, std::is_same_v<T, AnyValue>};
+  return {std::move(name),
+          PortDirection::Output,
+          detail::portType<T>(),
+          std::move(default_key),
+          std::move(description),
+          false,
+          std::is_same_v<T, AnyValue>};
 }
 template <class T = AnyTypeAllowed>
 PortInfo BidirectionalPort(std::string name, std::string description = {}) {
-  return {std::move(name), PortDirection::InOut, detail::portType<T>(), std::nullopt,
-          std::move(description), false, std::is_same_v<T, AnyValue>};
+  return {std::move(name), PortDirection::InOut,       detail::portType<T>(), std::nullopt, std::move(description),
+          false,           std::is_same_v<T, AnyValue>};
 }
 template <class T, class D>
 PortInfo BidirectionalPort(std::string name, const D& default_value, std::string description) {
-  return {std::move(name), PortDirection::InOut, detail::portType<T>(),
-          detail::defaultText<T>(default_value), std::move(description), false,
+  return {std::move(name),
+          PortDirection::InOut,
+          detail::portType<T>(),
+          detail::defaultText<T>(default_value),
+          std::move(description),
+          false,
           std::is_same_v<T, AnyValue>};
 }
 

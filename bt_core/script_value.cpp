@@ -24,25 +24,34 @@ ScriptValue ScriptValue::fromText(std::string_view text) {
 
 const char* ScriptValue::typeName() const {
   switch (v_.index()) {
-    case 1: return "bool";
-    case 2: return "int";
-    case 3: return "real";
-    case 4: return "string";
-    default: return "empty";
+    case 1:
+      return "bool";
+    case 2:
+      return "int";
+    case 3:
+      return "real";
+    case 4:
+      return "string";
+    default:
+      return "empty";
   }
 }
 
 std::string ScriptValue::toText() const {
   switch (v_.index()) {
-    case 1: return asBool() ? "true" : "false";
-    case 2: return std::to_string(asInt());
+    case 1:
+      return asBool() ? "true" : "false";
+    case 2:
+      return std::to_string(asInt());
     case 3: {
       char buf[32];
       std::snprintf(buf, sizeof buf, "%.17g", asReal());
       return buf;
     }
-    case 4: return asString();
-    default: return "";
+    case 4:
+      return asString();
+    default:
+      return "";
   }
 }
 

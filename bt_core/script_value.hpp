@@ -11,11 +11,11 @@ namespace dronebee::bt {
 class ScriptValue {
  public:
   ScriptValue() = default;
-  ScriptValue(bool b) : v_(b) {}                  // NOLINT: implicit by design
-  ScriptValue(std::int64_t i) : v_(i) {}          // NOLINT
-  ScriptValue(int i) : v_(std::int64_t{i}) {}     // NOLINT
-  ScriptValue(double d) : v_(d) {}                // NOLINT
-  ScriptValue(std::string s) : v_(std::move(s)) {}  // NOLINT
+  ScriptValue(bool b) : v_(b) {}                      // NOLINT: implicit by design
+  ScriptValue(std::int64_t i) : v_(i) {}              // NOLINT
+  ScriptValue(int i) : v_(std::int64_t{i}) {}         // NOLINT
+  ScriptValue(double d) : v_(d) {}                    // NOLINT
+  ScriptValue(std::string s) : v_(std::move(s)) {}    // NOLINT
   ScriptValue(const char* s) : v_(std::string(s)) {}  // NOLINT
 
   /// Reads XML text the way a user means it: "3" is an int, "0.5" a real, "true" a bool,

@@ -10,7 +10,9 @@ enum class NodeStatus : unsigned char { IDLE = 0, RUNNING = 1, SUCCESS = 2, FAIL
 constexpr bool isCompleted(NodeStatus s) {
   return s == NodeStatus::SUCCESS || s == NodeStatus::FAILURE;
 }
-constexpr bool isActive(NodeStatus s) { return s != NodeStatus::IDLE && s != NodeStatus::SKIPPED; }
+constexpr bool isActive(NodeStatus s) {
+  return s != NodeStatus::IDLE && s != NodeStatus::SKIPPED;
+}
 
 std::string_view toString(NodeStatus s);
 std::optional<NodeStatus> statusFromString(std::string_view text);

@@ -13,9 +13,13 @@ Tree::~Tree() {
   nodes_.clear();
 }
 
-NodeStatus Tree::tickOnce() { return tick(true); }
+NodeStatus Tree::tickOnce() {
+  return tick(true);
+}
 
-NodeStatus Tree::tickExactlyOnce() { return tick(false); }
+NodeStatus Tree::tickExactlyOnce() {
+  return tick(false);
+}
 
 NodeStatus Tree::tick(bool follow_wake_ups) {
   if (!root_) throw RuntimeError("Tree::tickOnce: the tree is empty");
@@ -54,7 +58,9 @@ std::vector<TreeNode*> Tree::findNodesById(std::string_view registration_id) con
   return out;
 }
 
-void Tree::addObserver(TreeObserver& observer) { context_->observers.push_back(&observer); }
+void Tree::addObserver(TreeObserver& observer) {
+  context_->observers.push_back(&observer);
+}
 
 void Tree::removeObserver(TreeObserver& observer) {
   auto& v = context_->observers;

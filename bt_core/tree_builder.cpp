@@ -130,12 +130,12 @@ void TreeBuilder::checkChildren(const XMLElement* element, const NodeManifest& m
   if (hi < 0) hi = m.kind == NodeKind::Control ? 1 << 30 : (m.kind == NodeKind::Decorator ? 1 : 0);
   const int n = childCount(element);
   if (n < lo || n > hi) {
-    std::string expect = lo == hi ? std::to_string(lo)
+    std::string expect = lo == hi          ? std::to_string(lo)
                          : hi >= (1 << 30) ? "at least " + std::to_string(lo)
                                            : std::to_string(lo) + " to " + std::to_string(hi);
     throw BuildError(where.file, where.line,
-                     std::string(toString(m.kind)) + " '" + m.id + "' must have " + expect +
-                         " child" + (expect == "1" ? "" : "ren") + ", has " + std::to_string(n));
+                     std::string(toString(m.kind)) + " '" + m.id + "' must have " + expect + " child" +
+                         (expect == "1" ? "" : "ren") + ", has " + std::to_string(n));
   }
 }
 
@@ -178,14 +178,15 @@ std::vector<PortBinding> TreeBuilder::bindPorts(const XMLElement* element, const
       b.entry = &declareKey(bb, k, p.type, user, where);
       if (p.direction == PortDirection::Input) {
         auto& use = key_uses_[b.entry];
-        if (use.first_reader.empty()) use.first_reader = user + " of '" + path + "' (" + where.file + ":" + std::to_string(where.line) + ")";
+        if (use.first_reader.empty())
+          use.first_reader = user + " of '" + path + "' (" + where.file + ":" + std::to_string(where.line) + ")";
       } else {
         key_uses_[b.entry].written = true;
       }
     } else if (p.direction == PortDirection::Output) {
-      throw BuildError(where.file, where.line,
-                       user + " is an output: give it a blackboard key such as {" + p.name +
-                           "}, not the literal '" + b.text + "'");
+      throw BuildError(
+          where.file, where.line,
+          user + " is an output: give it a blackboard key such as {" + p.name + "}, not the literal '" + b.text + "'");
     } else if (p.type) {
       // Parse literals now: a typo like altitude="1.o" fails before take-off, not in flight.
       try {
@@ -240,8 +241,9 @@ TreeNode* TreeBuilder::buildElement(const XMLElement* element, const std::string
   const MockRule* mock = factory_.mocks ? factory_.mocks->match(id, path) : nullptr;
   if (!mock && !builder && !factory_.allow_unimplemented)
     throw BuildError(file, where.line,
-                     "node '" + id + "' is declared in <TreeNodesModel> but has no implementation: "
-                     "register it, or substitute it with a mock");
+                     "node '" + id +
+                         "' is declared in <TreeNodesModel> but has no implementation: "
+                         "register it, or substitute it with a mock");
   if (!mock) checkChildren(element, *manifest, where);
 
   NodeConfig config;
@@ -258,9 +260,12 @@ TreeNode* TreeBuilder::buildElement(const XMLElement* element, const std::string
 
   TreeNode* node = nullptr;
   try {
-    if (mock) node = adopt(std::make_unique<MockNode>(name, std::move(config), mock->behaviour));
-    else if (builder) node = adopt((*builder)(name, std::move(config)));
-    else node = adopt(std::make_unique<UnimplementedNode>(name, std::move(config)));
+    if (mock)
+      node = adopt(std::make_unique<MockNode>(name, std::move(config), mock->behaviour));
+    else if (builder)
+      node = adopt((*builder)(name, std::move(config)));
+    else
+      node = adopt(std::make_unique<UnimplementedNode>(name, std::move(config)));
   } catch (const BuildError&) {
     throw;
   } catch (const std::exception& e) {
@@ -323,7 +328,8 @@ TreeNode* TreeBuilder::buildSubTree(const XMLElement* element, const std::string
   if (model) {
     for (const auto& p : model->ports) {
       if (values.count(p.name)) continue;
-      if (p.default_text) values[p.name] = *p.default_text;
+      if (p.default_text)
+        values[p.name] = *p.default_text;
       else if (p.required && !child_bb->autoRemap())
         throw BuildError(file, where.line,
                          "SubTree '" + id + "' at '" + path + "': required port '" + p.name +

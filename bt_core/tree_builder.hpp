@@ -20,18 +20,17 @@ class TreeBuilder {
     const std::string& file;  // outlives the build
     int line = 0;
   };
-  TreeNode* buildElement(const tinyxml2::XMLElement* element, const std::string& parent_path,
-                         const Blackboard::Ptr& bb, const std::string& file);
-  TreeNode* buildSubTree(const tinyxml2::XMLElement* element, const std::string& parent_path,
-                         const Blackboard::Ptr& bb, const std::string& file);
+  TreeNode* buildElement(const tinyxml2::XMLElement* element, const std::string& parent_path, const Blackboard::Ptr& bb,
+                         const std::string& file);
+  TreeNode* buildSubTree(const tinyxml2::XMLElement* element, const std::string& parent_path, const Blackboard::Ptr& bb,
+                         const std::string& file);
   /// Registered manifest + builder for an ID, or a mock/placeholder; throws for unknown IDs.
   std::vector<PortBinding> bindPorts(const tinyxml2::XMLElement* element, const NodeManifest& manifest,
-                                     const std::string& path, const Blackboard::Ptr& bb,
-                                     const Location& where);
+                                     const std::string& path, const Blackboard::Ptr& bb, const Location& where);
   void compileConditions(const tinyxml2::XMLElement* element, NodeConfig& config, const Location& where);
   void checkChildren(const tinyxml2::XMLElement* element, const NodeManifest& manifest, const Location& where);
-  Entry& declareKey(const Blackboard::Ptr& bb, const std::string& key, const TypeInfo* type,
-                    const std::string& user, const Location& where);
+  Entry& declareKey(const Blackboard::Ptr& bb, const std::string& key, const TypeInfo* type, const std::string& user,
+                    const Location& where);
   TreeNode* adopt(std::unique_ptr<TreeNode> node);
   std::uint16_t nextUid();
   void collectWarnings();

@@ -10,8 +10,7 @@ const PortInfo* NodeManifest::findPort(std::string_view port) const {
   return nullptr;
 }
 
-TreeNode::TreeNode(std::string name, NodeConfig config)
-    : name_(std::move(name)), config_(std::move(config)) {
+TreeNode::TreeNode(std::string name, NodeConfig config) : name_(std::move(name)), config_(std::move(config)) {
   if (const auto& c = config_.conditions) {
     for (const auto& s : c->pre) has_pre_ |= static_cast<bool>(s);
     for (const auto& s : c->post) has_post_ |= static_cast<bool>(s);
@@ -26,7 +25,9 @@ const PortBinding* TreeNode::binding(std::string_view port) const {
   return nullptr;
 }
 
-void TreeNode::runScript(const Script& script) { script.evaluate(); }
+void TreeNode::runScript(const Script& script) {
+  script.evaluate();
+}
 
 bool TreeNode::checkPreConditions(NodeStatus& out) {
   auto script = [this](PreCondition c) -> const Script* {
@@ -63,8 +64,10 @@ void TreeNode::runPostConditions(NodeStatus s) {
   auto run = [this](PostCondition c) {
     if (const auto& script = config_.conditions->post[static_cast<std::size_t>(c)]) runScript(*script);
   };
-  if (s == NodeStatus::SUCCESS) run(PostCondition::OnSuccess);
-  else if (s == NodeStatus::FAILURE) run(PostCondition::OnFailure);
+  if (s == NodeStatus::SUCCESS)
+    run(PostCondition::OnSuccess);
+  else if (s == NodeStatus::FAILURE)
+    run(PostCondition::OnFailure);
   if (isCompleted(s)) run(PostCondition::Post);
 }
 
@@ -82,8 +85,7 @@ NodeStatus TreeNode::executeTick() {
   } catch (...) {
     rethrowWithPath();
   }
-  if (result == NodeStatus::IDLE)
-    throw NodeError(path(), "tick() returned IDLE, which is not a result");
+  if (result == NodeStatus::IDLE) throw NodeError(path(), "tick() returned IDLE, which is not a result");
   // SKIPPED is reported to the parent, while the node itself stays IDLE.
   setStatus(result == NodeStatus::SKIPPED ? NodeStatus::IDLE : result);
   return result;
@@ -94,8 +96,7 @@ void TreeNode::haltNode() {
     try {
       halt();
       if (has_post_)
-        if (const auto& s = config_.conditions->post[static_cast<std::size_t>(PostCondition::OnHalted)])
-          runScript(*s);
+        if (const auto& s = config_.conditions->post[static_cast<std::size_t>(PostCondition::OnHalted)]) runScript(*s);
     } catch (const NodeError&) {
       throw;
     } catch (...) {
@@ -106,8 +107,7 @@ void TreeNode::haltNode() {
 }
 
 void TreeNode::notify(NodeStatus previous, NodeStatus current) {
-  const StatusChange change{config_.context->tick_time, config_.context->tick_count, *this,
-                            previous, current};
+  const StatusChange change{config_.context->tick_time, config_.context->tick_count, *this, previous, current};
   for (TreeObserver* o : config_.context->observers) o->onStatusChange(change);
 }
 

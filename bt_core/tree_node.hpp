@@ -169,12 +169,11 @@ Expected<T> TreeNode::getInput(std::string_view port) const {
     if (b->entry) {
       if (const T* v = b->entry->exact<T>()) return *v;
       if (!b->entry->hasValue())
-        return Expected<T>::failure(path() + ": port '" + b->name + "' reads {" +
-                                    b->entry->key() + "}, which has no value yet");
+        return Expected<T>::failure(path() + ": port '" + b->name + "' reads {" + b->entry->key() +
+                                    "}, which has no value yet");
       return b->entry->get<T>();
     }
-    if (b->literal && b->literal_type == &typeInfoOf<T>())
-      return static_cast<const TypedHolder<T>&>(*b->literal).value;
+    if (b->literal && b->literal_type == &typeInfoOf<T>()) return static_cast<const TypedHolder<T>&>(*b->literal).value;
     if (!b->literal && b->text.empty() && !b->info->default_text)
       return Expected<T>::failure(path() + ": port '" + b->name + "' is not set");
     return convertFromString<T>(b->text, &config_.context->enums);
@@ -187,8 +186,7 @@ template <class T>
 Result TreeNode::setOutput(std::string_view port, const T& value) {
   const PortBinding* b = binding(port);
   if (!b) return Result::failure(path() + ": no port named '" + std::string(port) + "'");
-  if (!b->entry)
-    return Result::failure(path() + ": output port '" + b->name + "' is not bound to a key");
+  if (!b->entry) return Result::failure(path() + ": output port '" + b->name + "' is not bound to a key");
   try {
     b->entry->set<T>(value);
   } catch (const std::exception& e) {

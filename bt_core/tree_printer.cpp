@@ -13,8 +13,7 @@ void printNode(const TreeNode& node, int depth, std::ostream& out, bool with_sta
     out << " " << b.name << "=" << b.text;
   }
   if (auto* sub = dynamic_cast<const SubTreeNode*>(&node)) {
-    for (const auto& [child, parent] : sub->subtreeBlackboard()->remaps())
-      out << " " << child << "={" << parent << "}";
+    for (const auto& [child, parent] : sub->subtreeBlackboard()->remaps()) out << " " << child << "={" << parent << "}";
     if (sub->subtreeBlackboard()->autoRemap()) out << " _autoremap=true";
   }
   out << "  (" << toString(node.kind()) << ", uid " << node.uid() << ")";

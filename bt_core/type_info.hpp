@@ -47,21 +47,30 @@ std::string btcppTypeName(std::type_index type);
 
 template <class T>
 std::string portTypeName() {
-  if constexpr (std::is_same_v<T, std::string>) return "std::string";
-  else return demangle(typeid(T).name());
+  if constexpr (std::is_same_v<T, std::string>)
+    return "std::string";
+  else
+    return demangle(typeid(T).name());
 }
 
 namespace detail {
 template <class T>
 bool toScriptImpl(const ValueHolder& h, ScriptValue& out) {
   const T& v = static_cast<const TypedHolder<T>&>(h).value;
-  if constexpr (std::is_same_v<T, bool>) out = v;
-  else if constexpr (std::is_same_v<T, std::string>) out = v;
-  else if constexpr (std::is_enum_v<T>) out = static_cast<std::int64_t>(v);
-  else if constexpr (std::is_integral_v<T>) out = static_cast<std::int64_t>(v);
-  else if constexpr (std::is_floating_point_v<T>) out = static_cast<double>(v);
-  else if constexpr (std::is_same_v<T, ScriptValue>) out = v;
-  else return false;
+  if constexpr (std::is_same_v<T, bool>)
+    out = v;
+  else if constexpr (std::is_same_v<T, std::string>)
+    out = v;
+  else if constexpr (std::is_enum_v<T>)
+    out = static_cast<std::int64_t>(v);
+  else if constexpr (std::is_integral_v<T>)
+    out = static_cast<std::int64_t>(v);
+  else if constexpr (std::is_floating_point_v<T>)
+    out = static_cast<double>(v);
+  else if constexpr (std::is_same_v<T, ScriptValue>)
+    out = v;
+  else
+    return false;
   return true;
 }
 
@@ -73,63 +82,75 @@ void fromScriptImpl(const ScriptValue& s, ValueHolder& h, const EnumTable* enums
   if constexpr (std::is_same_v<T, ScriptValue>) {
     v = s;
   } else if constexpr (std::is_same_v<T, bool>) {
-    if (s.isBool()) v = s.asBool();
-    else if (s.isInt() && (s.asInt() == 0 || s.asInt() == 1)) v = s.asInt() == 1;
-    else throwScriptType(s, "bool");
+    if (s.isBool())
+      v = s.asBool();
+    else if (s.isInt() && (s.asInt() == 0 || s.asInt() == 1))
+      v = s.asInt() == 1;
+    else
+      throwScriptType(s, "bool");
   } else if constexpr (std::is_same_v<T, std::string>) {
     if (!s.isString()) throwScriptType(s, "std::string");
     v = s.asString();
   } else if constexpr (std::is_enum_v<T> || std::is_integral_v<T>) {
-    if (s.isInt()) v = static_cast<T>(s.asInt());
+    if (s.isInt())
+      v = static_cast<T>(s.asInt());
     else if (s.isReal() && s.asReal() == static_cast<double>(static_cast<std::int64_t>(s.asReal())))
       v = static_cast<T>(static_cast<std::int64_t>(s.asReal()));
-    else if (s.isString()) v = convertFromString<T>(s.asString(), enums);
-    else throwScriptType(s, portTypeName<T>());
+    else if (s.isString())
+      v = convertFromString<T>(s.asString(), enums);
+    else
+      throwScriptType(s, portTypeName<T>());
   } else if constexpr (std::is_floating_point_v<T>) {
-    if (s.isNumber()) v = static_cast<T>(s.toDouble());
-    else if (s.isString()) v = convertFromString<T>(s.asString(), enums);
-    else throwScriptType(s, portTypeName<T>());
+    if (s.isNumber())
+      v = static_cast<T>(s.toDouble());
+    else if (s.isString())
+      v = convertFromString<T>(s.asString(), enums);
+    else
+      throwScriptType(s, portTypeName<T>());
   } else {
-    if (s.isString()) v = convertFromString<T>(s.asString(), enums);
-    else throwScriptType(s, portTypeName<T>());
+    if (s.isString())
+      v = convertFromString<T>(s.asString(), enums);
+    else
+      throwScriptType(s, portTypeName<T>());
   }
 }
 
 template <class T>
-constexpr bool kScriptable = std::is_arithmetic_v<T> || std::is_enum_v<T> ||
-                             std::is_same_v<T, std::string> || std::is_same_v<T, ScriptValue>;
+constexpr bool kScriptable =
+    std::is_arithmetic_v<T> || std::is_enum_v<T> || std::is_same_v<T, std::string> || std::is_same_v<T, ScriptValue>;
 }  // namespace detail
 
 template <class T>
 const TypeInfo& typeInfoOf() {
-  static const TypeInfo info{
-      std::is_same_v<T, ScriptValue> ? std::string("any") : portTypeName<T>(),
-      std::type_index(typeid(T)),
-      []() -> std::unique_ptr<ValueHolder> { return std::make_unique<TypedHolder<T>>(); },
-      [](std::string_view text, ValueHolder& out, const EnumTable* enums) {
-        if constexpr (std::is_same_v<T, ScriptValue>) {
-          static_cast<TypedHolder<T>&>(out).value = ScriptValue::fromText(text);
-        } else {
-          static_cast<TypedHolder<T>&>(out).value = convertFromString<T>(text, enums);
-        }
-      },
-      [](const ValueHolder& h) -> std::string {
-        if constexpr (std::is_same_v<T, ScriptValue>) {
-          return static_cast<const TypedHolder<T>&>(h).value.toText();
-        } else {
-          return valueToText(static_cast<const TypedHolder<T>&>(h).value);
-        }
-      },
-      [](const ValueHolder& from, ValueHolder& to) {
-        static_cast<TypedHolder<T>&>(to).value = static_cast<const TypedHolder<T>&>(from).value;
-      },
-      &detail::toScriptImpl<T>,
-      &detail::fromScriptImpl<T>,
-      detail::kScriptable<T>};
+  static const TypeInfo info{std::is_same_v<T, ScriptValue> ? std::string("any") : portTypeName<T>(),
+                             std::type_index(typeid(T)),
+                             []() -> std::unique_ptr<ValueHolder> { return std::make_unique<TypedHolder<T>>(); },
+                             [](std::string_view text, ValueHolder& out, const EnumTable* enums) {
+                               if constexpr (std::is_same_v<T, ScriptValue>) {
+                                 static_cast<TypedHolder<T>&>(out).value = ScriptValue::fromText(text);
+                               } else {
+                                 static_cast<TypedHolder<T>&>(out).value = convertFromString<T>(text, enums);
+                               }
+                             },
+                             [](const ValueHolder& h) -> std::string {
+                               if constexpr (std::is_same_v<T, ScriptValue>) {
+                                 return static_cast<const TypedHolder<T>&>(h).value.toText();
+                               } else {
+                                 return valueToText(static_cast<const TypedHolder<T>&>(h).value);
+                               }
+                             },
+                             [](const ValueHolder& from, ValueHolder& to) {
+                               static_cast<TypedHolder<T>&>(to).value = static_cast<const TypedHolder<T>&>(from).value;
+                             },
+                             &detail::toScriptImpl<T>,
+                             &detail::fromScriptImpl<T>,
+                             detail::kScriptable<T>};
   return info;
 }
 
 /// The type of entries that only scripts and "any"-typed ports use.
-inline const TypeInfo& anyTypeInfo() { return typeInfoOf<ScriptValue>(); }
+inline const TypeInfo& anyTypeInfo() {
+  return typeInfoOf<ScriptValue>();
+}
 
 }  // namespace dronebee::bt

@@ -10,8 +10,8 @@ bt::NodeStatus HasTarget::tick() {
   const auto id = getInput<int>("target");
   if (!id) return bt::NodeStatus::FAILURE;
   const auto fruit = srv().instance(*id);
-  return result(fruit && (fruit->state == services::FruitState::kSeen ||
-                          fruit->state == services::FruitState::kTargeted));
+  return result(fruit &&
+                (fruit->state == services::FruitState::kSeen || fruit->state == services::FruitState::kTargeted));
 }
 
 }  // namespace dronebee::conditions

@@ -7,8 +7,7 @@ namespace dronebee::conditions {
 /// position axis within `tolerance`, every velocity within 0.10 m/s, for `stable_time`.
 class IsHoverStable final : public leaf_support::ServiceCondition<IsHoverStable> {
  public:
-  static constexpr const char* kDescription =
-      "the vehicle holds its setpoint within tolerance for the stable time";
+  static constexpr const char* kDescription = "the vehicle holds its setpoint within tolerance for the stable time";
   static constexpr leaf_support::ServiceSet kServices = leaf_support::kNeedFlight;
   using ServiceLeaf::ServiceLeaf;
   static bt::PortsList providedPorts();

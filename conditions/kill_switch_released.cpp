@@ -2,6 +2,8 @@
 
 namespace dronebee::conditions {
 
-bt::NodeStatus KillSwitchReleased::tick() { return result(!srv().killSwitchPressed()); }
+bt::NodeStatus KillSwitchReleased::tick() {
+  return result(!srv().killSwitchPressed());
+}
 
 }  // namespace dronebee::conditions

@@ -11,7 +11,7 @@
 namespace dronebee::conditions {
 
 std::vector<leaf_support::LeafSpec> registerHarvestConditions(bt::BehaviorTreeFactory& f,
-                                                const services::MissionServices& s) {
+                                                              const services::MissionServices& s) {
   return {leaf_support::registerLeaf<IsHoverStable>(f, "IsHoverStable", s),
           leaf_support::registerLeaf<HasTarget>(f, "HasTarget", s),
           leaf_support::registerLeaf<TargetReached>(f, "TargetReached", s),

@@ -12,6 +12,6 @@ namespace dronebee::conditions {
 /// IsHoverStable, HasTarget, TargetReached, IsGrasped, BatteryAbove, KillSwitchReleased,
 /// LocalizationHealthy. Returns what was registered, with the services each needs.
 std::vector<leaf_support::LeafSpec> registerHarvestConditions(bt::BehaviorTreeFactory& factory,
-                                                const services::MissionServices& services);
+                                                              const services::MissionServices& services);
 
 }  // namespace dronebee::conditions

@@ -19,7 +19,8 @@ bt::NodeStatus TargetReached::tick() {
   if (!fruit) return bt::NodeStatus::FAILURE;
   const services::LocalizationEstimate e = srv().estimate();
   if (e.health != services::LocalizationHealth::kOk) return bt::NodeStatus::FAILURE;
-  return result(leaf_support::jawAlignment(srv().geometry(), e.state.pose, fruit->position, *standoff).within(*tolerance));
+  return result(
+      leaf_support::jawAlignment(srv().geometry(), e.state.pose, fruit->position, *standoff).within(*tolerance));
 }
 
 }  // namespace dronebee::conditions

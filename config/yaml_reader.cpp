@@ -77,8 +77,7 @@ double YamlReader::Section::number(const std::string& key, double fallback) cons
 double YamlReader::Section::number(const std::string& key, double lo, double hi) const {
   const double v = number(key);
   if (!(v >= lo && v <= hi)) {
-    fail(key, "value " + std::to_string(v) + " outside [" + std::to_string(lo) + ", " +
-                  std::to_string(hi) + "]");
+    fail(key, "value " + std::to_string(v) + " outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   }
   return v;
 }
@@ -92,8 +91,7 @@ int YamlReader::Section::integer(const std::string& key, int lo, int hi) const {
     fail(key, "expected an integer");
   }
   if (v < lo || v > hi) {
-    fail(key, "value " + std::to_string(v) + " outside [" + std::to_string(lo) + ", " +
-                  std::to_string(hi) + "]");
+    fail(key, "value " + std::to_string(v) + " outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   }
   return v;
 }
@@ -131,8 +129,7 @@ std::vector<double> YamlReader::Section::numbers(const std::string& key) const {
   return out;
 }
 
-std::vector<Eigen::Vector3d> YamlReader::Section::points(const std::string& key,
-                                                          std::size_t min_count) const {
+std::vector<Eigen::Vector3d> YamlReader::Section::points(const std::string& key, std::size_t min_count) const {
   YAML::Node n = child(key);
   if (!n.IsSequence() || n.size() < min_count) {
     fail(key, "expected a list of at least " + std::to_string(min_count) + " [x, y, z] points");
@@ -156,8 +153,7 @@ Eigen::Vector3d YamlReader::Section::vec3(const std::string& key) const {
   return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
-Eigen::Vector3d YamlReader::Section::vec3(const std::string& key,
-                                          const Eigen::Vector3d& fallback) const {
+Eigen::Vector3d YamlReader::Section::vec3(const std::string& key, const Eigen::Vector3d& fallback) const {
   return has(key) ? vec3(key) : fallback;
 }
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Core>
 
 #include "config/config_error.hpp"
 
@@ -26,7 +26,7 @@ class YamlReader {
     Section(const YamlReader* file, YAML::Node node, std::string where)
         : file_(file), node_(std::move(node)), where_(std::move(where)) {}
     bool has(const std::string& key) const;
-    Section section(const std::string& key) const;           // required mapping
+    Section section(const std::string& key) const;            // required mapping
     std::vector<Section> list(const std::string& key) const;  // optional sequence of mappings
     double number(const std::string& key) const;
     double number(const std::string& key, double fallback) const;

@@ -7,16 +7,14 @@
 
 namespace dronebee::control {
 
-double AxisController::referenceVelocity(const services::AxisSetpoint& setpoint,
-                                         double position) const {
+double AxisController::referenceVelocity(const services::AxisSetpoint& setpoint, double position) const {
   const double v = setpoint.mode == services::AxisMode::kPosition
                        ? setpoint.velocity + gains_.kp * (setpoint.position - position)
                        : setpoint.velocity;
   return std::clamp(v, -gains_.max_velocity, gains_.max_velocity);
 }
 
-double AxisController::update(const services::AxisSetpoint& setpoint, double position,
-                              double velocity, double dt) {
+double AxisController::update(const services::AxisSetpoint& setpoint, double position, double velocity, double dt) {
   const double reference = referenceVelocity(setpoint, position);
   if (!started_) {
     started_ = true;

@@ -11,10 +11,10 @@
 namespace dronebee::control {
 
 struct AxisGains {
-  double kp = 1.2;              // 1/s
-  double kv = 2.5;              // 1/s
-  double max_velocity = 1.0;    // m/s
-  double bumpless_tau = 0.5;    // s
+  double kp = 1.2;            // 1/s
+  double kv = 2.5;            // 1/s
+  double max_velocity = 1.0;  // m/s
+  double bumpless_tau = 0.5;  // s
 };
 
 class AxisController {
@@ -22,8 +22,7 @@ class AxisController {
   explicit AxisController(const AxisGains& gains = {}) : gains_(gains) {}
 
   /// Commanded acceleration (m/s^2). `dt` (s) only ages the bump offset.
-  double update(const services::AxisSetpoint& setpoint, double position, double velocity,
-                double dt);
+  double update(const services::AxisSetpoint& setpoint, double position, double velocity, double dt);
   /// Forgets the mode history (next update starts without bump compensation).
   void reset();
 

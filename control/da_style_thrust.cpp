@@ -20,8 +20,7 @@ LimitedForce DaStyleThrust::update(const ThrustLawInput& input) {
   if (!isUsable(input)) return {force_};  // hold the last thrust
   const Eigen::Vector3d error = input.accel_desired - input.accel_measured;
   const auto toPercent = [&](const Eigen::Vector3d& integral) {
-    Eigen::Vector3d f =
-        (feedForward(input.accel_desired) + params_.k_a * integral) / params_.newtons_per_percent;
+    Eigen::Vector3d f = (feedForward(input.accel_desired) + params_.k_a * integral) / params_.newtons_per_percent;
     if (input.on_ground) f.head<2>().setZero();  // no tilting while the ground holds us
     return f;
   };

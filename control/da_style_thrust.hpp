@@ -16,9 +16,9 @@
 namespace dronebee::control {
 
 struct DaStyleParams {
-  double mass_estimate = 3.4;        // kg, m_hat
-  double newtons_per_percent = 0.7;  // N/%, the thrust model at full battery
-  double k_a = 20.0;                 // kg/s: N per (m/s^2 s) of integrated acceleration error
+  double mass_estimate = 3.4;                                  // kg, m_hat
+  double newtons_per_percent = 0.7;                            // N/%, the thrust model at full battery
+  double k_a = 20.0;                                           // kg/s: N per (m/s^2 s) of integrated acceleration error
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);  // m/s^2, world
   ForceLimits limits;
 };

@@ -38,14 +38,15 @@ FlightController::FlightController(const FlightControllerConfig& config, const b
     : config_(config),
       clock_(clock),
       law_(makeThrustLaw(config)),
-      axes_{AxisController(config.horizontal), AxisController(config.horizontal),
-            AxisController(config.vertical)},
+      axes_{AxisController(config.horizontal), AxisController(config.horizontal), AxisController(config.vertical)},
       yaw_(config.max_yaw_rate),
       monitor_(bt::fromSeconds(config.monitor_window)) {}
 
 FlightController::~FlightController() = default;
 
-const char* FlightController::thrustLawName() const { return law_->name(); }
+const char* FlightController::thrustLawName() const {
+  return law_->name();
+}
 
 void FlightController::resetThrust() {
   law_->reset(Eigen::Vector3d(0.0, 0.0, config_.hover_thrust_percent));
@@ -111,8 +112,7 @@ FlightCommandResult FlightController::takeOff(double altitude) {
 
 namespace {
 FlightCommandResult requireAirborne(FlightPhase phase) {
-  if (phase == FlightPhase::kFlying || phase == FlightPhase::kTakingOff ||
-      phase == FlightPhase::kLanding) {
+  if (phase == FlightPhase::kFlying || phase == FlightPhase::kTakingOff || phase == FlightPhase::kLanding) {
     return FlightCommandResult::ok();
   }
   return FlightCommandResult::refused("not flying (take off first)");
@@ -129,9 +129,8 @@ FlightCommandResult FlightController::goTo(const Eigen::Vector3d& position, doub
   const bool retarget = on_trajectory_ && phase_ == FlightPhase::kFlying && position.allFinite() &&
                         (position - trajectory_.to()).norm() <= config_.trajectory.retarget_distance;
   // setSetpoint() only stops following trajectory_; the line itself is still there to retarget.
-  FlightCommandResult r =
-      setSetpoint({AxisSetpoint::holdAt(position.x()), AxisSetpoint::holdAt(position.y()),
-                   AxisSetpoint::holdAt(position.z()), AxisSetpoint::holdAt(yaw)});
+  FlightCommandResult r = setSetpoint({AxisSetpoint::holdAt(position.x()), AxisSetpoint::holdAt(position.y()),
+                                       AxisSetpoint::holdAt(position.z()), AxisSetpoint::holdAt(yaw)});
   if (!r || !config_.trajectory.enabled()) return r;
   const bt::Nanoseconds now = std::max(state_.stamp, clock_.now());
   if (retarget) {
@@ -140,8 +139,7 @@ FlightCommandResult FlightController::goTo(const Eigen::Vector3d& position, doub
     return r;
   }
   // Moving already (one leaf handing over to the next): keep that velocity and let it fade.
-  const Eigen::Vector3d v0 =
-      state_.velocity.norm() > kStillSpeed ? state_.velocity : Eigen::Vector3d::Zero().eval();
+  const Eigen::Vector3d v0 = state_.velocity.norm() > kStillSpeed ? state_.velocity : Eigen::Vector3d::Zero().eval();
   trajectory_ = StraightLineTrajectory(state_.pose.position, position, config_.trajectory, v0);
   trajectory_start_ = now;
   on_trajectory_ = trajectory_.duration() > 0.0;
@@ -151,8 +149,7 @@ FlightCommandResult FlightController::goTo(const Eigen::Vector3d& position, doub
 FlightCommandResult FlightController::setSetpoint(const FlightSetpoint& setpoint) {
   if (FlightCommandResult ok = requireAirborne(phase_); !ok) return ok;
   for (const AxisSetpoint* a : {&setpoint.x, &setpoint.y, &setpoint.z, &setpoint.yaw}) {
-    if (!std::isfinite(a->position) || !std::isfinite(a->velocity) ||
-        !std::isfinite(a->acceleration)) {
+    if (!std::isfinite(a->position) || !std::isfinite(a->velocity) || !std::isfinite(a->acceleration)) {
       return FlightCommandResult::refused("setpoint is not finite");
     }
   }
@@ -245,8 +242,7 @@ void FlightController::recordTracking(const FlightSetpoint& sp) {
 
 void FlightController::advancePhase(bool on_ground, double dt) {
   if (phase_ == FlightPhase::kTakingOff &&
-      monitor_.reached(config_.takeoff_tolerance, state_.stamp,
-                       bt::fromSeconds(config_.max_state_age))) {
+      monitor_.reached(config_.takeoff_tolerance, state_.stamp, bt::fromSeconds(config_.max_state_age))) {
     phase_ = FlightPhase::kFlying;
   } else if (phase_ == FlightPhase::kLanding) {
     const bool settled = on_ground && std::abs(state_.velocity.z()) < 0.15;
@@ -263,8 +259,8 @@ void FlightController::advancePhase(bool on_ground, double dt) {
 
 services::AttitudeCommand FlightController::idleCommand(double thrust_percent) const {
   const double yaw = services::yawOf(state_.pose.orientation);
-  return toAttitudeCommand(Eigen::Matrix3d(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())),
-                           thrust_percent, state_.stamp);
+  return toAttitudeCommand(Eigen::Matrix3d(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())), thrust_percent,
+                           state_.stamp);
 }
 
 services::AttitudeCommand FlightController::update(const services::VehicleState& state) {

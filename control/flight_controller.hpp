@@ -81,7 +81,7 @@ class FlightController final : public services::FlightControl {
   bt::Nanoseconds trajectory_start_ = 0;
   bool has_state_ = false;
   services::VehicleState state_;
-  double ground_z_ = 0.0;        // take-off point altitude
+  double ground_z_ = 0.0;  // take-off point altitude
   double takeoff_target_z_ = 0.0;
   double touchdown_since_ = -1.0;  // s on the ground while landing, <0 when not
   double stalled_since_ = -1.0;    // s of stalled descent near the ground while landing, <0 when not

@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
-#include "services/so3.hpp"
 #include "config/yaml_reader.hpp"
+#include "services/so3.hpp"
 
 namespace dronebee::control {
 namespace {
@@ -39,8 +39,7 @@ FlightControllerConfig loadFlightControllerConfig(const std::string& path) {
   yaml.readInRange("limits.max_tilt_deg", max_tilt_deg, 1.0, 60.0);
   c.limits.max_tilt = services::degToRad(max_tilt_deg);
   yaml.readInRange("limits.thrust_min_percent", c.limits.thrust_min_percent, 0.0, 100.0);
-  yaml.readInRange("limits.thrust_max_percent", c.limits.thrust_max_percent,
-                   c.limits.thrust_min_percent, 100.0);
+  yaml.readInRange("limits.thrust_max_percent", c.limits.thrust_max_percent, c.limits.thrust_min_percent, 100.0);
   yaml.readInRange("limits.max_accel_horizontal", c.max_accel_horizontal, 0.0, 30.0);
   yaml.readInRange("limits.max_accel_vertical", c.max_accel_vertical, 0.0, 30.0);
   double max_yaw_rate_deg = services::radToDeg(c.max_yaw_rate);

@@ -25,13 +25,13 @@ struct FlightControllerConfig {
   // turn that off (goTo() is then a step of the position setpoint).
   TrajectoryLimits trajectory;
   double max_yaw_rate = services::degToRad(150.0);  // rad/s, the autopilot's limit
-  double hover_thrust_percent = 50.0; // initial TMAF state and DA-style bumpless start
-  double idle_thrust_percent = 5.0;   // armed on the ground
-  double accel_filter_hz = 15.0;      // first-order low-pass on the measured acceleration, 0 = off
-  double takeoff_speed = 0.5;         // m/s
-  double landing_speed = 0.3;         // m/s
-  double ground_height = 0.05;        // m above the take-off point still counted as "on ground"
-  double touchdown_time = 0.5;        // s on the ground (low, slow) before landing ends
+  double hover_thrust_percent = 50.0;               // initial TMAF state and DA-style bumpless start
+  double idle_thrust_percent = 5.0;                 // armed on the ground
+  double accel_filter_hz = 15.0;                    // first-order low-pass on the measured acceleration, 0 = off
+  double takeoff_speed = 0.5;                       // m/s
+  double landing_speed = 0.3;                       // m/s
+  double ground_height = 0.05;                      // m above the take-off point still counted as "on ground"
+  double touchdown_time = 0.5;                      // s on the ground (low, slow) before landing ends
   // The height test trusts the estimate's altitude, which drifts with the pose source (the
   // SLAM-like sensor's 2 mm/sqrt(s) is 4 cm after a 7-minute mission, beside ground_height's
   // 5 cm). A descent commanded but stalled this long, this near the take-off height, is the
@@ -39,9 +39,9 @@ struct FlightControllerConfig {
   double touchdown_stall_time = 1.5;     // s with |vz| under touchdown_stall_speed
   double touchdown_stall_speed = 0.05;   // m/s
   double touchdown_stall_height = 0.30;  // m above the take-off point, at most
-  double nominal_period = 0.01;       // s, assumed for the first step
-  double monitor_window = 10.0;       // s of tracking history kept for setpointReached()
-  double max_state_age = 0.2;         // s: older state means "not reached"
+  double nominal_period = 0.01;          // s, assumed for the first step
+  double monitor_window = 10.0;          // s of tracking history kept for setpointReached()
+  double max_state_age = 0.2;            // s: older state means "not reached"
   services::SetpointTolerance takeoff_tolerance{0.10, 0.20, 0.1, 0.3};
 };
 

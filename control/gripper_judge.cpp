@@ -33,7 +33,7 @@ services::GripperStatus GripperJudge::status() const {
     // Told to close and stopped: fully closed means nothing was caught; anywhere short of it
     // (even at the open end, when a big apple sits against a finger) something blocks the jaw.
     s.state = s.stroke >= p_.stroke_max - p_.closed_margin ? services::GripState::kClosedEmpty
-                                                            : services::GripState::kHolding;
+                                                           : services::GripState::kHolding;
   } else if (s.stroke <= p_.open_margin) {
     s.state = services::GripState::kOpen;
   } else {

@@ -7,8 +7,8 @@
 
 namespace dronebee::control {
 
-DesiredRotation desiredRotation(const Eigen::Vector3d& force, double yaw,
-                                const Eigen::Vector3d& previous_b1, double guard_angle) {
+DesiredRotation desiredRotation(const Eigen::Vector3d& force, double yaw, const Eigen::Vector3d& previous_b1,
+                                double guard_angle) {
   DesiredRotation out;
   const double n = force.norm();
   const Eigen::Vector3d b3 = n > 1e-9 ? Eigen::Vector3d(force / n) : Eigen::Vector3d::UnitZ();
@@ -20,8 +20,7 @@ DesiredRotation desiredRotation(const Eigen::Vector3d& force, double yaw,
     out.singular = true;
     // Fall back on a heading that is certainly not along b3: the last good b1d, else world x/y.
     for (const Eigen::Vector3d& candidate :
-         {previous_b1, Eigen::Vector3d(Eigen::Vector3d::UnitX()),
-          Eigen::Vector3d(Eigen::Vector3d::UnitY())}) {
+         {previous_b1, Eigen::Vector3d(Eigen::Vector3d::UnitX()), Eigen::Vector3d(Eigen::Vector3d::UnitY())}) {
       b2 = b3.cross(candidate);
       if (b2.norm() >= min_sin) break;
     }

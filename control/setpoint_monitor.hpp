@@ -27,8 +27,7 @@ class SetpointMonitor {
   /// True when every record in [now - hold_time, now], and at least the newest record, is within
   /// tolerance, the records reach back to at least now - hold_time since the restart, and the
   /// newest is not older than `max_age` (a controller that stopped stepping has reached nothing).
-  bool reached(const services::SetpointTolerance& tolerance, bt::Nanoseconds now,
-               bt::Nanoseconds max_age) const;
+  bool reached(const services::SetpointTolerance& tolerance, bt::Nanoseconds now, bt::Nanoseconds max_age) const;
 
  private:
   bt::Nanoseconds window_;

@@ -23,8 +23,7 @@ double limitAlong(const Eigen::Vector3d& direction, double horizontal, double ve
 }  // namespace
 
 StraightLineTrajectory::StraightLineTrajectory(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-                                               const TrajectoryLimits& limits,
-                                               const Eigen::Vector3d& initial_velocity)
+                                               const TrajectoryLimits& limits, const Eigen::Vector3d& initial_velocity)
     : from_(from), to_(to) {
   Eigen::Vector3d line_end = to;
   if (initial_velocity.allFinite() && initial_velocity.norm() > 1e-6 && limits.max_accel_horizontal > 0.0 &&

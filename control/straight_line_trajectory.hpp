@@ -52,8 +52,7 @@ class StraightLineTrajectory {
  public:
   /// A trajectory that stays at `from` (duration 0).
   StraightLineTrajectory() = default;
-  StraightLineTrajectory(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-                         const TrajectoryLimits& limits,
+  StraightLineTrajectory(const Eigen::Vector3d& from, const Eigen::Vector3d& to, const TrajectoryLimits& limits,
                          const Eigen::Vector3d& initial_velocity = Eigen::Vector3d::Zero());
 
   /// Moves the goal to `to` from `t_now` (s after the start) on, keeping the line's timing (see

@@ -12,14 +12,13 @@ namespace dronebee::control {
 struct ThrustLawInput {
   Eigen::Vector3d accel_desired = Eigen::Vector3d::Zero();   // a*, m/s^2, world, gravity-free
   Eigen::Vector3d accel_measured = Eigen::Vector3d::Zero();  // a, m/s^2, world, gravity-free
-  double dt = 0.0;                                            // s since the previous step
+  double dt = 0.0;                                           // s since the previous step
   bool on_ground = false;  // ground contact: the measured acceleration says nothing about thrust
 };
 
 /// A step with no elapsed time or a non-finite input carries no information: laws hold instead.
 inline bool isUsable(const ThrustLawInput& in) {
-  return in.dt > 0.0 && std::isfinite(in.dt) && in.accel_desired.allFinite() &&
-         in.accel_measured.allFinite();
+  return in.dt > 0.0 && std::isfinite(in.dt) && in.accel_desired.allFinite() && in.accel_measured.allFinite();
 }
 
 class ThrustLaw {

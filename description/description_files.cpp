@@ -138,10 +138,10 @@ CameraParams readCamera(const Section& s, double read_noise) {
   base.col(1) = -Eigen::Vector3d::UnitZ();
   base.col(2) = Eigen::Vector3d::UnitX();
   // Positive pitch about body +y turns the nose (and the camera) down in FLU.
-  const Eigen::Matrix3d camera_to_body = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                                          Eigen::AngleAxisd(pitch_down, Eigen::Vector3d::UnitY()))
-                                             .toRotationMatrix() *
-                                         base;
+  const Eigen::Matrix3d camera_to_body =
+      (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch_down, Eigen::Vector3d::UnitY()))
+          .toRotationMatrix() *
+      base;
   c.body_to_camera = Eigen::Quaterniond(camera_to_body.transpose());
   c.read_noise = read_noise;
   return c;

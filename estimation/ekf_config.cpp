@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "services/so3.hpp"
 #include "config/yaml_reader.hpp"
+#include "services/so3.hpp"
 
 namespace dronebee::estimation {
 

@@ -23,11 +23,11 @@ using ErrorVector = Eigen::Matrix<double, kErrorDim, 1>;
 
 struct NominalState {
   bt::Nanoseconds stamp = 0;
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();                // m, world
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();                // m/s, world
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();   // body -> world
-  Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();              // m/s^2, body
-  Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();               // rad/s, body
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();               // m, world
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();               // m/s, world
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // body -> world
+  Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();             // m/s^2, body
+  Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();              // rad/s, body
 };
 
 /// Everything the filter needs to continue from a point in time: the state, its covariance and

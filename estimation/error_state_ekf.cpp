@@ -10,20 +10,22 @@ namespace dronebee::estimation {
 
 const char* toString(EkfHealth health) {
   switch (health) {
-    case EkfHealth::kUninitialized: return "uninitialized";
-    case EkfHealth::kOk: return "ok";
-    case EkfHealth::kStalePose: return "stale_pose";
-    case EkfHealth::kDiverged: return "diverged";
+    case EkfHealth::kUninitialized:
+      return "uninitialized";
+    case EkfHealth::kOk:
+      return "ok";
+    case EkfHealth::kStalePose:
+      return "stale_pose";
+    case EkfHealth::kDiverged:
+      return "diverged";
   }
   return "unknown";
 }
 
 ErrorStateEkf::ErrorStateEkf(const EkfConfig& config) : config_(config) {}
 
-FilterPoint ErrorStateEkf::initialPoint(const services::PoseStamped& pose,
-                                        const Eigen::Vector3d& velocity,
-                                        const Eigen::Vector3d& accel_bias,
-                                        const Eigen::Vector3d& gyro_bias) const {
+FilterPoint ErrorStateEkf::initialPoint(const services::PoseStamped& pose, const Eigen::Vector3d& velocity,
+                                        const Eigen::Vector3d& accel_bias, const Eigen::Vector3d& gyro_bias) const {
   FilterPoint p;
   p.x.stamp = pose.stamp;
   p.x.position = pose.pose.position;
@@ -49,8 +51,7 @@ FilterPoint ErrorStateEkf::initialPoint(const services::PoseStamped& pose,
 }
 
 void ErrorStateEkf::initialize(const services::PoseStamped& pose, const Eigen::Vector3d& velocity,
-                               const Eigen::Vector3d& accel_bias,
-                               const Eigen::Vector3d& gyro_bias) {
+                               const Eigen::Vector3d& accel_bias, const Eigen::Vector3d& gyro_bias) {
   current_ = initialPoint(pose, velocity, accel_bias, gyro_bias);
   timeline_.clear();
   queued_.clear();
@@ -73,8 +74,8 @@ void ErrorStateEkf::initialize(const services::PoseStamped& pose, const Eigen::V
 }
 
 bool ErrorStateEkf::lost(const FilterPoint& point) const {
-  if (!point.x.position.allFinite() || !point.x.velocity.allFinite() ||
-      !point.x.orientation.coeffs().allFinite() || !point.P.allFinite()) {
+  if (!point.x.position.allFinite() || !point.x.velocity.allFinite() || !point.x.orientation.coeffs().allFinite() ||
+      !point.P.allFinite()) {
     return true;
   }
   if (point.consecutive_rejections >= config_.divergence_rejections) return true;
@@ -91,8 +92,7 @@ void ErrorStateEkf::apply(Entry& entry, FilterPoint& point) const {
     if (point.has_imu) propagateTo(point, entry.pose.stamp, config_);
     if (config_.reinitialize_when_diverged && lost(point)) {
       // Lost (SLAM relocalised, or we drifted): trust the pose, keep the velocity and biases.
-      FilterPoint fresh = initialPoint(entry.pose, point.x.velocity, point.x.accel_bias,
-                                       point.x.gyro_bias);
+      FilterPoint fresh = initialPoint(entry.pose, point.x.velocity, point.x.accel_bias, point.x.gyro_bias);
       if (!point.x.velocity.allFinite()) fresh.x.velocity.setZero();
       if (!fresh.x.accel_bias.allFinite()) fresh.x.accel_bias.setZero();
       if (!fresh.x.gyro_bias.allFinite()) fresh.x.gyro_bias.setZero();
@@ -157,9 +157,8 @@ PoseResult ErrorStateEkf::addPose(const services::PoseStamped& pose) {
     return {PoseStatus::kInitialized, 0.0};
   }
   if (pose.stamp > current_.x.stamp) {
-    const auto at = std::upper_bound(
-        queued_.begin(), queued_.end(), pose.stamp,
-        [](bt::Nanoseconds t, const services::PoseStamped& q) { return t < q.stamp; });
+    const auto at = std::upper_bound(queued_.begin(), queued_.end(), pose.stamp,
+                                     [](bt::Nanoseconds t, const services::PoseStamped& q) { return t < q.stamp; });
     queued_.insert(at, pose);
     return {PoseStatus::kQueued, 0.0};
   }
@@ -176,9 +175,7 @@ PoseResult ErrorStateEkf::addSensorPose(const services::PoseStamped& sensor_pose
 PoseResult ErrorStateEkf::insertPose(const services::PoseStamped& pose) {
   if (pose.stamp < base_.x.stamp) return {PoseStatus::kTooOld, 0.0};
   const auto at = std::upper_bound(timeline_.begin(), timeline_.end(), pose.stamp,
-                                   [this](bt::Nanoseconds t, const Entry& e) {
-                                     return t < stampOf(e);
-                                   });
+                                   [this](bt::Nanoseconds t, const Entry& e) { return t < stampOf(e); });
   const std::size_t index = static_cast<std::size_t>(at - timeline_.begin());
   FilterPoint point = index == 0 ? base_ : timeline_[index - 1].after;
   Entry e;
@@ -195,12 +192,23 @@ PoseResult ErrorStateEkf::insertPose(const services::PoseStamped& pose) {
 
 void ErrorStateEkf::countPose(const PoseResult& result) {
   switch (result.status) {
-    case PoseStatus::kAccepted: ++stats_.poses_accepted; break;
-    case PoseStatus::kRejected: ++stats_.poses_rejected; break;
-    case PoseStatus::kTooOld: ++stats_.poses_too_old; break;
-    case PoseStatus::kInitialized: ++stats_.reinitializations; break;
-    case PoseStatus::kInvalid: ++stats_.poses_invalid; break;
-    case PoseStatus::kQueued: break;
+    case PoseStatus::kAccepted:
+      ++stats_.poses_accepted;
+      break;
+    case PoseStatus::kRejected:
+      ++stats_.poses_rejected;
+      break;
+    case PoseStatus::kTooOld:
+      ++stats_.poses_too_old;
+      break;
+    case PoseStatus::kInitialized:
+      ++stats_.reinitializations;
+      break;
+    case PoseStatus::kInvalid:
+      ++stats_.poses_invalid;
+      break;
+    case PoseStatus::kQueued:
+      break;
   }
 }
 

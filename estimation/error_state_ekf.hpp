@@ -42,11 +42,11 @@ struct PoseResult {
 
 struct EkfStats {
   std::uint64_t imu_samples = 0;
-  std::uint64_t imu_dropped = 0;    // out of order
-  std::uint64_t imu_gaps = 0;       // longer than config.max_imu_gap
-  std::uint64_t poses_accepted = 0; // counts each pose's final decision once
+  std::uint64_t imu_dropped = 0;     // out of order
+  std::uint64_t imu_gaps = 0;        // longer than config.max_imu_gap
+  std::uint64_t poses_accepted = 0;  // counts each pose's final decision once
   std::uint64_t poses_rejected = 0;
-  std::uint64_t poses_late = 0;     // inserted into the past and replayed
+  std::uint64_t poses_late = 0;  // inserted into the past and replayed
   std::uint64_t poses_too_old = 0;
   std::uint64_t poses_invalid = 0;
   std::uint64_t replayed_steps = 0;
@@ -59,8 +59,7 @@ class ErrorStateEkf {
 
   /// Starts the filter at a pose (velocity and biases given or zero) and replays the IMU samples
   /// newer than it that arrived before. Normally the first pose does this by itself.
-  void initialize(const services::PoseStamped& pose,
-                  const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero(),
+  void initialize(const services::PoseStamped& pose, const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero(),
                   const Eigen::Vector3d& accel_bias = Eigen::Vector3d::Zero(),
                   const Eigen::Vector3d& gyro_bias = Eigen::Vector3d::Zero());
 
@@ -70,8 +69,7 @@ class ErrorStateEkf {
   /// A measured body pose with covariance ([position, world-frame rotation error]).
   PoseResult addPose(const services::PoseStamped& pose);
   /// A measured pose of a sensor frame S mounted at T_B_S = `body_to_sensor` (e.g. a camera).
-  PoseResult addSensorPose(const services::PoseStamped& sensor_pose,
-                           const Eigen::Isometry3d& body_to_sensor);
+  PoseResult addSensorPose(const services::PoseStamped& sensor_pose, const Eigen::Isometry3d& body_to_sensor);
 
   bool initialized() const { return initialized_; }
   /// The estimate at the newest IMU sample: pose, velocity, body rates (bias-corrected) and the
@@ -103,16 +101,15 @@ class ErrorStateEkf {
   void trimHistory();
   bool lost(const FilterPoint& point) const;
   FilterPoint initialPoint(const services::PoseStamped& pose, const Eigen::Vector3d& velocity,
-                           const Eigen::Vector3d& accel_bias,
-                           const Eigen::Vector3d& gyro_bias) const;
+                           const Eigen::Vector3d& accel_bias, const Eigen::Vector3d& gyro_bias) const;
 
   EkfConfig config_;
   bool initialized_ = false;
   services::ImuSample last_imu_;  // newest sample, body frame
   bool has_imu_ = false;
   std::deque<services::ImuSample> early_imu_;  // before initialisation, `history` long
-  FilterPoint base_;     // the filter just before timeline_.front()
-  FilterPoint current_;  // the filter after timeline_.back()
+  FilterPoint base_;                           // the filter just before timeline_.front()
+  FilterPoint current_;                        // the filter after timeline_.back()
   std::deque<Entry> timeline_;
   std::deque<services::PoseStamped> queued_;  // poses newer than the newest IMU sample
   EkfStats stats_;

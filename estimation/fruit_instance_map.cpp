@@ -21,13 +21,14 @@ bool positiveDefinite(const Eigen::Matrix3d& m) {
   return llt.info() == Eigen::Success;
 }
 
-double seconds(services::Nanoseconds dt) { return static_cast<double>(dt) * 1e-9; }
+double seconds(services::Nanoseconds dt) {
+  return static_cast<double>(dt) * 1e-9;
+}
 
 // Only apples still hanging can be seen where they were: a grasped or delivered apple travels
 // with the vehicle, and fusing sightings of it would drag the instance away.
 bool associable(const FruitInstance& i) {
-  return i.state == FruitState::kSeen || i.state == FruitState::kTargeted ||
-         i.state == FruitState::kFailed;
+  return i.state == FruitState::kSeen || i.state == FruitState::kTargeted || i.state == FruitState::kFailed;
 }
 
 constexpr double kRestoredRadiusSigma = 0.002;  // m
@@ -58,8 +59,7 @@ std::vector<int> FruitInstanceMap::update(const std::vector<FruitObservation>& o
       const Eigen::Vector3d d = obs.position - inst.position;
       const double dist = d.norm();
       if (dist > params_.gate_max_distance) continue;
-      const double walk = params_.random_walk * params_.random_walk *
-                          std::max(0.0, seconds(stamp - inst.last_seen));
+      const double walk = params_.random_walk * params_.random_walk * std::max(0.0, seconds(stamp - inst.last_seen));
       // The floor keeps a very sure instance recognising its own apple (the fused covariance
       // knows nothing of the pose error shared by all its sightings).
       const double floor2 = params_.min_sigma * params_.min_sigma;
@@ -90,9 +90,8 @@ std::vector<int> FruitInstanceMap::update(const std::vector<FruitObservation>& o
   for (std::size_t o = 0; o < observations.size(); ++o) {
     if (assigned[o] == -1 && usable[o]) left.push_back(o);
   }
-  std::stable_sort(left.begin(), left.end(), [&](std::size_t a, std::size_t b) {
-    return observations[a].radius > observations[b].radius;
-  });
+  std::stable_sort(left.begin(), left.end(),
+                   [&](std::size_t a, std::size_t b) { return observations[a].radius > observations[b].radius; });
   for (const std::size_t o : left) {
     const FruitObservation& obs = observations[o];
     if (FruitInstance* whole = pieceOf(obs)) {
@@ -125,10 +124,9 @@ FruitInstance* FruitInstanceMap::pieceOf(const FruitObservation& obs) {
     const Eigen::Vector3d d = obs.position - inst.position;
     const double dist = d.norm();
     bool piece = dist < params_.inside_radii * atLeastAnApple(inst.radius);
-    if (!piece && obs.radius < params_.piece_radii * atLeastAnApple(inst.radius) &&
-        dist < params_.gate_max_distance) {
-      const Eigen::Matrix3d s = inst.covariance + obs.covariance +
-                                params_.min_sigma * params_.min_sigma * Eigen::Matrix3d::Identity();
+    if (!piece && obs.radius < params_.piece_radii * atLeastAnApple(inst.radius) && dist < params_.gate_max_distance) {
+      const Eigen::Matrix3d s =
+          inst.covariance + obs.covariance + params_.min_sigma * params_.min_sigma * Eigen::Matrix3d::Identity();
       piece = d.dot(s.ldlt().solve(d)) < params_.gate_chi2;
     }
     if (piece && dist < best_dist) {
@@ -139,10 +137,8 @@ FruitInstance* FruitInstanceMap::pieceOf(const FruitObservation& obs) {
   return best;
 }
 
-void FruitInstanceMap::fuse(FruitInstance& inst, const FruitObservation& obs,
-                            services::Nanoseconds stamp) {
-  const double walk = params_.random_walk * params_.random_walk *
-                      std::max(0.0, seconds(stamp - inst.last_seen));
+void FruitInstanceMap::fuse(FruitInstance& inst, const FruitObservation& obs, services::Nanoseconds stamp) {
+  const double walk = params_.random_walk * params_.random_walk * std::max(0.0, seconds(stamp - inst.last_seen));
   const Eigen::Matrix3d p = inst.covariance + walk * Eigen::Matrix3d::Identity();
   const Eigen::Vector3d innovation = obs.position - inst.position;
   const Eigen::Matrix3d k = robustGain(p, obs.covariance, innovation);

@@ -30,9 +30,9 @@ struct FruitMapParams {
   /// nothing of the pose error shared by all sightings, so a sure instance must still gate its
   /// own apple.
   double min_sigma = 0.005;
-  double min_apple_radius = 0.03;   // m, the smallest apple (paper: 3-6 cm); floors the radii above
-  double robust_chi2 = 7.81;        // Mahalanobis^2 (chi^2(3) 95 %) beyond which a sighting is down-weighted
-  double merge_radii = 0.9;         // confirmed instances nearer than this x (r_a + r_b) merge
+  double min_apple_radius = 0.03;  // m, the smallest apple (paper: 3-6 cm); floors the radii above
+  double robust_chi2 = 7.81;       // Mahalanobis^2 (chi^2(3) 95 %) beyond which a sighting is down-weighted
+  double merge_radii = 0.9;        // confirmed instances nearer than this x (r_a + r_b) merge
   /// A sighting left without a partner in its frame joins (as another piece of the same apple,
   /// instead of starting an instance) an instance whose centre is nearer than this x its radius
   /// ...
@@ -47,8 +47,7 @@ class FruitInstanceMap {
 
   /// See services::FruitMap::update. Observations with a non-positive-definite covariance are
   /// rejected (id -1), never fused.
-  std::vector<int> update(const std::vector<services::FruitObservation>& observations,
-                          services::Nanoseconds stamp);
+  std::vector<int> update(const std::vector<services::FruitObservation>& observations, services::Nanoseconds stamp);
 
   const std::vector<services::FruitInstance>& all() const { return instances_; }
   std::vector<services::FruitInstance> confirmed() const;
@@ -61,8 +60,7 @@ class FruitInstanceMap {
 
  private:
   services::FruitInstance* findMutable(int id);
-  void fuse(services::FruitInstance& inst, const services::FruitObservation& obs,
-            services::Nanoseconds stamp);
+  void fuse(services::FruitInstance& inst, const services::FruitObservation& obs, services::Nanoseconds stamp);
   /// The instance `obs` is a further piece of (see FruitMapParams::inside_radii), or none.
   services::FruitInstance* pieceOf(const services::FruitObservation& obs);
   double atLeastAnApple(double radius) const;

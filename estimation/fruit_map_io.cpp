@@ -22,10 +22,10 @@ void writeFruitMapText(const std::vector<FruitInstance>& instances, std::ostream
   out << std::setprecision(std::numeric_limits<double>::max_digits10);
   for (const FruitInstance& i : instances) {
     const Eigen::Matrix3d& c = i.covariance;
-    out << i.id << ' ' << services::toString(i.state) << ' ' << (i.confirmed ? 1 : 0) << ' '
-        << i.observations << ' ' << i.first_seen << ' ' << i.last_seen << ' ' << i.radius << ' '
-        << i.position.x() << ' ' << i.position.y() << ' ' << i.position.z() << ' ' << c(0, 0) << ' '
-        << c(0, 1) << ' ' << c(0, 2) << ' ' << c(1, 1) << ' ' << c(1, 2) << ' ' << c(2, 2) << "\n";
+    out << i.id << ' ' << services::toString(i.state) << ' ' << (i.confirmed ? 1 : 0) << ' ' << i.observations << ' '
+        << i.first_seen << ' ' << i.last_seen << ' ' << i.radius << ' ' << i.position.x() << ' ' << i.position.y()
+        << ' ' << i.position.z() << ' ' << c(0, 0) << ' ' << c(0, 1) << ' ' << c(0, 2) << ' ' << c(1, 1) << ' '
+        << c(1, 2) << ' ' << c(2, 2) << "\n";
   }
 }
 
@@ -48,11 +48,12 @@ std::vector<FruitInstance> readFruitMapText(std::istream& in, const std::string&
     std::string state;
     int confirmed = 0;
     double c[6];
-    ss >> i.id >> state >> confirmed >> i.observations >> i.first_seen >> i.last_seen >> i.radius >>
-        i.position.x() >> i.position.y() >> i.position.z();
+    ss >> i.id >> state >> confirmed >> i.observations >> i.first_seen >> i.last_seen >> i.radius >> i.position.x() >>
+        i.position.y() >> i.position.z();
     for (double& v : c) ss >> v;
     std::string extra;
-    if (ss.fail() || (ss >> extra)) throw FruitMapFormatError(where + "expected 16 fields: " + std::string(kColumns + 2));
+    if (ss.fail() || (ss >> extra))
+      throw FruitMapFormatError(where + "expected 16 fields: " + std::string(kColumns + 2));
     if (!services::fruitStateFromString(state, i.state)) {
       throw FruitMapFormatError(where + "unknown state '" + state + "'");
     }
@@ -88,12 +89,11 @@ void writeFruitMapJson(const std::vector<FruitInstance>& instances, std::ostream
     const FruitInstance& i = instances[k];
     const Eigen::Matrix3d& c = i.covariance;
     s << (k ? ",\n  " : "\n  ") << "{\"id\": " << i.id << ", \"state\": \"" << services::toString(i.state)
-      << "\", \"confirmed\": " << (i.confirmed ? "true" : "false") << ", \"observations\": "
-      << i.observations << ", \"first_seen_ns\": " << i.first_seen << ", \"last_seen_ns\": "
-      << i.last_seen << ", \"radius\": " << i.radius << ", \"position\": [" << i.position.x() << ", "
-      << i.position.y() << ", " << i.position.z() << "], \"covariance\": [[" << c(0, 0) << ", "
-      << c(0, 1) << ", " << c(0, 2) << "], [" << c(1, 0) << ", " << c(1, 1) << ", " << c(1, 2)
-      << "], [" << c(2, 0) << ", " << c(2, 1) << ", " << c(2, 2) << "]]}";
+      << "\", \"confirmed\": " << (i.confirmed ? "true" : "false") << ", \"observations\": " << i.observations
+      << ", \"first_seen_ns\": " << i.first_seen << ", \"last_seen_ns\": " << i.last_seen
+      << ", \"radius\": " << i.radius << ", \"position\": [" << i.position.x() << ", " << i.position.y() << ", "
+      << i.position.z() << "], \"covariance\": [[" << c(0, 0) << ", " << c(0, 1) << ", " << c(0, 2) << "], [" << c(1, 0)
+      << ", " << c(1, 1) << ", " << c(1, 2) << "], [" << c(2, 0) << ", " << c(2, 1) << ", " << c(2, 2) << "]]}";
   }
   s << (instances.empty() ? "" : "\n") << "]}\n";
   out << s.str();

@@ -7,16 +7,14 @@
 
 namespace dronebee::estimation {
 
-FruitMapService::FruitMapService(FruitMapParams map, OccupancyParams occupancy)
-    : map_(map), occupancy_(occupancy) {}
+FruitMapService::FruitMapService(FruitMapParams map, OccupancyParams occupancy) : map_(map), occupancy_(occupancy) {}
 
 std::vector<int> FruitMapService::update(const std::vector<services::FruitObservation>& observations,
                                          services::Nanoseconds stamp) {
   return map_.update(observations, stamp);
 }
 
-void FruitMapService::integrateDepth(const services::DepthImage& depth,
-                                     const services::CameraIntrinsics& k,
+void FruitMapService::integrateDepth(const services::DepthImage& depth, const services::CameraIntrinsics& k,
                                      const services::Pose& camera) {
   occupancy_.insertDepth(depth, k, camera);
 }

@@ -9,8 +9,7 @@ namespace dronebee::estimation {
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 
-PoseUpdateOutcome applyPoseUpdate(FilterPoint& point, const services::PoseStamped& z,
-                                  double gate_chi2) {
+PoseUpdateOutcome applyPoseUpdate(FilterPoint& point, const services::PoseStamped& z, double gate_chi2) {
   NominalState& x = point.x;
   Covariance& p = point.P;
   Vector6 r;

@@ -16,8 +16,7 @@ struct PoseUpdateOutcome {
 /// Residual r = [p_meas - p, Log(q_meas q^-1)] (world-frame rotation error), H selects the
 /// position and attitude errors, S = H P H^T + R. Rejects when r^T S^-1 r > gate_chi2 (a gate
 /// <= 0 accepts everything). Joseph-form covariance update, then the error is injected.
-PoseUpdateOutcome applyPoseUpdate(FilterPoint& point, const services::PoseStamped& measurement,
-                                  double gate_chi2);
+PoseUpdateOutcome applyPoseUpdate(FilterPoint& point, const services::PoseStamped& measurement, double gate_chi2);
 
 /// A measured pose of a sensor frame S, T_W_S, as the pose of the body, T_W_B = T_W_S T_B_S^-1,
 /// with its covariance carried through the lever arm (`body_to_sensor` is T_B_S).

@@ -11,12 +11,10 @@ namespace dronebee::estimation {
 namespace {
 
 octomap::point3d toOcto(const Eigen::Vector3d& v) {
-  return octomap::point3d(static_cast<float>(v.x()), static_cast<float>(v.y()),
-                          static_cast<float>(v.z()));
+  return octomap::point3d(static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z()));
 }
 
-double distanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                         const Eigen::Vector3d& b) {
+double distanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   const Eigen::Vector3d ab = b - a;
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
@@ -30,8 +28,7 @@ struct RigOccupancy::Impl {
   octomap::OcTree tree;
 };
 
-RigOccupancy::RigOccupancy(OccupancyParams params)
-    : params_(params), impl_(std::make_unique<Impl>(params.resolution)) {
+RigOccupancy::RigOccupancy(OccupancyParams params) : params_(params), impl_(std::make_unique<Impl>(params.resolution)) {
   if (!(params.resolution > 0) || params.pixel_stride < 1) {
     throw std::invalid_argument("RigOccupancy: resolution must be > 0 and pixel_stride >= 1");
   }
@@ -60,8 +57,7 @@ void RigOccupancy::insertDepth(const services::DepthImage& depth, const services
   insertPoints(points, camera.position);
 }
 
-void RigOccupancy::insertPoints(const std::vector<Eigen::Vector3d>& points,
-                                const Eigen::Vector3d& origin) {
+void RigOccupancy::insertPoints(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin) {
   octomap::Pointcloud cloud;
   cloud.reserve(points.size());
   for (const Eigen::Vector3d& p : points) cloud.push_back(toOcto(p));
@@ -69,7 +65,9 @@ void RigOccupancy::insertPoints(const std::vector<Eigen::Vector3d>& points,
   impl_->tree.insertPointCloud(cloud, toOcto(origin), params_.max_range + 1.0, false, true);
 }
 
-bool RigOccupancy::empty() const { return impl_->tree.size() == 0; }
+bool RigOccupancy::empty() const {
+  return impl_->tree.size() == 0;
+}
 
 std::size_t RigOccupancy::occupiedLeafCount() const {
   std::size_t n = 0;
@@ -84,9 +82,8 @@ bool RigOccupancy::isOccupied(const Eigen::Vector3d& p) const {
   return n && impl_->tree.isNodeOccupied(n);
 }
 
-bool RigOccupancy::isSegmentClear(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                  double clearance, const Eigen::Vector3d& ignore_center,
-                                  double ignore_radius) const {
+bool RigOccupancy::isSegmentClear(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double clearance,
+                                  const Eigen::Vector3d& ignore_center, double ignore_radius) const {
   const octomap::OcTree& t = impl_->tree;
   if (t.size() == 0) return true;
   const double pad = clearance + t.getResolution();

@@ -30,9 +30,7 @@ std::function<double(const FruitInstance&)> policyScore(const TargetQuery& q) {
   if (q.policy == "left_to_right") {
     // FLU: +y is left, so the leftmost apple has the largest lateral coordinate.
     const Eigen::Vector2d left(-std::sin(q.yaw), std::cos(q.yaw));
-    return [left, v = q.vehicle](const FruitInstance& i) {
-      return -left.dot((i.position - v).head<2>());
-    };
+    return [left, v = q.vehicle](const FruitInstance& i) { return -left.dot((i.position - v).head<2>()); };
   }
   std::string valid;
   for (const std::string& n : targetPolicyNames()) valid += (valid.empty() ? "" : ", ") + n;
@@ -50,8 +48,7 @@ bool isCandidate(const FruitInstance& inst, const TargetQuery& q, const RigOccup
   // estimated radius) must not count against it.
   const double d = (inst.position - q.viewpoint).norm();
   const double own = inst.radius + occupancy->params().resolution + 2.0 * q.depth_noise_coeff * d * d;
-  if (q.require_line_of_sight &&
-      !occupancy->isSegmentClear(q.viewpoint, inst.position, 0.0, inst.position, own)) {
+  if (q.require_line_of_sight && !occupancy->isSegmentClear(q.viewpoint, inst.position, 0.0, inst.position, own)) {
     return false;
   }
   if (q.approach_clearance > 0 &&

@@ -27,17 +27,22 @@ std::string commandText(const services::FlightCommandResult& r) {
 }
 const char* phaseText(services::FlightPhase p) {
   switch (p) {
-    case services::FlightPhase::kDisarmed: return "disarmed";
-    case services::FlightPhase::kIdle: return "idle";
-    case services::FlightPhase::kTakingOff: return "taking_off";
-    case services::FlightPhase::kFlying: return "flying";
-    case services::FlightPhase::kLanding: return "landing";
+    case services::FlightPhase::kDisarmed:
+      return "disarmed";
+    case services::FlightPhase::kIdle:
+      return "idle";
+    case services::FlightPhase::kTakingOff:
+      return "taking_off";
+    case services::FlightPhase::kFlying:
+      return "flying";
+    case services::FlightPhase::kLanding:
+      return "landing";
   }
   return "?";
 }
 std::string axisText(const services::AxisSetpoint& a) {
   return a.mode == services::AxisMode::kPosition ? "pos " + formatNumber(a.position)
-                                                  : "vel " + formatNumber(a.velocity);
+                                                 : "vel " + formatNumber(a.velocity);
 }
 }  // namespace
 
@@ -70,8 +75,7 @@ ServiceSet missingServices(const services::MissionServices& s, ServiceSet needs)
   return missing;
 }
 
-LoggedServices::LoggedServices(const services::MissionServices& services, const bt::TreeNode& caller,
-                           ServiceSet needs)
+LoggedServices::LoggedServices(const services::MissionServices& services, const bt::TreeNode& caller, ServiceSet needs)
     : s_(services), caller_(caller) {
   if (!s_.logger) s_.logger = &services::nullServiceCallLogger();
   const ServiceSet missing = missingServices(services, needs);
@@ -104,7 +108,7 @@ void LoggedServices::log(const char* service, bool ok, Describe&& describe) cons
 
 template <class Request>
 services::FlightCommandResult LoggedServices::logged(const char* service, Request&& request,
-                                                   services::FlightCommandResult r) const {
+                                                     services::FlightCommandResult r) const {
   log(service, r.accepted, [&] { return std::pair{std::string(request()), commandText(r)}; });
   return r;
 }
@@ -113,31 +117,35 @@ namespace {
 constexpr auto kNoRequest = [] { return ""; };
 }  // namespace
 
-services::FlightCommandResult LoggedServices::arm() { return logged("flight_control/arm", kNoRequest, s_.flight->arm()); }
+services::FlightCommandResult LoggedServices::arm() {
+  return logged("flight_control/arm", kNoRequest, s_.flight->arm());
+}
 services::FlightCommandResult LoggedServices::disarm() {
   return logged("flight_control/disarm", kNoRequest, s_.flight->disarm());
 }
 services::FlightCommandResult LoggedServices::takeOff(double altitude) {
-  return logged("flight_control/take_off", [&] { return "altitude " + formatNumber(altitude); },
-                s_.flight->takeOff(altitude));
+  return logged(
+      "flight_control/take_off", [&] { return "altitude " + formatNumber(altitude); }, s_.flight->takeOff(altitude));
 }
 services::FlightCommandResult LoggedServices::holdPosition() {
   return logged("flight_control/hold_position", kNoRequest, s_.flight->holdPosition());
 }
 services::FlightCommandResult LoggedServices::goTo(const Eigen::Vector3d& position, double yaw) {
-  return logged("flight_control/go_to",
-                [&] { return "position " + formatVector(position) + " yaw " + formatNumber(yaw); },
-                s_.flight->goTo(position, yaw));
+  return logged(
+      "flight_control/go_to", [&] { return "position " + formatVector(position) + " yaw " + formatNumber(yaw); },
+      s_.flight->goTo(position, yaw));
 }
 services::FlightCommandResult LoggedServices::setSetpoint(const services::FlightSetpoint& sp) {
-  return logged("flight_control/setpoint",
-                [&] {
-                  return "x " + axisText(sp.x) + ", y " + axisText(sp.y) + ", z " + axisText(sp.z) +
-                         ", yaw " + axisText(sp.yaw);
-                },
-                s_.flight->setSetpoint(sp));
+  return logged(
+      "flight_control/setpoint",
+      [&] {
+        return "x " + axisText(sp.x) + ", y " + axisText(sp.y) + ", z " + axisText(sp.z) + ", yaw " + axisText(sp.yaw);
+      },
+      s_.flight->setSetpoint(sp));
 }
-services::FlightCommandResult LoggedServices::land() { return logged("flight_control/land", kNoRequest, s_.flight->land()); }
+services::FlightCommandResult LoggedServices::land() {
+  return logged("flight_control/land", kNoRequest, s_.flight->land());
+}
 
 services::FlightPhase LoggedServices::phase() const {
   const services::FlightPhase p = s_.flight->phase();
@@ -148,8 +156,8 @@ services::FlightPhase LoggedServices::phase() const {
 bool LoggedServices::setpointReached(const services::SetpointTolerance& t) const {
   const bool reached = s_.flight->setpointReached(t);
   log("flight_control/setpoint_reached", true, [&] {
-    return std::pair{"position " + formatNumber(t.position) + " velocity " + formatNumber(t.velocity) +
-                         " yaw " + formatNumber(t.yaw) + " hold " + formatNumber(t.hold_time),
+    return std::pair{"position " + formatNumber(t.position) + " velocity " + formatNumber(t.velocity) + " yaw " +
+                         formatNumber(t.yaw) + " hold " + formatNumber(t.hold_time),
                      std::string(reached ? "reached" : "not reached")};
   });
   return reached;
@@ -171,25 +179,26 @@ services::LocalizationEstimate LoggedServices::estimate() const {
 
 std::vector<services::FruitInstance> LoggedServices::instances() const {
   std::vector<services::FruitInstance> v = s_.fruit_map->instances(false);
-  log("fruit_map/instances", true,
-      [&] { return std::pair{std::string("confirmed"), std::to_string(v.size()) + " instances"}; });
+  log("fruit_map/instances", true, [&] {
+    return std::pair{std::string("confirmed"), std::to_string(v.size()) + " instances"};
+  });
   return v;
 }
 
 std::optional<services::FruitInstance> LoggedServices::instance(int id) const {
   std::optional<services::FruitInstance> f = s_.fruit_map->instance(id);
   log("fruit_map/instance", f.has_value(), [&] {
-    return std::pair{"id " + std::to_string(id),
-                     f ? std::string(toString(f->state)) + " at " + formatVector(f->position)
-                       : std::string("unknown id")};
+    return std::pair{
+        "id " + std::to_string(id),
+        f ? std::string(toString(f->state)) + " at " + formatVector(f->position) : std::string("unknown id")};
   });
   return f;
 }
 
 std::optional<int> LoggedServices::selectTarget(const services::TargetQuery& q) const {
   auto request = [&] {
-    return "policy " + q.policy + " viewpoint " + formatVector(q.viewpoint) + " vehicle " +
-           formatVector(q.vehicle) + " max_range " + formatNumber(q.max_range);
+    return "policy " + q.policy + " viewpoint " + formatVector(q.viewpoint) + " vehicle " + formatVector(q.vehicle) +
+           " max_range " + formatNumber(q.max_range);
   };
   std::optional<int> id;
   try {
@@ -207,8 +216,7 @@ std::optional<int> LoggedServices::selectTarget(const services::TargetQuery& q) 
 bool LoggedServices::markState(int id, services::FruitState state) {
   const bool ok = s_.fruit_map->markState(id, state);
   log("fruit_map/mark_state", ok, [&] {
-    return std::pair{"id " + std::to_string(id) + " " + toString(state),
-                     std::string(ok ? "marked" : "unknown id")};
+    return std::pair{"id " + std::to_string(id) + " " + toString(state), std::string(ok ? "marked" : "unknown id")};
   });
   return ok;
 }
@@ -228,8 +236,8 @@ void LoggedServices::setMinConfidence(double c) {
 services::PerceptionStatus LoggedServices::perceptionStatus() const {
   const services::PerceptionStatus st = s_.perception->status();
   log("perception/status", true, [&] {
-    return std::pair{std::string(), std::to_string(st.frames) + " frames, " +
-                                        std::to_string(st.detections_last_frame) + " detections"};
+    return std::pair{std::string(), std::to_string(st.frames) + " frames, " + std::to_string(st.detections_last_frame) +
+                                        " detections"};
   });
   return st;
 }
@@ -250,8 +258,8 @@ void LoggedServices::stopTracking() {
 services::TargetEstimate LoggedServices::target() const {
   const services::TargetEstimate t = s_.perception->target();
   log("perception/target", t.source != services::TargetSource::kNone, [&] {
-    return std::pair{std::string(), std::string(toString(t.source)) + " at " + formatVector(t.position) +
-                                        " lost " + std::to_string(t.frames_lost)};
+    return std::pair{std::string(), std::string(toString(t.source)) + " at " + formatVector(t.position) + " lost " +
+                                        std::to_string(t.frames_lost)};
   });
   return t;
 }
@@ -281,22 +289,24 @@ services::GripperStatus LoggedServices::gripperStatus() const {
   return st;
 }
 
-void LoggedServices::freezeGripper() { setStroke(gripperStatus().stroke); }
+void LoggedServices::freezeGripper() {
+  setStroke(gripperStatus().stroke);
+}
 
 // ---- safety ---------------------------------------------------------------------------------
 
 bool LoggedServices::killSwitchPressed() const {
   const bool pressed = s_.kill_switch->pressed();
-  log("kill_switch/pressed", true,
-      [&] { return std::pair{std::string(), std::string(pressed ? "pressed" : "released")}; });
+  log("kill_switch/pressed", true, [&] {
+    return std::pair{std::string(), std::string(pressed ? "pressed" : "released")};
+  });
   return pressed;
 }
 
 services::BatteryState LoggedServices::battery() const {
   const services::BatteryState b = s_.battery->battery();
   log("battery/state", true, [&] {
-    return std::pair{std::string(), formatNumber(b.state_of_charge * 100.0) + " % " +
-                                        formatNumber(b.voltage) + " V"};
+    return std::pair{std::string(), formatNumber(b.state_of_charge * 100.0) + " % " + formatNumber(b.voltage) + " V"};
   });
   return b;
 }

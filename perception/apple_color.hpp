@@ -9,7 +9,7 @@
 namespace dronebee::perception {
 
 struct AppleColorParams {
-  double min_red = 28;            // DN: darker pixels carry no reliable colour
+  double min_red = 28;               // DN: darker pixels carry no reliable colour
   double min_red_over_green = 1.05;  // leaves and grey fail this
   double weak_blue_contrast = 0.45;  // (R - B) / R: skin, including its yellowish top
   double strong_contrast = 0.33;     // (R - max(G, B)) / R: unmistakably red; seeds a blob

@@ -16,8 +16,7 @@ void requireRgb(const services::Image& rgb, const char* who) {
       rgb.data.size() != static_cast<std::size_t>(rgb.width) * rgb.height * 3) {
     throw std::invalid_argument(std::string(who) + ": expected a non-empty RGB image (3 channels), got " +
                                 std::to_string(rgb.width) + "x" + std::to_string(rgb.height) + "x" +
-                                std::to_string(rgb.channels) + " with " + std::to_string(rgb.data.size()) +
-                                " bytes");
+                                std::to_string(rgb.channels) + " with " + std::to_string(rgb.data.size()) + " bytes");
   }
 }
 
@@ -27,7 +26,7 @@ struct Blob {
   int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // inclusive
   int area = 0;
   int strong = 0;
-  bool seeded = false;  // holds enough strong red to start an apple
+  bool seeded = false;      // holds enough strong red to start an apple
   double contrast_sum = 0;  // sum of (R - max(G, B)) / R over the blob
   // The first and last pixel of each of its rows: their convex hull is the blob's.
   std::vector<cv::Point> outline;
@@ -119,11 +118,10 @@ struct CircleFit {
 std::vector<cv::Point> outlineHull(const std::vector<cv::Point>& points, int width, int height) {
   std::vector<cv::Point> hull;
   cv::convexHull(points, hull);
-  hull.erase(std::remove_if(hull.begin(), hull.end(),
-                            [&](const cv::Point& p) {
-                              return p.x <= 0 || p.y <= 0 || p.x >= width - 1 || p.y >= height - 1;
-                            }),
-             hull.end());
+  hull.erase(
+      std::remove_if(hull.begin(), hull.end(),
+                     [&](const cv::Point& p) { return p.x <= 0 || p.y <= 0 || p.x >= width - 1 || p.y >= height - 1; }),
+      hull.end());
   return hull;
 }
 
@@ -191,7 +189,7 @@ bool onOneCircle(const Blob& a, const Blob& b, const Blob& u, int width, int hei
 }
 
 bool shouldJoin(const Blob& a, const Blob& b, double max_gap, int width, int height) {
-  if (!a.seeded && !b.seeded) return false;  // weak skin alone starts no apple
+  if (!a.seeded && !b.seeded) return false;      // weak skin alone starts no apple
   if (complete(a) && complete(b)) return false;  // two round blobs are two apples
   const Blob u = unite(a, b, false);
   const int size = std::max(u.w(), u.h());
@@ -205,8 +203,7 @@ bool shouldJoin(const Blob& a, const Blob& b, double max_gap, int width, int hei
   const double aspect = static_cast<double>(std::min(u.w(), u.h())) / size;
   const double r = 0.5 * size;
   const int piece = std::max({a.w(), a.h(), b.w(), b.h()});
-  if (near && a.seeded && b.seeded && size <= 1.15 * piece + 1 && aspect > 0.7 &&
-      u.area > 0.3 * M_PI * r * r) {
+  if (near && a.seeded && b.seeded && size <= 1.15 * piece + 1 && aspect > 0.7 && u.area > 0.3 * M_PI * r * r) {
     return true;
   }
   // Slivers on one circle may lie further apart (a leaf over most of the apple): the circle test
@@ -231,8 +228,7 @@ std::vector<FruitDetection> ColorAppleDetector::detect(const services::Image& rg
       const SkinClass c = classifySkin(px[0], px[1], px[2], params_.color);
       wrow[x] = c == SkinClass::kNone ? 0 : 255;
       strong[static_cast<std::size_t>(y * w + x)] = c == SkinClass::kStrong;
-      crow[x] = c == SkinClass::kNone ? 0.0f
-                                      : static_cast<float>(px[0] - std::max(px[1], px[2])) / px[0];
+      crow[x] = c == SkinClass::kNone ? 0.0f : static_cast<float>(px[0] - std::max(px[1], px[2])) / px[0];
     }
   }
   // Blob cores: skin pixels that are part of a solid patch (an opening drops the speckle a red,

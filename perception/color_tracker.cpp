@@ -19,9 +19,12 @@ int histogramBin(int r, int g, int b) {
   const double c = mx - mn;
   double hue = 0;
   if (c > 0) {
-    if (mx == r) hue = std::fmod((g - b) / c + 6.0, 6.0);
-    else if (mx == g) hue = (b - r) / c + 2.0;
-    else hue = (r - g) / c + 4.0;
+    if (mx == r)
+      hue = std::fmod((g - b) / c + 6.0, 6.0);
+    else if (mx == g)
+      hue = (b - r) / c + 2.0;
+    else
+      hue = (r - g) / c + 4.0;
   }
   const double sat = mx > 0 ? c / mx : 0.0;
   const int hb = std::min(35, static_cast<int>(hue * 6.0));  // 60 deg per unit, 10 deg per bin

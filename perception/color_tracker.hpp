@@ -13,14 +13,14 @@
 namespace dronebee::perception {
 
 struct TrackerParams {
-  double min_similarity = 0.6;   // Bhattacharyya coefficient an apple must reach
-  double gate_radii = 1.5;       // gate: this x the target's pixel radius + gate_min_px
+  double min_similarity = 0.6;  // Bhattacharyya coefficient an apple must reach
+  double gate_radii = 1.5;      // gate: this x the target's pixel radius + gate_min_px
   double gate_min_px = 12.0;
-  double gate_growth_px = 8.0;   // the gate widens this much per lost frame
-  double max_scale_change = 1.6; // radius ratio between frames
-  double velocity_gain = 0.5;    // alpha of the velocity filter
-  double velocity_decay = 0.8;   // per lost frame
-  double appearance_rate = 0.1;  // histogram update when matched confidently
+  double gate_growth_px = 8.0;    // the gate widens this much per lost frame
+  double max_scale_change = 1.6;  // radius ratio between frames
+  double velocity_gain = 0.5;     // alpha of the velocity filter
+  double velocity_decay = 0.8;    // per lost frame
+  double appearance_rate = 0.1;   // histogram update when matched confidently
 };
 
 /// Hue (36 bins of 10 deg) x saturation (4 bins), normalised to sum 1.

@@ -53,12 +53,10 @@ services::Pose CameraMount::cameraPose(const services::Pose& body) const {
   return c;
 }
 
-DepthCentroid::DepthCentroid(CameraMount mount, DepthCentroidParams params)
-    : mount_(mount), params_(params) {}
+DepthCentroid::DepthCentroid(CameraMount mount, DepthCentroidParams params) : mount_(mount), params_(params) {}
 
 std::optional<CentroidResult> DepthCentroid::compute(const services::RgbdFrame& frame,
-                                                     const services::FruitDetection& det,
-                                                     const services::Pose& body,
+                                                     const services::FruitDetection& det, const services::Pose& body,
                                                      const Eigen::Matrix<double, 6, 6>* pose_cov,
                                                      std::string* why) const {
   const services::CameraIntrinsics& k = mount_.intrinsics;
@@ -68,9 +66,8 @@ std::optional<CentroidResult> DepthCentroid::compute(const services::RgbdFrame& 
     fail(why, "depth image does not match the camera's intrinsics");
     return std::nullopt;
   }
-  const bool colour = params_.use_color && frame.color.channels == 3 &&
-                      frame.color.width == depth.width && frame.color.height == depth.height &&
-                      frame.color.data.size() == depth.data.size() * 3;
+  const bool colour = params_.use_color && frame.color.channels == 3 && frame.color.width == depth.width &&
+                      frame.color.height == depth.height && frame.color.data.size() == depth.data.size() * 3;
   double cu = det.center_x, cv = det.center_y, rpx = det.radius_px;
   if (rpx <= 0) {
     cu = 0.5 * (det.x_min + det.x_max);
@@ -87,13 +84,15 @@ std::optional<CentroidResult> DepthCentroid::compute(const services::RgbdFrame& 
   const double th_hi = std::atan(rho + rpx / f), th_lo = std::atan(rho - rpx / f);
   const double alpha = 0.5 * (th_hi - th_lo), theta = 0.5 * (th_hi + th_lo);
   const double sin_t = std::sin(theta);
-  const Eigen::Vector3d axis = rho > 1e-12 ? Eigen::Vector3d(sin_t * eu / rho, sin_t * ev / rho, std::cos(theta))
-                                           : Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d axis =
+      rho > 1e-12 ? Eigen::Vector3d(sin_t * eu / rho, sin_t * ev / rho, std::cos(theta)) : Eigen::Vector3d::UnitZ();
   const double cos2_a = std::cos(alpha) * std::cos(alpha), sin_a = std::sin(alpha);
   // Pixels that can be the apple's skin, each one's own estimate of the distance to the centre:
   // its surface point P (depth along its ray) lies on the sphere |P - D axis| = D sin(alpha), so
   // D = (a.P + sqrt((a.P)^2 - |P|^2 cos^2(alpha))) / cos^2(alpha) (the near-side root).
-  struct Sample { double z, d; };
+  struct Sample {
+    double z, d;
+  };
   std::vector<Sample> samples;
   const double inner = params_.inner_fraction * rpx, inner2 = inner * inner;
   const int x0 = std::max(det.x_min, 0), x1 = std::min(det.x_max, k.width - 1);
@@ -159,16 +158,14 @@ std::optional<CentroidResult> DepthCentroid::compute(const services::RgbdFrame& 
   // rather a lower bound and its centre a guess, so both are widened by the share of the disc
   // (inside the image) that is not apple-coloured. A simplified model: the widening is the
   // missing share of the radius, not a fit of the hidden outline.
-  const double missing = colour ? 1.0 - std::min(1.0, discFill(frame.color, cu, cv, rpx, params_.color) /
-                                                          params_.complete_fill)
-                                : 0.0;
+  const double missing =
+      colour ? 1.0 - std::min(1.0, discFill(frame.color, cu, cv, rpx, params_.color) / params_.complete_fill) : 0.0;
   // No apple is smaller than min_apple_radius: a smaller sphere is a piece of one seen through
   // the leaves, its centre up to the shortfall off in any direction.
   const double shortfall = std::max(0.0, params_.min_apple_radius - r);
   const double sigma_r = (params_.radius_sigma_px + missing * rpx) * zc / f + shortfall;
   const double var_z = sigma2_sum / (static_cast<double>(inliers) * inliers) + sigma_r * sigma_r;
-  const double aspect = static_cast<double>(std::min(det.width(), det.height())) /
-                        std::max(det.width(), det.height());
+  const double aspect = static_cast<double>(std::min(det.width(), det.height())) / std::max(det.width(), det.height());
   const double sigma_c_px = params_.center_sigma_px + 0.5 * (1.0 - aspect) * rpx + missing * rpx;
   const double var_n = std::pow(sigma_c_px / f + shortfall / zc, 2);
   // X = un * Z, Y = vn * Z: first-order propagation of (un, vn, Z).

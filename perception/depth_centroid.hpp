@@ -15,11 +15,11 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "perception/apple_color.hpp"
 #include "services/camera_frames.hpp"
 #include "services/fruit_detector.hpp"
 #include "services/fruit_map.hpp"
 #include "services/geometry.hpp"
-#include "perception/apple_color.hpp"
 
 namespace dronebee::perception {
 
@@ -27,7 +27,7 @@ namespace dronebee::perception {
 /// body (FLU) -> optical frame (x right, y down, z forward) mount.
 struct CameraMount {
   services::CameraIntrinsics intrinsics;
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();                 // m, body
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();                  // m, body
   Eigen::Quaterniond body_to_camera = Eigen::Quaterniond::Identity();  // rotates body vectors into camera
 
   /// Camera pose in the world (optical -> world) for a body pose.
@@ -35,9 +35,9 @@ struct CameraMount {
 };
 
 struct DepthCentroidParams {
-  double depth_noise_coeff = 0.03;  // 1/m, sigma_z = coeff * z^2 (the D435i-like model, 3 cm at 1 m)
+  double depth_noise_coeff = 0.03;          // 1/m, sigma_z = coeff * z^2 (the D435i-like model, 3 cm at 1 m)
   double min_depth = 0.2, max_depth = 4.0;  // m
-  double inner_fraction = 0.75;  // use pixels within this fraction of the disc's radius
+  double inner_fraction = 0.75;             // use pixels within this fraction of the disc's radius
   int min_pixels = 4;
   double outlier_sigmas = 3.0;
   double center_sigma_px = 0.7;  // disc-centre uncertainty of an unoccluded apple, px
@@ -68,8 +68,7 @@ class DepthCentroid {
   /// The apple of `det` in `frame` seen from `body` (vehicle pose, body -> world). `pose_cov`
   /// (position m^2, attitude rad^2, as services::PoseStamped) adds the pose's own uncertainty.
   /// None, with the reason in `why` when given, if too few depth pixels survive.
-  std::optional<CentroidResult> compute(const services::RgbdFrame& frame,
-                                        const services::FruitDetection& det,
+  std::optional<CentroidResult> compute(const services::RgbdFrame& frame, const services::FruitDetection& det,
                                         const services::Pose& body,
                                         const Eigen::Matrix<double, 6, 6>* pose_cov = nullptr,
                                         std::string* why = nullptr) const;

@@ -16,20 +16,18 @@ namespace dronebee::perception {
 
 struct PerceptionPipelineParams {
   double min_confidence = 0.5;
-  int occupancy_every = 10;      // integrate every Nth mapped frame into the occupancy map
-  double acquire_gate_px = 30;   // a detection this close to the projected target starts the track
+  int occupancy_every = 10;     // integrate every Nth mapped frame into the occupancy map
+  double acquire_gate_px = 30;  // a detection this close to the projected target starts the track
   /// Our own payload: an apple in (or next to) the jaw is seen at every frame and must not enter
   /// the map as a new instance that follows the vehicle around.
   Eigen::Vector3d jaw_center_body = Eigen::Vector3d(0.84, 0.0, -0.05);  // m, body
   double jaw_exclusion_radius = 0.12;                                   // m
 };
 
-
 class PerceptionPipeline final : public services::FruitPerception {
  public:
   PerceptionPipeline(services::FruitDetector& detector, services::FruitTracker& tracker,
-                     perception::DepthCentroid centroid, services::FruitMap& map,
-                     PerceptionPipelineParams params = {});
+                     perception::DepthCentroid centroid, services::FruitMap& map, PerceptionPipelineParams params = {});
 
   /// One frame, with the vehicle pose (and its covariance) at the frame's capture time.
   void onFrame(const services::RgbdFrame& frame, const services::Pose& body,

@@ -20,8 +20,12 @@
 namespace dronebee::ros {
 namespace {
 
-bt::Nanoseconds ns(const ::ros::Time& t) { return static_cast<bt::Nanoseconds>(t.toNSec()); }
-bt::NodeStatus status(std::uint8_t s) { return s <= 4 ? static_cast<bt::NodeStatus>(s) : bt::NodeStatus::IDLE; }
+bt::Nanoseconds ns(const ::ros::Time& t) {
+  return static_cast<bt::Nanoseconds>(t.toNSec());
+}
+bt::NodeStatus status(std::uint8_t s) {
+  return s <= 4 ? static_cast<bt::NodeStatus>(s) : bt::NodeStatus::IDLE;
+}
 
 std::optional<double> number(const std::string& text) {
   if (text.empty()) return std::nullopt;
@@ -56,8 +60,8 @@ MissionLog readMissionBag(const std::string& path, const std::string& prefix) {
   try {
     bag.open(path, rosbag::bagmode::Read);
   } catch (const rosbag::BagUnindexedException&) {
-    throw std::runtime_error(path + ": the bag is not indexed (was the recorder killed?): run `rosbag reindex " +
-                             path + "` first");
+    throw std::runtime_error(path + ": the bag is not indexed (was the recorder killed?): run `rosbag reindex " + path +
+                             "` first");
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": cannot read bag: " + e.what());
   }
@@ -87,7 +91,8 @@ MissionLog readMissionBag(const std::string& path, const std::string& prefix) {
       }
     } else if (type == "dronebee_msgs/StatusChange") {
       if (auto m = mi.instantiate<dronebee_msgs::StatusChange>())
-        log.transitions.push_back({ns(m->stamp), m->tick, m->uid, m->path, m->id, status(m->previous), status(m->current)});
+        log.transitions.push_back(
+            {ns(m->stamp), m->tick, m->uid, m->path, m->id, status(m->previous), status(m->current)});
     } else if (type == "dronebee_msgs/TickSummary") {
       if (auto m = mi.instantiate<dronebee_msgs::TickSummary>())
         log.ticks.push_back({ns(m->stamp), m->tick, status(m->root_status), m->dropped});
@@ -122,7 +127,8 @@ MissionLog readMissionBag(const std::string& path, const std::string& prefix) {
       }
     }
   }
-  if (!have_tree) throw std::runtime_error(path + ": no " + prefix + "/tree message (dronebee_msgs/BehaviorTree) in the bag");
+  if (!have_tree)
+    throw std::runtime_error(path + ": no " + prefix + "/tree message (dronebee_msgs/BehaviorTree) in the bag");
   for (const auto& w : log.blackboard)
     if (bb_numeric[w.key]) series.add("blackboard/" + w.key, bt::toSeconds(w.stamp), *number(w.value));
   for (const std::string& n : series.order) log.series.push_back(std::move(series.by_name[n]));

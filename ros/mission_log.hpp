@@ -46,7 +46,7 @@ struct LoggedServiceCall {
 };
 
 struct Series {
-  std::string name;  // topic or blackboard key (x, y, z suffixes for positions)
+  std::string name;                               // topic or blackboard key (x, y, z suffixes for positions)
   std::vector<std::pair<double, double>> points;  // (seconds, value)
 };
 

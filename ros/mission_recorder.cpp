@@ -3,9 +3,9 @@
 #include <dronebee_msgs/BehaviorTree.h>
 #include <dronebee_msgs/BlackboardChange.h>
 #include <dronebee_msgs/LoggerStatus.h>
+#include <dronebee_msgs/MissionReport.h>
 #include <dronebee_msgs/ServiceCall.h>
 #include <dronebee_msgs/StatusChange.h>
-#include <dronebee_msgs/MissionReport.h>
 #include <dronebee_msgs/TickSummary.h>
 #include <ros/ros.h>
 #include <rosbag/bag.h>
@@ -25,13 +25,15 @@ namespace dronebee::ros {
 namespace {
 
 using Payload = std::variant<dronebee_msgs::BehaviorTree, dronebee_msgs::StatusChange, dronebee_msgs::TickSummary,
-                             dronebee_msgs::BlackboardChange, dronebee_msgs::ServiceCall,
-                             dronebee_msgs::LoggerStatus, std_msgs::Float64, geometry_msgs::PoseStamped,
-                             nav_msgs::Odometry, visualization_msgs::MarkerArray, dronebee_msgs::FruitDetections,
+                             dronebee_msgs::BlackboardChange, dronebee_msgs::ServiceCall, dronebee_msgs::LoggerStatus,
+                             std_msgs::Float64, geometry_msgs::PoseStamped, nav_msgs::Odometry,
+                             visualization_msgs::MarkerArray, dronebee_msgs::FruitDetections,
                              dronebee_msgs::AttitudeCommand, sensor_msgs::BatteryState, dronebee_msgs::MissionReport>;
 
 // Recorded into the bag but never published: the control link publishes this topic itself.
-bool bagOnly(const std::string& topic) { return topic == "/command/attitude"; }
+bool bagOnly(const std::string& topic) {
+  return topic == "/command/attitude";
+}
 
 struct Record {
   std::string topic;  // relative to the prefix, e.g. "/status_change"
@@ -46,7 +48,9 @@ struct Record {
 }
 // rosbag refuses times below TIME_MIN (0.000000001): a mission starting at clock 0 is shifted by 1 ns
 // in the bag's index only; the message fields keep the exact stamp.
-::ros::Time bagTime(bt::Nanoseconds ns) { return std::max(rosTime(ns), ::ros::TIME_MIN); }
+::ros::Time bagTime(bt::Nanoseconds ns) {
+  return std::max(rosTime(ns), ::ros::TIME_MIN);
+}
 
 }  // namespace
 
@@ -140,7 +144,8 @@ struct MissionRecorder::Impl {
     auto it = publishers.find(topic);
     if (it == publishers.end()) {
       const bool latch = topic == "/tree" || topic == "/logger" || topic == "/mission_report";
-      it = publishers.emplace(topic, nh->advertise<M>(options.topic_prefix + topic, options.publisher_queue, latch)).first;
+      it = publishers.emplace(topic, nh->advertise<M>(options.topic_prefix + topic, options.publisher_queue, latch))
+               .first;
     }
     return it->second;
   }
@@ -223,7 +228,9 @@ MissionRecorder::MissionRecorder(bt::Tree& tree, RecorderOptions options)
   }
 }
 
-MissionRecorder::~MissionRecorder() { close(); }
+MissionRecorder::~MissionRecorder() {
+  close();
+}
 
 void MissionRecorder::close() {
   if (impl_->closed.exchange(true)) return;

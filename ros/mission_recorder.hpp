@@ -51,12 +51,12 @@ struct RecorderOptions {
 };
 
 struct RecorderStats {
-  std::uint64_t enqueued = 0;   // accepted by the queue
-  std::uint64_t written = 0;    // handed to bag/topics
-  std::uint64_t dropped = 0;    // refused: queue full (or recorder closed)
+  std::uint64_t enqueued = 0;  // accepted by the queue
+  std::uint64_t written = 0;   // handed to bag/topics
+  std::uint64_t dropped = 0;   // refused: queue full (or recorder closed)
   std::uint64_t capacity = 0;
   std::uint64_t high_water = 0;
-  std::string error;            // first bag/ROS error, empty when none
+  std::string error;  // first bag/ROS error, empty when none
 };
 
 class MissionRecorder final : public bt::TreeObserver, public services::ServiceCallLogger {

@@ -10,7 +10,9 @@ namespace dronebee::ros {
   t.fromNSec(static_cast<std::uint64_t>(ns < 0 ? 0 : ns));
   return t;
 }
-bt::Nanoseconds fromRosTime(const ::ros::Time& t) { return static_cast<bt::Nanoseconds>(t.toNSec()); }
+bt::Nanoseconds fromRosTime(const ::ros::Time& t) {
+  return static_cast<bt::Nanoseconds>(t.toNSec());
+}
 
 namespace {
 
@@ -28,8 +30,12 @@ geometry_msgs::Vector3 vector(const Eigen::Vector3d& v) {
   p.z = v.z();
   return p;
 }
-Eigen::Vector3d eigen(const geometry_msgs::Vector3& v) { return {v.x, v.y, v.z}; }
-Eigen::Vector3d eigen(const geometry_msgs::Point& v) { return {v.x, v.y, v.z}; }
+Eigen::Vector3d eigen(const geometry_msgs::Vector3& v) {
+  return {v.x, v.y, v.z};
+}
+Eigen::Vector3d eigen(const geometry_msgs::Point& v) {
+  return {v.x, v.y, v.z};
+}
 geometry_msgs::Quaternion quaternion(const Eigen::Quaterniond& q) {
   geometry_msgs::Quaternion m;
   m.w = q.w();
@@ -38,7 +44,9 @@ geometry_msgs::Quaternion quaternion(const Eigen::Quaterniond& q) {
   m.z = q.z();
   return m;
 }
-Eigen::Quaterniond eigen(const geometry_msgs::Quaternion& q) { return Eigen::Quaterniond(q.w, q.x, q.y, q.z); }
+Eigen::Quaterniond eigen(const geometry_msgs::Quaternion& q) {
+  return Eigen::Quaterniond(q.w, q.x, q.y, q.z);
+}
 geometry_msgs::Pose pose(const services::Pose& p) {
   geometry_msgs::Pose m;
   m.position = point(p.position);
@@ -206,7 +214,7 @@ dronebee_msgs::AttitudeCommand toMsg(const services::AttitudeCommand& c, bool va
   m.pitch = c.pitch;
   m.yaw = c.yaw;
   m.yaw_mode = c.yaw_mode == services::YawMode::kRate ? dronebee_msgs::AttitudeCommand::YAW_RATE
-                                                       : dronebee_msgs::AttitudeCommand::YAW_ANGLE;
+                                                      : dronebee_msgs::AttitudeCommand::YAW_ANGLE;
   m.thrust_percent = c.thrust_percent;
   m.valid = valid;
   m.armed = armed;
@@ -218,8 +226,8 @@ services::AttitudeCommand fromMsg(const dronebee_msgs::AttitudeCommand& m) {
   c.roll = m.roll;
   c.pitch = m.pitch;
   c.yaw = m.yaw;
-  c.yaw_mode = m.yaw_mode == dronebee_msgs::AttitudeCommand::YAW_RATE ? services::YawMode::kRate
-                                                                       : services::YawMode::kAngle;
+  c.yaw_mode =
+      m.yaw_mode == dronebee_msgs::AttitudeCommand::YAW_RATE ? services::YawMode::kRate : services::YawMode::kAngle;
   c.thrust_percent = m.thrust_percent;
   return c;
 }

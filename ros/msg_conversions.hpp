@@ -50,9 +50,9 @@ geometry_msgs::PoseStamped toPoseMsg(bt::Nanoseconds stamp, const services::Pose
 /// Estimated state: pose in world, twist in body (ROS convention: child frame = body).
 nav_msgs::Odometry toOdometry(const services::LocalizationEstimate& e, bt::Nanoseconds stamp);
 
-sensor_msgs::Image toMsg(const services::Image& img);           // rgb8 / mono8
-services::Image fromMsg(const sensor_msgs::Image& m);           // throws on other encodings
-sensor_msgs::Image toMsg(const services::DepthImage& img);      // 32FC1, metres
+sensor_msgs::Image toMsg(const services::Image& img);            // rgb8 / mono8
+services::Image fromMsg(const sensor_msgs::Image& m);            // throws on other encodings
+sensor_msgs::Image toMsg(const services::DepthImage& img);       // 32FC1, metres
 services::DepthImage depthFromMsg(const sensor_msgs::Image& m);  // throws unless 32FC1
 sensor_msgs::CameraInfo toCameraInfo(const services::CameraIntrinsics& k, bt::Nanoseconds stamp);
 

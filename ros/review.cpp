@@ -18,8 +18,8 @@ std::unordered_map<std::uint16_t, int> uidIndex(const TreeDescription& tree) {
 }
 
 bool isScriptLike(const std::string& id) {
-  static const std::set<std::string> ids{"Script", "SetBlackboard", "UnsetBlackboard", "AlwaysSuccess",
-                                         "AlwaysFailure", "ScriptCondition"};
+  static const std::set<std::string> ids{"Script",        "SetBlackboard", "UnsetBlackboard",
+                                         "AlwaysSuccess", "AlwaysFailure", "ScriptCondition"};
   return ids.count(id) > 0;
 }
 
@@ -31,7 +31,8 @@ bool isPhase(const TreeNodeInfo& n, const NodeRun& r) {
 
 int subtreeDepth(const TreeDescription& tree, int node) {
   int d = 0;
-  for (int p = tree.nodes[static_cast<std::size_t>(node)].parent; p >= 0; p = tree.nodes[static_cast<std::size_t>(p)].parent)
+  for (int p = tree.nodes[static_cast<std::size_t>(node)].parent; p >= 0;
+       p = tree.nodes[static_cast<std::size_t>(p)].parent)
     if (tree.nodes[static_cast<std::size_t>(p)].kind == "SubTree") ++d;
   return d;
 }
@@ -173,9 +174,9 @@ void printReview(const MissionLog& log, const MissionReview& r, std::ostream& ou
     const NodeStats& s = r.stats[i];
     if (s.runs == 0) continue;
     const TreeNodeInfo& n = tree.nodes[i];
-    out << "  " << pad(std::string(static_cast<std::size_t>(n.depth) * 2, ' ') + label(n), 48) << " " << pad(std::to_string(s.runs), 6)
-        << pad(std::to_string(s.successes), 6) << pad(std::to_string(s.failures), 6) << pad(std::to_string(s.halted), 6)
-        << seconds(s.running) << " s\n";
+    out << "  " << pad(std::string(static_cast<std::size_t>(n.depth) * 2, ' ') + label(n), 48) << " "
+        << pad(std::to_string(s.runs), 6) << pad(std::to_string(s.successes), 6) << pad(std::to_string(s.failures), 6)
+        << pad(std::to_string(s.halted), 6) << seconds(s.running) << " s\n";
   }
 
   out << "\nFailures (" << r.failures.size() << ")\n";
@@ -196,8 +197,8 @@ void printReview(const MissionLog& log, const MissionReview& r, std::ostream& ou
     for (const Series& s : log.series) {
       double lo = s.points.front().second, hi = lo;
       for (const auto& p : s.points) lo = std::min(lo, p.second), hi = std::max(hi, p.second);
-      out << "  " << pad(s.name, 32) << " " << s.points.size() << " samples, " << lo << " .. " << hi
-          << ", last " << s.points.back().second << "\n";
+      out << "  " << pad(s.name, 32) << " " << s.points.size() << " samples, " << lo << " .. " << hi << ", last "
+          << s.points.back().second << "\n";
     }
   }
 }

@@ -46,7 +46,7 @@ void printReview(const MissionLog& log, const MissionReview& review, std::ostrea
 struct Snapshot {
   bt::Nanoseconds at = 0;
   std::uint64_t tick = 0;
-  std::vector<bt::NodeStatus> status;  // per tree node
+  std::vector<bt::NodeStatus> status;             // per tree node
   std::vector<LoggedBlackboardWrite> blackboard;  // last write of each key at or before `at`, by key
 };
 /// The tree and blackboard as they were after the last tick at or before `at`.

@@ -12,11 +12,20 @@ std::string escape(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -144,13 +153,18 @@ std::string reviewHtml(const MissionLog& log, const MissionReview& review, const
   d["step"] = 0.001;
   json nodes = json::array();
   for (const TreeNodeInfo& n : tree.nodes)
-    nodes.push_back({{"uid", n.uid}, {"label", n.name == n.id ? n.id : n.name + " (" + n.id + ")"}, {"d", n.depth},
-                     {"p", n.parent}, {"path", n.path}, {"kind", n.kind}});
+    nodes.push_back({{"uid", n.uid},
+                     {"label", n.name == n.id ? n.id : n.name + " (" + n.id + ")"},
+                     {"d", n.depth},
+                     {"p", n.parent},
+                     {"path", n.path},
+                     {"kind", n.kind}});
   d["nodes"] = nodes;
   json trs = json::array();
   for (const LoggedTransition& t : log.transitions) {
     const int i = tree.indexOfUid(t.uid);
-    if (i >= 0) trs.push_back({bt::toSeconds(t.stamp), i, static_cast<int>(t.current), t.tick, static_cast<int>(t.previous)});
+    if (i >= 0)
+      trs.push_back({bt::toSeconds(t.stamp), i, static_cast<int>(t.current), t.tick, static_cast<int>(t.previous)});
   }
   d["transitions"] = trs;
   json ticks = json::array();
@@ -185,14 +199,16 @@ std::string reviewHtml(const MissionLog& log, const MissionReview& review, const
     const TreeNodeInfo& n = tree.nodes[static_cast<std::size_t>(f.node)];
     h << "<tr class=\"FAILURE\"><td>" << fixed3(bt::toSeconds(f.stamp)) << "</td><td>" << f.tick << "</td><td>"
       << escape(n.path) << "</td><td>"
-      << (f.cause ? escape(f.cause->service + "(" + f.cause->request + ") -> " + f.cause->response) : "") << "</td></tr>";
+      << (f.cause ? escape(f.cause->service + "(" + f.cause->request + ") -> " + f.cause->response) : "")
+      << "</td></tr>";
   }
-  h << "</table>\n<h2>Timeline</h2><table id=\"timeline\"><tr><th>start</th><th>end</th><th>result</th><th>node</th></tr>";
+  h << "</table>\n<h2>Timeline</h2><table "
+       "id=\"timeline\"><tr><th>start</th><th>end</th><th>result</th><th>node</th></tr>";
   for (const NodeRun& r : review.timeline) {
     const TreeNodeInfo& n = tree.nodes[static_cast<std::size_t>(r.node)];
     const std::string res = r.result == bt::NodeStatus::IDLE ? "HALTED" : std::string(bt::toString(r.result));
-    h << "<tr class=\"" << res << "\"><td>" << fixed3(bt::toSeconds(r.start)) << "</td><td>" << fixed3(bt::toSeconds(r.end))
-      << "</td><td>" << res << "</td><td>" << escape(n.path) << "</td></tr>";
+    h << "<tr class=\"" << res << "\"><td>" << fixed3(bt::toSeconds(r.start)) << "</td><td>"
+      << fixed3(bt::toSeconds(r.end)) << "</td><td>" << res << "</td><td>" << escape(n.path) << "</td></tr>";
   }
   h << "</table>\n<script type=\"application/json\" id=\"data\">" << data << "</script>\n<script>" << kScript
     << "</script>\n</body></html>\n";

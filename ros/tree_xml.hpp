@@ -20,11 +20,11 @@ std::string fnv1aHex(std::string_view text);
 struct TreeNodeInfo {
   std::uint16_t uid = 0;
   std::string path;
-  std::string id;    // registration ID
+  std::string id;  // registration ID
   std::string name;
   std::string kind;  // Action, Condition, Control, Decorator, SubTree
   std::vector<std::pair<std::string, std::string>> ports;
-  int parent = -1;   // index into TreeDescription::nodes
+  int parent = -1;  // index into TreeDescription::nodes
   int depth = 0;
   std::vector<int> children;
 };

@@ -24,7 +24,9 @@ bool isFile(const std::string& path) {
 
 }  // namespace
 
-void setSourceTreeDir(const std::string& dir) { sourceTreeDir() = dir; }
+void setSourceTreeDir(const std::string& dir) {
+  sourceTreeDir() = dir;
+}
 
 std::vector<SearchDir> dataSearchDirs() {
   std::vector<SearchDir> dirs;

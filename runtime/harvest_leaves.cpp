@@ -25,7 +25,7 @@ using leaf_support::registerLeaf;
 using namespace actions;  // the leaf classes
 
 std::vector<leaf_support::LeafSpec> registerHarvestNodesWithSpecs(bt::BehaviorTreeFactory& f,
-                                                                const services::MissionServices& s) {
+                                                                  const services::MissionServices& s) {
   std::vector<leaf_support::LeafSpec> specs{
       registerLeaf<ArmMotors>(f, "ArmMotors", s),
       registerLeaf<TakeOff>(f, "TakeOff", s),

@@ -22,6 +22,6 @@ void registerHarvestNodes(bt::BehaviorTreeFactory& factory, const services::Miss
 /// The same registration, returning each leaf's ID and the services it needs (for reports and
 /// for the runtime's pre-flight check).
 std::vector<leaf_support::LeafSpec> registerHarvestNodesWithSpecs(bt::BehaviorTreeFactory& factory,
-                                                                const services::MissionServices& services);
+                                                                  const services::MissionServices& services);
 
 }  // namespace dronebee::runtime

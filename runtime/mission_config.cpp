@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "runtime/data_files.hpp"
 #include "config/yaml_reader.hpp"
+#include "runtime/data_files.hpp"
 
 namespace dronebee::runtime {
 

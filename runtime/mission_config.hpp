@@ -7,7 +7,7 @@
 namespace dronebee::runtime {
 
 struct MissionConfig {
-  std::string source;  // the YAML file it came from
+  std::string source;                                                // the YAML file it came from
   std::string vehicle, world, sensors, controller, estimator, tree;  // resolved paths
   std::string detector = "color";
   std::string localization = "slam_like_pose_sensor";
@@ -46,7 +46,6 @@ MissionConfig loadMissionConfig(const std::string& path);
 /// `relative` as given (working directory), else beside `config_file` or in a folder above it,
 /// else by the common search (runtime/data_files.hpp: $DRONEBEE_CONFIG_DIR, the source tree).
 /// Throws std::runtime_error "CONFIG: KEY: no such file: RELATIVE; looked in ..." otherwise.
-std::string resolveConfigPath(const std::string& relative, const std::string& config_file,
-                              const std::string& key);
+std::string resolveConfigPath(const std::string& relative, const std::string& config_file, const std::string& key);
 
 }  // namespace dronebee::runtime

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <utility>
 
-#include "runtime/harvest_leaves.hpp"
 #include "bt_core/factory.hpp"
 #include "control/flight_controller.hpp"
 #include "control/flight_controller_config.hpp"
@@ -16,6 +15,7 @@
 #include "perception/color_apple_detector.hpp"
 #include "perception/color_tracker.hpp"
 #include "perception/perception_pipeline.hpp"
+#include "runtime/harvest_leaves.hpp"
 
 // Nothing here may include sim/: the core runs on the drone's (or the ROS node's) inputs as well.
 namespace dronebee::runtime {
@@ -214,10 +214,18 @@ void MissionCore::setBattery(const services::BatteryState& b) {
   m.battery_seen = true;
   m.battery.set(b);
 }
-void MissionCore::setKillSwitch(bool pressed) { impl_->kill_switch.set(pressed); }
-void MissionCore::addImu(const services::ImuSample& s) { impl_->localization.addImu(s); }
-void MissionCore::addPose(const services::PoseStamped& p) { impl_->localization.addPose(p); }
-void MissionCore::addGripperFeedback(const services::GripperFeedback& f) { impl_->gripper.onFeedback(f); }
+void MissionCore::setKillSwitch(bool pressed) {
+  impl_->kill_switch.set(pressed);
+}
+void MissionCore::addImu(const services::ImuSample& s) {
+  impl_->localization.addImu(s);
+}
+void MissionCore::addPose(const services::PoseStamped& p) {
+  impl_->localization.addPose(p);
+}
+void MissionCore::addGripperFeedback(const services::GripperFeedback& f) {
+  impl_->gripper.onFeedback(f);
+}
 bool MissionCore::wantsFrames() const {
   return impl_->pipeline.active() && impl_->localization.ekf().initialized();
 }
@@ -245,7 +253,8 @@ ControlOutput MissionCore::control() {
     const auto& st = m.localization.ekf().stats();
     std::snprintf(note, sizeof note, "%.2f s: localization %s (poses accepted %llu, rejected %llu, reinit %llu)",
                   bt::toSeconds(m.clock->now()), services::toString(estimate.health),
-                  static_cast<unsigned long long>(st.poses_accepted), static_cast<unsigned long long>(st.poses_rejected),
+                  static_cast<unsigned long long>(st.poses_accepted),
+                  static_cast<unsigned long long>(st.poses_rejected),
                   static_cast<unsigned long long>(st.reinitializations));
     m.notes.push_back(note);
     m.last_health = estimate.health;
@@ -265,20 +274,48 @@ ControlOutput MissionCore::control() {
   return out;
 }
 
-void MissionCore::halt() { impl_->tree.haltTree(); }
-bt::Tree& MissionCore::tree() { return impl_->tree; }
-bt::NodeStatus MissionCore::status() const { return impl_->status; }
-MissionEventLog& MissionCore::events() { return impl_->events; }
-const services::FruitMap& MissionCore::fruitMap() const { return impl_->fruit_map; }
-services::LocalizationEstimate MissionCore::estimate() const { return impl_->localization.estimate(); }
-const services::AttitudeCommand& MissionCore::lastCommand() const { return impl_->controller.lastCommand(); }
-services::FlightPhase MissionCore::phase() const { return impl_->controller.phase(); }
-const std::vector<std::string>& MissionCore::notes() const { return impl_->notes; }
-void MissionCore::setServiceCallLogger(services::ServiceCallLogger* logger) { impl_->logger_slot.plug(logger); }
-void MissionCore::recordDetections(bool on) { impl_->tap.keep(on); }
-std::vector<DetectionSet> MissionCore::takeDetections() { return impl_->tap.take(); }
-std::string MissionCore::detectorName() const { return impl_->tap.name(); }
-bt::Nanoseconds MissionCore::controlPeriod() const { return impl_->control_period; }
+void MissionCore::halt() {
+  impl_->tree.haltTree();
+}
+bt::Tree& MissionCore::tree() {
+  return impl_->tree;
+}
+bt::NodeStatus MissionCore::status() const {
+  return impl_->status;
+}
+MissionEventLog& MissionCore::events() {
+  return impl_->events;
+}
+const services::FruitMap& MissionCore::fruitMap() const {
+  return impl_->fruit_map;
+}
+services::LocalizationEstimate MissionCore::estimate() const {
+  return impl_->localization.estimate();
+}
+const services::AttitudeCommand& MissionCore::lastCommand() const {
+  return impl_->controller.lastCommand();
+}
+services::FlightPhase MissionCore::phase() const {
+  return impl_->controller.phase();
+}
+const std::vector<std::string>& MissionCore::notes() const {
+  return impl_->notes;
+}
+void MissionCore::setServiceCallLogger(services::ServiceCallLogger* logger) {
+  impl_->logger_slot.plug(logger);
+}
+void MissionCore::recordDetections(bool on) {
+  impl_->tap.keep(on);
+}
+std::vector<DetectionSet> MissionCore::takeDetections() {
+  return impl_->tap.take();
+}
+std::string MissionCore::detectorName() const {
+  return impl_->tap.name();
+}
+bt::Nanoseconds MissionCore::controlPeriod() const {
+  return impl_->control_period;
+}
 
 OnboardReport MissionCore::onboardReport(const std::string& outcome) const {
   const Impl& m = *impl_;

@@ -20,6 +20,9 @@
 #include <Eigen/Geometry>
 
 #include "bt_core/tree.hpp"
+#include "runtime/mission_config.hpp"
+#include "runtime/mission_report.hpp"
+#include "runtime/onboard_geometry.hpp"
 #include "services/attitude_command.hpp"
 #include "services/battery_state.hpp"
 #include "services/camera_frames.hpp"
@@ -30,9 +33,6 @@
 #include "services/localization.hpp"
 #include "services/sensor_data.hpp"
 #include "services/service_call_logger.hpp"
-#include "runtime/mission_config.hpp"
-#include "runtime/onboard_geometry.hpp"
-#include "runtime/mission_report.hpp"
 
 namespace dronebee::runtime {
 

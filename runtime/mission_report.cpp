@@ -149,9 +149,9 @@ MissionReport assembleReport(const OnboardReport& onboard, const TruthReport* tr
 void MissionReport::print(std::ostream& out) const {
   char buf[256];
   out << "\n== Harvest summary ==\n";
-  std::snprintf(buf, sizeof buf, "outcome           %s (tree %s) after %.1f s simulated, %.1f s wall (%.1fx real time)\n",
-                outcome.c_str(), tree_status.c_str(), sim_time_s, wall_time_s,
-                wall_time_s > 0 ? sim_time_s / wall_time_s : 0.0);
+  std::snprintf(
+      buf, sizeof buf, "outcome           %s (tree %s) after %.1f s simulated, %.1f s wall (%.1fx real time)\n",
+      outcome.c_str(), tree_status.c_str(), sim_time_s, wall_time_s, wall_time_s > 0 ? sim_time_s / wall_time_s : 0.0);
   out << buf;
   if (has_truth)
     std::snprintf(buf, sizeof buf, "fruit             %d in the rig, %d detected (%d real), %d attempted\n",
@@ -179,8 +179,8 @@ void MissionReport::print(std::ostream& out) const {
   for (const auto& n : notes) out << "  note: " << n << "\n";
   for (std::size_t i = 0; i < attempts.size(); ++i) {
     const auto& a = attempts[i];
-    std::snprintf(buf, sizeof buf, "  attempt %zu: target %d, apple %d, %.1f-%.1f s, grasp %s, %s%s%s\n", i + 1, a.target,
-                  a.apple, a.start_s, a.end_s, a.grasp.empty() ? "-" : a.grasp.c_str(),
+    std::snprintf(buf, sizeof buf, "  attempt %zu: target %d, apple %d, %.1f-%.1f s, grasp %s, %s%s%s\n", i + 1,
+                  a.target, a.apple, a.start_s, a.end_s, a.grasp.empty() ? "-" : a.grasp.c_str(),
                   a.delivered ? "delivered" : (a.failure.empty() ? "not delivered" : a.failure.c_str()),
                   a.miss.empty() ? "" : "; ", a.miss.c_str());
     out << buf;
@@ -193,18 +193,21 @@ std::string MissionReport::toJson() const {
     << ",\"sim_time_s\":" << sim_time_s << ",\"wall_time_s\":" << wall_time_s << ",\"flight_time_s\":" << flight_time_s
     << ",\"energy_wh\":" << energy_wh << ",\"battery_start\":" << battery_start << ",\"battery_end\":" << battery_end
     << ",\"apples_in_world\":" << apples_in_world << ",\"fruit_detected\":" << fruit_detected
-    << ",\"attempted\":" << attempted << ",\"grasped_full\":" << grasped_full << ",\"grasped_partial\":" << grasped_partial
-    << ",\"grasped_trellis\":" << grasped_trellis << ",\"delivered\":" << delivered << ",\"dropped\":" << dropped
-    << ",\"time_per_fruit_s\":" << time_per_fruit_s << ",\"ticks\":" << ticks
-    << ",\"has_truth\":" << (has_truth ? "true" : "false") << ",\"fruit_detected_real\":" << fruit_detected_real
-    << ",\"tree_delivered\":" << tree_delivered << ",\"mission_time_per_fruit_s\":" << mission_time_per_fruit_s << ",\"notes\":[";
+    << ",\"attempted\":" << attempted << ",\"grasped_full\":" << grasped_full
+    << ",\"grasped_partial\":" << grasped_partial << ",\"grasped_trellis\":" << grasped_trellis
+    << ",\"delivered\":" << delivered << ",\"dropped\":" << dropped << ",\"time_per_fruit_s\":" << time_per_fruit_s
+    << ",\"ticks\":" << ticks << ",\"has_truth\":" << (has_truth ? "true" : "false")
+    << ",\"fruit_detected_real\":" << fruit_detected_real << ",\"tree_delivered\":" << tree_delivered
+    << ",\"mission_time_per_fruit_s\":" << mission_time_per_fruit_s << ",\"notes\":[";
   for (std::size_t i = 0; i < notes.size(); ++i) j << (i ? "," : "") << bt::jsonQuote(notes[i]);
   j << "],\"attempts\":[";
   for (std::size_t i = 0; i < attempts.size(); ++i) {
     const auto& a = attempts[i];
     j << (i ? "," : "") << "{\"target\":" << a.target << ",\"apple\":" << a.apple << ",\"start_s\":" << a.start_s
-      << ",\"end_s\":" << a.end_s << ",\"grasp\":" << bt::jsonQuote(a.grasp) << ",\"delivered\":" << (a.delivered ? "true" : "false")
-      << ",\"tree_delivered\":" << (a.tree_delivered ? "true" : "false") << ",\"failure\":" << bt::jsonQuote(a.failure) << ",\"miss\":" << bt::jsonQuote(a.miss) << "}";
+      << ",\"end_s\":" << a.end_s << ",\"grasp\":" << bt::jsonQuote(a.grasp)
+      << ",\"delivered\":" << (a.delivered ? "true" : "false")
+      << ",\"tree_delivered\":" << (a.tree_delivered ? "true" : "false") << ",\"failure\":" << bt::jsonQuote(a.failure)
+      << ",\"miss\":" << bt::jsonQuote(a.miss) << "}";
   }
   j << "]}";
   return j.str();

@@ -20,16 +20,16 @@ namespace dronebee::runtime {
 
 /// One attempt as the tree saw it: SelectTarget's success to MarkTarget's.
 struct OnboardAttempt {
-  int target = -1;           // instance id in the fruit map
+  int target = -1;  // instance id in the fruit map
   double start_s = 0, end_s = 0;
-  double grasp_end_s = -1;   // when Grasp finished, -1: it did not run
-  bool delivered = false;    // what the tree believed: MarkTarget state="delivered"
-  std::string failure;       // first failing leaf and why, empty on success
+  double grasp_end_s = -1;  // when Grasp finished, -1: it did not run
+  bool delivered = false;   // what the tree believed: MarkTarget state="delivered"
+  std::string failure;      // first failing leaf and why, empty on success
 };
 
 /// The mission as the onboard stack saw it (MissionCore::onboardReport()).
 struct OnboardReport {
-  std::string outcome;       // "SUCCESS", "FAILURE", "time limit", "crash: ...", "interrupted"
+  std::string outcome;  // "SUCCESS", "FAILURE", "time limit", "crash: ...", "interrupted"
   std::string tree_status;
   double sim_time_s = 0;
   double flight_time_s = 0;  // take-off start to touch-down
@@ -42,34 +42,34 @@ struct OnboardReport {
 };
 
 struct AttemptRecord {
-  int target = -1;             // instance id in the fruit map
-  int apple = -1;              // ground-truth apple id in the jaw at grasp time, -1 if none
+  int target = -1;  // instance id in the fruit map
+  int apple = -1;   // ground-truth apple id in the jaw at grasp time, -1 if none
   double start_s = 0, end_s = 0;
-  std::string grasp;           // "full", "partial", "trellis", "none" (at Grasp's end)
-  bool delivered = false;      // truth when there is any: the gripped apple reached the basket
-  bool tree_delivered = false; // what the tree believed
-  std::string failure;         // first failing leaf and why, empty on success
-  std::string miss;            // at grasp time (truth): jaw to the nearest apple, body frame
+  std::string grasp;            // "full", "partial", "trellis", "none" (at Grasp's end)
+  bool delivered = false;       // truth when there is any: the gripped apple reached the basket
+  bool tree_delivered = false;  // what the tree believed
+  std::string failure;          // first failing leaf and why, empty on success
+  std::string miss;             // at grasp time (truth): jaw to the nearest apple, body frame
 };
 
 struct MissionReport {
-  std::string outcome;         // "SUCCESS", "FAILURE", "time limit", "crash: ..."
+  std::string outcome;  // "SUCCESS", "FAILURE", "time limit", "crash: ..."
   std::string tree_status;
   double sim_time_s = 0;
   double wall_time_s = 0;
-  double flight_time_s = 0;    // take-off start to touch-down
+  double flight_time_s = 0;  // take-off start to touch-down
   double energy_wh = 0;
   double battery_start = 0, battery_end = 0;  // state of charge
-  bool has_truth = false;      // false on the drone: apples, grasps and drops are unknown
+  bool has_truth = false;                     // false on the drone: apples, grasps and drops are unknown
   int apples_in_world = 0;
-  int fruit_detected = 0;      // confirmed instances in the map at the end
-  int fruit_detected_real = 0; // of those, instances within kRealFruitGate of a distinct real apple
+  int fruit_detected = 0;       // confirmed instances in the map at the end
+  int fruit_detected_real = 0;  // of those, instances within kRealFruitGate of a distinct real apple
   int attempted = 0;
   int grasped_full = 0, grasped_partial = 0, grasped_trellis = 0;
-  int delivered = 0;           // apples in the basket at the end (truth), else the tree's count
-  int tree_delivered = 0;      // attempts the tree believed delivered
-  int dropped = 0;             // released outside the basket, or still in the jaw at the end
-  double time_per_fruit_s = 0; // mean over delivered attempts, target selection to delivery
+  int delivered = 0;                    // apples in the basket at the end (truth), else the tree's count
+  int tree_delivered = 0;               // attempts the tree believed delivered
+  int dropped = 0;                      // released outside the basket, or still in the jaw at the end
+  double time_per_fruit_s = 0;          // mean over delivered attempts, target selection to delivery
   double mission_time_per_fruit_s = 0;  // throughput: flight time / delivered
   std::vector<AttemptRecord> attempts;
   std::vector<std::string> notes;  // timed events worth a reader's eye (localization health, ...)
@@ -97,7 +97,11 @@ class MissionEventLog final : public bt::TreeObserver {
   double takeOffStart() const { return takeoff_start_; }
   double touchDown() const { return touchdown_; }
   /// True once after each time Grasp finished (for the composition that samples the truth).
-  bool graspJustFinished() { bool f = grasp_finished_; grasp_finished_ = false; return f; }
+  bool graspJustFinished() {
+    bool f = grasp_finished_;
+    grasp_finished_ = false;
+    return f;
+  }
 
  private:
   std::vector<OnboardAttempt> attempts_;

@@ -27,13 +27,13 @@ struct AppleState {
 /// The simulator's truth after one control period.
 struct PeriodTruth {
   bt::Nanoseconds stamp = 0;
-  std::string grasp = "none";  // what the jaw holds now: "full", "partial", "trellis", "none"
-  int grasp_apple = -1;        // the apple in the jaw, -1: none
-  std::string miss;            // the jaw against the nearest hanging apple, body frame (text)
-  std::vector<AppleState> apples;  // indexed by apple id
-  double energy_wh = 0;            // drawn since the start
+  std::string grasp = "none";                 // what the jaw holds now: "full", "partial", "trellis", "none"
+  int grasp_apple = -1;                       // the apple in the jaw, -1: none
+  std::string miss;                           // the jaw against the nearest hanging apple, body frame (text)
+  std::vector<AppleState> apples;             // indexed by apple id
+  double energy_wh = 0;                       // drawn since the start
   double battery_start = 0, battery_end = 0;  // state of charge
-  std::string crash;               // non-empty once the vehicle crashed ("crash: ...")
+  std::string crash;                          // non-empty once the vehicle crashed ("crash: ...")
 };
 
 /// What the jaw held at the moment the tree's Grasp leaf finished.

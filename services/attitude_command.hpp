@@ -10,9 +10,9 @@ enum class YawMode { kAngle, kRate };
 
 struct AttitudeCommand {
   bt::Nanoseconds stamp = 0;
-  double roll = 0.0;            // rad, about body x (FLU), limit +-35 deg
-  double pitch = 0.0;           // rad, about body y (FLU), limit +-35 deg
-  double yaw = 0.0;             // rad (kAngle) or rad/s (kRate, limit +-150 deg/s)
+  double roll = 0.0;   // rad, about body x (FLU), limit +-35 deg
+  double pitch = 0.0;  // rad, about body y (FLU), limit +-35 deg
+  double yaw = 0.0;    // rad (kAngle) or rad/s (kRate, limit +-150 deg/s)
   YawMode yaw_mode = YawMode::kAngle;
   double thrust_percent = 0.0;  // 0..100 collective
 };

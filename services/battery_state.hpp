@@ -6,9 +6,9 @@ namespace dronebee::services {
 
 struct BatteryState {
   bt::Nanoseconds stamp = 0;
-  double voltage = 0.0;          // V, terminal (under load)
-  double current = 0.0;          // A, drawn from the pack
-  double state_of_charge = 1.0;  // 0..1
+  double voltage = 0.0;               // V, terminal (under load)
+  double current = 0.0;               // A, drawn from the pack
+  double state_of_charge = 1.0;       // 0..1
   double open_circuit_voltage = 0.0;  // V (ground truth; a real pack does not report it)
 };
 

@@ -14,8 +14,8 @@ struct StereoFrame {
 };
 
 struct RgbdFrame {
-  Image color;         // channels = 3, RGB
-  DepthImage depth;    // registered to color, metres, 0 = invalid
+  Image color;       // channels = 3, RGB
+  DepthImage depth;  // registered to color, metres, 0 = invalid
 };
 
 }  // namespace dronebee::services

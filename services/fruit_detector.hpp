@@ -14,7 +14,7 @@ namespace dronebee::services {
 /// against ground truth needs no conversion.
 struct FruitDetection {
   int x_min = 0, y_min = 0, x_max = 0, y_max = 0;  // box of the visible part, px, inclusive
-  double confidence = 0.0;                          // 0..1, higher = more likely an apple
+  double confidence = 0.0;                         // 0..1, higher = more likely an apple
   /// The apple's outline as a circle (px). For an unoccluded apple it matches the box; for a
   /// partly hidden one it is the detector's best guess of the whole fruit, which depth-to-3-D
   /// needs to find the sphere's centre. radius_px <= 0: the detector gives none (use the box).

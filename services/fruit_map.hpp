@@ -22,10 +22,10 @@ struct FruitObservation {
   Nanoseconds stamp = 0;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();               // m, world, sphere centre
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity() * 1e-4;  // m^2, world
-  double radius = 0.0;        // m, estimated sphere radius
-  double radius_sigma = 0.01; // m
-  double confidence = 1.0;    // the detector's, 0..1
-  int depth_pixels = 0;       // depth samples behind the estimate
+  double radius = 0.0;                                              // m, estimated sphere radius
+  double radius_sigma = 0.01;                                       // m
+  double confidence = 1.0;                                          // the detector's, 0..1
+  int depth_pixels = 0;                                             // depth samples behind the estimate
 };
 
 struct FruitInstance {
@@ -42,18 +42,18 @@ struct FruitInstance {
 
 /// What "reachable" and "in line of sight" mean for one target choice.
 struct TargetQuery {
-  std::string policy = "nearest";  // "nearest" (the paper), "lowest_first", "left_to_right"
+  std::string policy = "nearest";                       // "nearest" (the paper), "lowest_first", "left_to_right"
   Eigen::Vector3d viewpoint = Eigen::Vector3d::Zero();  // m, world: the camera (line of sight)
   Eigen::Vector3d vehicle = Eigen::Vector3d::Zero();    // m, world: airframe origin (reach)
-  double yaw = 0.0;                // rad, vehicle heading; "left to right" is seen from it
-  double max_range = 2.5;          // m, vehicle to apple
-  double min_height = 0.3;         // m, world z of the apple centre
+  double yaw = 0.0;                                     // rad, vehicle heading; "left to right" is seen from it
+  double max_range = 2.5;                               // m, vehicle to apple
+  double min_height = 0.3;                              // m, world z of the apple centre
   double max_height = 2.5;
-  bool require_line_of_sight = true;   // needs the occupancy map; ignored when it is empty
-  double approach_clearance = 0.0;     // m, > 0: also require a clear approach of this radius
+  bool require_line_of_sight = true;  // needs the occupancy map; ignored when it is empty
+  double approach_clearance = 0.0;    // m, > 0: also require a clear approach of this radius
   /// The occupancy map is built from the same noisy depth: voxels within 2 sigma_z = 2 k d^2 of
   /// the apple (d: viewpoint to apple) may be the apple itself smeared forward, not an obstacle.
-  double depth_noise_coeff = 0.03;     // 1/m, k of sigma_z = k z^2
+  double depth_noise_coeff = 0.03;  // 1/m, k of sigma_z = k z^2
 };
 
 class FruitMap {
@@ -63,12 +63,10 @@ class FruitMap {
   /// Folds one frame's observations in: associates each with an instance (gated), fuses, starts
   /// new instances for the rest, then drops instances that were never confirmed in time. Returns,
   /// per observation, the id of the instance it went to.
-  virtual std::vector<int> update(const std::vector<FruitObservation>& observations,
-                                  Nanoseconds stamp) = 0;
+  virtual std::vector<int> update(const std::vector<FruitObservation>& observations, Nanoseconds stamp) = 0;
   /// Adds one registered depth image to the occupancy of the rig (for clearance and sight).
   /// `camera` is the optical frame (x right, y down, z forward) -> world.
-  virtual void integrateDepth(const DepthImage& depth, const CameraIntrinsics& intrinsics,
-                              const Pose& camera) = 0;
+  virtual void integrateDepth(const DepthImage& depth, const CameraIntrinsics& intrinsics, const Pose& camera) = 0;
 
   /// Confirmed instances only unless `include_unconfirmed`.
   virtual std::vector<FruitInstance> instances(bool include_unconfirmed = false) const = 0;
@@ -86,19 +84,24 @@ class FruitMap {
 
 inline const char* toString(FruitState s) {
   switch (s) {
-    case FruitState::kSeen: return "seen";
-    case FruitState::kTargeted: return "targeted";
-    case FruitState::kGrasped: return "grasped";
-    case FruitState::kFailed: return "failed";
-    case FruitState::kDelivered: return "delivered";
+    case FruitState::kSeen:
+      return "seen";
+    case FruitState::kTargeted:
+      return "targeted";
+    case FruitState::kGrasped:
+      return "grasped";
+    case FruitState::kFailed:
+      return "failed";
+    case FruitState::kDelivered:
+      return "delivered";
   }
   return "?";
 }
 
 /// Inverse of toString; false for an unknown name.
 inline bool fruitStateFromString(const std::string& name, FruitState& out) {
-  for (FruitState s : {FruitState::kSeen, FruitState::kTargeted, FruitState::kGrasped,
-                       FruitState::kFailed, FruitState::kDelivered}) {
+  for (FruitState s :
+       {FruitState::kSeen, FruitState::kTargeted, FruitState::kGrasped, FruitState::kFailed, FruitState::kDelivered}) {
     if (name == toString(s)) {
       out = s;
       return true;

@@ -22,7 +22,7 @@ struct TargetEstimate {
   TargetSource source = TargetSource::kNone;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m, world, apple centre
   double radius = 0.0;                                 // m
-  int frames_lost = 0;  // consecutive frames without the colour track
+  int frames_lost = 0;                                 // consecutive frames without the colour track
 };
 
 class FruitPerception {
@@ -41,9 +41,12 @@ class FruitPerception {
 
 inline const char* toString(TargetSource s) {
   switch (s) {
-    case TargetSource::kNone: return "none";
-    case TargetSource::kTrack: return "track";
-    case TargetSource::kMap: return "map";
+    case TargetSource::kNone:
+      return "none";
+    case TargetSource::kTrack:
+      return "track";
+    case TargetSource::kMap:
+      return "map";
   }
   return "?";
 }

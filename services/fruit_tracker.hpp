@@ -33,10 +33,14 @@ class FruitTracker {
 
 inline const char* toString(TrackStatus s) {
   switch (s) {
-    case TrackStatus::kIdle: return "idle";
-    case TrackStatus::kTracking: return "tracking";
-    case TrackStatus::kLost: return "lost";
-    case TrackStatus::kReacquired: return "reacquired";
+    case TrackStatus::kIdle:
+      return "idle";
+    case TrackStatus::kTracking:
+      return "tracking";
+    case TrackStatus::kLost:
+      return "lost";
+    case TrackStatus::kReacquired:
+      return "reacquired";
   }
   return "?";
 }

@@ -11,7 +11,7 @@ namespace dronebee::services {
 using bt::Nanoseconds;
 
 struct Pose {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();            // m, world
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();               // m, world
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // body -> world
 };
 

@@ -7,18 +7,18 @@
 namespace dronebee::services {
 
 enum class GripState {
-  kOpen,    // at (or near) the open end of the stroke
-  kMoving,  // the stroke is still changing
-  kHolding,  // settled short of closed: something is between the fingers
+  kOpen,         // at (or near) the open end of the stroke
+  kMoving,       // the stroke is still changing
+  kHolding,      // settled short of closed: something is between the fingers
   kClosedEmpty,  // settled fully closed: nothing was caught
   kPartlyOpen,   // settled elsewhere (commanded to an intermediate stroke)
 };
 
 struct GripperStatus {
   bt::Nanoseconds stamp = 0;
-  double stroke = 0.0;         // m, from feedback (0 = open)
-  double target = 0.0;         // m, commanded
-  double stroke_max = 0.1;     // m, fully closed
+  double stroke = 0.0;      // m, from feedback (0 = open)
+  double target = 0.0;      // m, commanded
+  double stroke_max = 0.1;  // m, fully closed
   GripState state = GripState::kOpen;
 };
 
@@ -34,11 +34,16 @@ class Gripper {
 
 inline const char* toString(GripState s) {
   switch (s) {
-    case GripState::kOpen: return "open";
-    case GripState::kMoving: return "moving";
-    case GripState::kHolding: return "holding";
-    case GripState::kClosedEmpty: return "closed_empty";
-    case GripState::kPartlyOpen: return "partly_open";
+    case GripState::kOpen:
+      return "open";
+    case GripState::kMoving:
+      return "moving";
+    case GripState::kHolding:
+      return "holding";
+    case GripState::kClosedEmpty:
+      return "closed_empty";
+    case GripState::kPartlyOpen:
+      return "partly_open";
   }
   return "?";
 }

@@ -31,8 +31,8 @@ enum class GraspKind {
 struct AppleTruth {
   int id = 0;
   Eigen::Vector3d center = Eigen::Vector3d::Zero();  // m, world (ENU), includes sway
-  double radius = 0.0;                                // m
-  double mass = 0.0;                                  // kg
+  double radius = 0.0;                               // m
+  double mass = 0.0;                                 // kg
   AppleStatus status = AppleStatus::kOnStem;
   double visibility = 1.0;  // 0..1, the fraction left unoccluded by leaves placed in front (by seed)
 };

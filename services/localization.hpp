@@ -26,10 +26,14 @@ class Localization {
 
 inline const char* toString(LocalizationHealth h) {
   switch (h) {
-    case LocalizationHealth::kUninitialized: return "uninitialized";
-    case LocalizationHealth::kOk: return "ok";
-    case LocalizationHealth::kStale: return "stale";
-    case LocalizationHealth::kDiverged: return "diverged";
+    case LocalizationHealth::kUninitialized:
+      return "uninitialized";
+    case LocalizationHealth::kOk:
+      return "ok";
+    case LocalizationHealth::kStale:
+      return "stale";
+    case LocalizationHealth::kDiverged:
+      return "diverged";
   }
   return "?";
 }

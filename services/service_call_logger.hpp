@@ -11,11 +11,11 @@
 namespace dronebee::services {
 
 struct ServiceCallRecord {
-  std::string service;   // e.g. "gripper/close", "flight_control/setpoint"
-  std::string caller;    // path of the calling tree node, empty when unknown
-  std::string request;   // text
-  std::string response;  // text
-  bool ok = true;        // false when the call failed (the usual cause of a leaf's FAILURE)
+  std::string service;          // e.g. "gripper/close", "flight_control/setpoint"
+  std::string caller;           // path of the calling tree node, empty when unknown
+  std::string request;          // text
+  std::string response;         // text
+  bool ok = true;               // false when the call failed (the usual cause of a leaf's FAILURE)
   bt::Nanoseconds stamp = 0;    // clock reading when the call was made (sim time in simulation)
   bt::Nanoseconds latency = 0;  // as measured by the service, on whatever clock it chooses
 };

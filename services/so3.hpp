@@ -10,8 +10,12 @@ namespace dronebee::services {
 
 constexpr double kPi = 3.14159265358979323846;
 
-constexpr double degToRad(double deg) { return deg * kPi / 180.0; }
-constexpr double radToDeg(double rad) { return rad * 180.0 / kPi; }
+constexpr double degToRad(double deg) {
+  return deg * kPi / 180.0;
+}
+constexpr double radToDeg(double rad) {
+  return rad * 180.0 / kPi;
+}
 
 /// Angle wrapped to (-pi, pi].
 inline double wrapAngle(double a) {
@@ -27,7 +31,9 @@ inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 }
 
 /// Inverse of skew() for a skew-symmetric matrix (reads the lower-left entries).
-inline Eigen::Vector3d vee(const Eigen::Matrix3d& m) { return {m(2, 1), m(0, 2), m(1, 0)}; }
+inline Eigen::Vector3d vee(const Eigen::Matrix3d& m) {
+  return {m(2, 1), m(0, 2), m(1, 0)};
+}
 
 /// Unit quaternion of the rotation vector `phi` (axis * angle, rad).
 inline Eigen::Quaterniond expMap(const Eigen::Vector3d& phi) {

@@ -7,11 +7,11 @@ namespace dronebee::services {
 
 struct VehicleGeometry {
   Eigen::Vector3d jaw_center_body = Eigen::Vector3d(0.84, 0.0, -0.05);  // m, body FLU
-  Eigen::Vector3d camera_body = Eigen::Vector3d(0.20, 0.0, 0.05);      // m, RGB-D camera, body
+  Eigen::Vector3d camera_body = Eigen::Vector3d(0.20, 0.0, 0.05);       // m, RGB-D camera, body
   // The jaw's fingertip circle shrinks linearly with the actuator stroke (sim/gripper.hpp).
-  double jaw_open_radius = 0.09;    // m, at stroke 0
-  double jaw_closed_radius = 0.012; // m, at jaw_stroke_max
-  double jaw_stroke_max = 0.10;     // m
+  double jaw_open_radius = 0.09;     // m, at stroke 0
+  double jaw_closed_radius = 0.012;  // m, at jaw_stroke_max
+  double jaw_stroke_max = 0.10;      // m
 
   /// The stroke whose fingertip circle has `radius` (clamped to the stroke range).
   double strokeForJawRadius(double radius) const {

@@ -7,9 +7,13 @@ namespace dronebee::sim {
 
 namespace {
 
-Eigen::Vector3d vee(const Eigen::Matrix3d& m) { return Eigen::Vector3d(m(2, 1), m(0, 2), m(1, 0)); }
+Eigen::Vector3d vee(const Eigen::Matrix3d& m) {
+  return Eigen::Vector3d(m(2, 1), m(0, 2), m(1, 0));
+}
 
-double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+double wrapAngle(double a) {
+  return std::atan2(std::sin(a), std::cos(a));
+}
 
 }  // namespace
 
@@ -92,11 +96,10 @@ const std::vector<double>& Autopilot::update(double dt, const Eigen::Quaterniond
                     .cwiseMax(-Eigen::Vector3d::Constant(p_.integrator_limit))
                     .cwiseMin(Eigen::Vector3d::Constant(p_.integrator_limit));
   }
-  const Eigen::Vector3d rate_dot = dt > 0 ? ((body_rate - last_rate_) / dt).eval()
-                                          : Eigen::Vector3d::Zero().eval();
+  const Eigen::Vector3d rate_dot = dt > 0 ? ((body_rate - last_rate_) / dt).eval() : Eigen::Vector3d::Zero().eval();
   last_rate_ = body_rate;
-  const Eigen::Vector3d ang_acc = p_.rate_kp.cwiseProduct(e_w) + p_.rate_ki.cwiseProduct(integral_) -
-                                  p_.rate_kd.cwiseProduct(rate_dot);
+  const Eigen::Vector3d ang_acc =
+      p_.rate_kp.cwiseProduct(e_w) + p_.rate_ki.cwiseProduct(integral_) - p_.rate_kd.cwiseProduct(rate_dot);
   const Eigen::Vector3d torque = inertia_ * ang_acc + body_rate.cross(inertia_ * body_rate);
 
   // Mixer: collective first; torques scaled back (yaw first, then roll/pitch) until no motor

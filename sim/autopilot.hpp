@@ -12,23 +12,21 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "description/vehicle_params.hpp"
 #include "services/attitude_command.hpp"
 #include "sim/rotors.hpp"
-#include "description/vehicle_params.hpp"
 
 namespace dronebee::sim {
 
 class Autopilot {
  public:
   /// `nominal_inertia`: about the origin, the empty vehicle (the FC does not know the payload).
-  Autopilot(const description::AutopilotParams& params, const Rotors& rotors,
-            const Eigen::Matrix3d& nominal_inertia);
+  Autopilot(const description::AutopilotParams& params, const Rotors& rotors, const Eigen::Matrix3d& nominal_inertia);
 
   void setCommand(const services::AttitudeCommand& command);
   const services::AttitudeCommand& command() const { return command_; }
   /// One control period: returns the ESC duty (0..1) of each rotor.
-  const std::vector<double>& update(double dt, const Eigen::Quaterniond& attitude,
-                                    const Eigen::Vector3d& body_rate);
+  const std::vector<double>& update(double dt, const Eigen::Quaterniond& attitude, const Eigen::Vector3d& body_rate);
   void reset();
   /// Collective thrust (N) the FC asks for at a thrust percentage.
   double thrustForPercent(double percent) const;

@@ -2,8 +2,8 @@
 // 6S LiPo pack: open-circuit voltage from a state-of-charge table, a series internal resistance,
 // and charge drawn by the electrical power of the rotors plus a constant avionics load. The
 // terminal voltage solves V = OCV - I R with I = P / V (constant-power load).
-#include "services/battery_state.hpp"
 #include "description/vehicle_params.hpp"
+#include "services/battery_state.hpp"
 
 namespace dronebee::sim {
 

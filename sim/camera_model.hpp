@@ -4,9 +4,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "description/sensor_params.hpp"
 #include "services/geometry.hpp"
 #include "services/sensor_data.hpp"
-#include "description/sensor_params.hpp"
 
 namespace dronebee::sim {
 
@@ -14,9 +14,7 @@ namespace dronebee::sim {
 struct CameraPose {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // camera -> world
-  Eigen::Vector3d toCamera(const Eigen::Vector3d& world) const {
-    return rotation.transpose() * (world - position);
-  }
+  Eigen::Vector3d toCamera(const Eigen::Vector3d& world) const { return rotation.transpose() * (world - position); }
 };
 
 CameraPose cameraPose(const services::Pose& body, const description::CameraParams& mount);

@@ -26,7 +26,8 @@ Eigen::Vector2d undistortNormalised(const services::CameraIntrinsics& k, const E
 const std::vector<float>& gammaTable() {
   static const std::vector<float> table = [] {
     std::vector<float> t(4097);
-    for (int i = 0; i <= 4096; ++i) t[static_cast<std::size_t>(i)] = static_cast<float>(255.0 * std::pow(i / 4096.0, 1.0 / 2.2));
+    for (int i = 0; i <= 4096; ++i)
+      t[static_cast<std::size_t>(i)] = static_cast<float>(255.0 * std::pow(i / 4096.0, 1.0 / 2.2));
     return t;
   }();
   return table;
@@ -50,8 +51,7 @@ struct CameraSensors::Channel {
   RenderBuffers buffers;
   PixelNoise noise;
 
-  Channel(const description::CameraParams& p, std::uint64_t seed, const char* stream)
-      : params(p), noise(seed, stream) {
+  Channel(const description::CameraParams& p, std::uint64_t seed, const char* stream) : params(p), noise(seed, stream) {
     const services::CameraIntrinsics& k = p.intrinsics;
     distorted = hasDistortion(k);
     canvas = PinholeView{k.fx, k.fy, k.cx, k.cy, k.width, k.height};
@@ -62,8 +62,7 @@ struct CameraSensors::Channel {
     double u0 = 1e18, u1 = -1e18, v0 = 1e18, v1 = -1e18;
     for (int y = 0; y < k.height; ++y) {
       for (int x = 0; x < k.width; ++x) {
-        const Eigen::Vector2d xu =
-            undistortNormalised(k, Eigen::Vector2d((x - k.cx) / k.fx, (y - k.cy) / k.fy));
+        const Eigen::Vector2d xu = undistortNormalised(k, Eigen::Vector2d((x - k.cx) / k.fx, (y - k.cy) / k.fy));
         const double u = k.fx * xu.x() + k.cx, v = k.fy * xu.y() + k.cy;
         map_x[static_cast<std::size_t>(y * k.width + x)] = static_cast<float>(u);
         map_y[static_cast<std::size_t>(y * k.width + x)] = static_cast<float>(v);
@@ -103,10 +102,22 @@ struct CameraSensors::Channel {
       int x = static_cast<int>(std::floor(fx)), y = static_cast<int>(std::floor(fy));
       float ax = fx - static_cast<float>(x), ay = fy - static_cast<float>(y);
       // Same as clamping each of the four texels to the canvas.
-      if (x < 0) { x = 0; ax = 0; }
-      if (x > w - 2) { ax = x >= w - 1 ? 1.0f : ax; x = w - 2; }
-      if (y < 0) { y = 0; ay = 0; }
-      if (y > h - 2) { ay = y >= h - 1 ? 1.0f : ay; y = h - 2; }
+      if (x < 0) {
+        x = 0;
+        ax = 0;
+      }
+      if (x > w - 2) {
+        ax = x >= w - 1 ? 1.0f : ax;
+        x = w - 2;
+      }
+      if (y < 0) {
+        y = 0;
+        ay = 0;
+      }
+      if (y > h - 2) {
+        ay = y >= h - 1 ? 1.0f : ay;
+        y = h - 2;
+      }
       taps[i] = Tap{y * w + x, ax, ay};
       const int nx = std::clamp(static_cast<int>(std::lround(fx)), 0, w - 1);
       const int ny = std::clamp(static_cast<int>(std::lround(fy)), 0, h - 1);
@@ -130,9 +141,7 @@ struct CameraSensors::Channel {
     return (c[0] * (1 - t.ax) + c[1] * t.ax) * (1 - t.ay) + (c[w] * (1 - t.ax) + c[w + 1] * t.ax) * t.ay;
   }
   /// Canvas index nearest to output pixel i (depth and labels are not blended).
-  std::size_t nearest(std::size_t i) const {
-    return distorted ? static_cast<std::size_t>(nearest_index[i]) : i;
-  }
+  std::size_t nearest(std::size_t i) const { return distorted ? static_cast<std::size_t>(nearest_index[i]) : i; }
 };
 
 CameraSensors::CameraSensors(const description::SensorParams& params, const World& world, std::uint64_t seed)
@@ -147,8 +156,7 @@ CameraSensors::CameraSensors(const description::SensorParams& params, const Worl
 
 CameraSensors::~CameraSensors() = default;
 
-services::Image CameraSensors::renderGrey(int camera_index, const services::Pose& body,
-                                          bt::Nanoseconds stamp) {
+services::Image CameraSensors::renderGrey(int camera_index, const services::Pose& body, bt::Nanoseconds stamp) {
   Channel& ch = *channels_.at(static_cast<std::size_t>(camera_index));
   renderer().render(cameraPose(body, ch.params), ch.canvas, ch.buffers, RenderMode::kGrey,
                     partsAt(body, params_.stereo.draw_vehicle));
@@ -181,12 +189,10 @@ services::Image CameraSensors::renderGrey(int camera_index, const services::Pose
   return img;
 }
 
-LabelledRgbdFrame CameraSensors::renderRgbd(const services::Pose& body, bt::Nanoseconds stamp,
-                                              bool labels) {
+LabelledRgbdFrame CameraSensors::renderRgbd(const services::Pose& body, bt::Nanoseconds stamp, bool labels) {
   Channel& ch = *channels_[2];
   const CameraPose pose = cameraPose(body, ch.params);
-  renderer().render(pose, ch.canvas, ch.buffers, RenderMode::kColor,
-                    partsAt(body, params_.rgbd.draw_vehicle));
+  renderer().render(pose, ch.canvas, ch.buffers, RenderMode::kColor, partsAt(body, params_.rgbd.draw_vehicle));
   const int w = ch.params.intrinsics.width, h = ch.params.intrinsics.height;
   const std::size_t n = static_cast<std::size_t>(w * h);
   LabelledRgbdFrame f;
@@ -293,13 +299,13 @@ std::vector<PaintedBox> vehicleParts(const description::GripperParams& jaw, doub
   const double hub_len = 0.03, hub_size = 0.05, tube = 0.025, finger = 0.010;
   const double hub_x1 = c.x() - half_finger - 0.01, hub_x0 = hub_x1 - hub_len;
   const Eigen::Vector3f carbon(0.05f, 0.05f, 0.055f), hub(0.25f, 0.25f, 0.27f), tip(0.55f, 0.55f, 0.5f);
-  auto add = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, double w, double d,
-                 const Eigen::Vector3d& dir, const Eigen::Vector3f& color) {
+  auto add = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, double w, double d, const Eigen::Vector3d& dir,
+                 const Eigen::Vector3f& color) {
     parts.push_back(PaintedBox{boxAlong(a, b, w, d, dir, BoxMaterial::kAluminium), color});
   };
   // Arm tube from the central frame (0.10 m ahead of the rotor centroid) to the hub.
-  add(Eigen::Vector3d(0.10, c.y(), c.z()), Eigen::Vector3d(hub_x0, c.y(), c.z()), tube, tube,
-      Eigen::Vector3d::UnitZ(), carbon);
+  add(Eigen::Vector3d(0.10, c.y(), c.z()), Eigen::Vector3d(hub_x0, c.y(), c.z()), tube, tube, Eigen::Vector3d::UnitZ(),
+      carbon);
   add(Eigen::Vector3d(hub_x0, c.y(), c.z()), Eigen::Vector3d(hub_x1, c.y(), c.z()), hub_size, hub_size,
       Eigen::Vector3d::UnitZ(), hub);
   for (int k = 0; k < 3; ++k) {
@@ -308,8 +314,8 @@ std::vector<PaintedBox> vehicleParts(const description::GripperParams& jaw, doub
     const Eigen::Vector3d off = c + (jaw_radius + 0.5 * finger) * radial;
     // Finger along the jaw axis over the grasp length, and its spoke from the hub.
     add(off - half_finger * ex, off + half_finger * ex, finger, finger, radial, tip);
-    add(Eigen::Vector3d(hub_x1, c.y(), c.z()) + 0.5 * hub_size * 0.5 * radial, off - half_finger * ex,
-        finger, finger, radial, hub);
+    add(Eigen::Vector3d(hub_x1, c.y(), c.z()) + 0.5 * hub_size * 0.5 * radial, off - half_finger * ex, finger, finger,
+        radial, hub);
   }
   return parts;
 }

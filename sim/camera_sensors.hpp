@@ -7,13 +7,13 @@
 #include <memory>
 #include <vector>
 
+#include "description/sensor_params.hpp"
+#include "description/vehicle_params.hpp"
 #include "services/camera_frames.hpp"
 #include "services/geometry.hpp"
 #include "sim/labelled_frame.hpp"
 #include "sim/random.hpp"
 #include "sim/renderer.hpp"
-#include "description/sensor_params.hpp"
-#include "description/vehicle_params.hpp"
 #include "sim/world.hpp"
 
 namespace dronebee::sim {

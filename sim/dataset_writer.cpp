@@ -55,13 +55,15 @@ void writeCameraYaml(const std::string& path, const std::string& comment, const 
   if (!out) throw std::runtime_error(path + ": cannot create file");
   const services::CameraIntrinsics& k = c.intrinsics;
   out << std::setprecision(12) << "%YAML:1.0\nsensor_type: camera\ncomment: " << comment << "\n"
-      << matrixYaml(cameraToBody(c)) << "rate_hz: " << rate << "\nresolution: [" << k.width << ", "
-      << k.height << "]\ncamera_model: pinhole\nintrinsics: [" << k.fx << ", " << k.fy << ", " << k.cx
-      << ", " << k.cy << "] #fu, fv, cu, cv\ndistortion_model: radial-tangential\n"
+      << matrixYaml(cameraToBody(c)) << "rate_hz: " << rate << "\nresolution: [" << k.width << ", " << k.height
+      << "]\ncamera_model: pinhole\nintrinsics: [" << k.fx << ", " << k.fy << ", " << k.cx << ", " << k.cy
+      << "] #fu, fv, cu, cv\ndistortion_model: radial-tangential\n"
       << "distortion_coefficients: [" << k.k1 << ", " << k.k2 << ", " << k.p1 << ", " << k.p2 << "]\n";
 }
 
-std::string stampName(bt::Nanoseconds t) { return std::to_string(t) + ".png"; }
+std::string stampName(bt::Nanoseconds t) {
+  return std::to_string(t) + ".png";
+}
 
 }  // namespace
 
@@ -88,8 +90,8 @@ void writeLabelPreviewPng(const std::string& path, const LabelledRgbdFrame& fram
   for (const services::AppleBox& b : frame.labels.boxes) {
     const cv::Scalar colour = b.visible_fraction > 0.6 ? cv::Scalar(255, 255, 0) : cv::Scalar(0, 255, 255);
     cv::rectangle(bgr, cv::Point(b.x_min, b.y_min), cv::Point(b.x_max, b.y_max), colour, 1);
-    cv::putText(bgr, std::to_string(b.id), cv::Point(b.x_min, std::max(8, b.y_min - 2)),
-                cv::FONT_HERSHEY_PLAIN, 0.7, colour);
+    cv::putText(bgr, std::to_string(b.id), cv::Point(b.x_min, std::max(8, b.y_min - 2)), cv::FONT_HERSHEY_PLAIN, 0.7,
+                colour);
   }
   writePng(path, bgr);
 }
@@ -116,24 +118,25 @@ void writeOpenCvStereoCalibration(const std::string& path, const description::St
 }
 
 EurocWriter::EurocWriter(const std::string& root, const description::SensorParams& sensors) : mav0_(root + "/mav0") {
-  for (const char* sub : {"cam0/data", "cam1/data", "imu0", "state_groundtruth_estimate0",
-                          "rgbd0/color", "rgbd0/depth", "rgbd0/mask"}) {
+  for (const char* sub :
+       {"cam0/data", "cam1/data", "imu0", "state_groundtruth_estimate0", "rgbd0/color", "rgbd0/depth", "rgbd0/mask"}) {
     std::error_code ec;
     fs::create_directories(mav0_ + "/" + sub, ec);
     if (ec) throw std::runtime_error(mav0_ + "/" + sub + ": cannot create directory: " + ec.message());
   }
-  writeCameraYaml(mav0_ + "/cam0/sensor.yaml", "Drone-Bee sim stereo left", sensors.stereo.cam0, sensors.stereo.rate_hz);
-  writeCameraYaml(mav0_ + "/cam1/sensor.yaml", "Drone-Bee sim stereo right", sensors.stereo.cam1, sensors.stereo.rate_hz);
-  writeCameraYaml(mav0_ + "/rgbd0/sensor.yaml", "Drone-Bee sim RGB-D colour (depth registered)",
-                  sensors.rgbd.color, sensors.rgbd.rate_hz);
+  writeCameraYaml(mav0_ + "/cam0/sensor.yaml", "Drone-Bee sim stereo left", sensors.stereo.cam0,
+                  sensors.stereo.rate_hz);
+  writeCameraYaml(mav0_ + "/cam1/sensor.yaml", "Drone-Bee sim stereo right", sensors.stereo.cam1,
+                  sensors.stereo.rate_hz);
+  writeCameraYaml(mav0_ + "/rgbd0/sensor.yaml", "Drone-Bee sim RGB-D colour (depth registered)", sensors.rgbd.color,
+                  sensors.rgbd.rate_hz);
   writeOpenCvStereoCalibration(mav0_ + "/stereo_calibration_opencv.yaml", sensors.stereo);
   {
     std::ofstream imu(mav0_ + "/imu0/sensor.yaml");
     const description::ImuParams& p = sensors.imu;
     imu << std::setprecision(9) << "%YAML:1.0\nsensor_type: imu\ncomment: Drone-Bee sim IMU (MPU-class)\n"
         << matrixYaml(Eigen::Matrix4d::Identity()) << "rate_hz: " << p.rate_hz
-        << "\ngyroscope_noise_density: " << p.gyro_noise_density
-        << "\ngyroscope_random_walk: " << p.gyro_random_walk
+        << "\ngyroscope_noise_density: " << p.gyro_noise_density << "\ngyroscope_random_walk: " << p.gyro_random_walk
         << "\naccelerometer_noise_density: " << p.accel_noise_density
         << "\naccelerometer_random_walk: " << p.accel_random_walk << "\n";
     std::ofstream gt(mav0_ + "/state_groundtruth_estimate0/sensor.yaml");
@@ -171,17 +174,17 @@ void EurocWriter::addStereo(const services::StereoFrame& f) {
 }
 
 void EurocWriter::addImu(const services::ImuSample& s) {
-  imu_csv_ << s.stamp << "," << s.gyro.x() << "," << s.gyro.y() << "," << s.gyro.z() << ","
-           << s.accel.x() << "," << s.accel.y() << "," << s.accel.z() << "\n";
+  imu_csv_ << s.stamp << "," << s.gyro.x() << "," << s.gyro.y() << "," << s.gyro.z() << "," << s.accel.x() << ","
+           << s.accel.y() << "," << s.accel.z() << "\n";
 }
 
 void EurocWriter::addGroundTruth(const services::VehicleState& s, const Eigen::Vector3d& bg,
                                  const Eigen::Vector3d& ba) {
   const Eigen::Quaterniond& q = s.pose.orientation;
-  gt_csv_ << s.stamp << "," << s.pose.position.x() << "," << s.pose.position.y() << ","
-          << s.pose.position.z() << "," << q.w() << "," << q.x() << "," << q.y() << "," << q.z() << ","
-          << s.velocity.x() << "," << s.velocity.y() << "," << s.velocity.z() << "," << bg.x() << ","
-          << bg.y() << "," << bg.z() << "," << ba.x() << "," << ba.y() << "," << ba.z() << "\n";
+  gt_csv_ << s.stamp << "," << s.pose.position.x() << "," << s.pose.position.y() << "," << s.pose.position.z() << ","
+          << q.w() << "," << q.x() << "," << q.y() << "," << q.z() << "," << s.velocity.x() << "," << s.velocity.y()
+          << "," << s.velocity.z() << "," << bg.x() << "," << bg.y() << "," << bg.z() << "," << ba.x() << "," << ba.y()
+          << "," << ba.z() << "\n";
 }
 
 void EurocWriter::addRgbd(const LabelledRgbdFrame& f) {
@@ -189,19 +192,18 @@ void EurocWriter::addRgbd(const LabelledRgbdFrame& f) {
   writeColorPng(mav0_ + "/rgbd0/color/" + name, f.color);
   cv::Mat mm(f.depth.height, f.depth.width, CV_16UC1);
   for (int i = 0; i < f.depth.width * f.depth.height; ++i) {
-    mm.at<std::uint16_t>(i) = static_cast<std::uint16_t>(std::clamp(f.depth.data[static_cast<std::size_t>(i)] * 1000.0f + 0.5f, 0.0f, 65535.0f));
+    mm.at<std::uint16_t>(i) = static_cast<std::uint16_t>(
+        std::clamp(f.depth.data[static_cast<std::size_t>(i)] * 1000.0f + 0.5f, 0.0f, 65535.0f));
   }
   writePng(mav0_ + "/rgbd0/depth/" + name, mm);
   if (!f.labels.instance_mask.empty()) {
-    writePng(mav0_ + "/rgbd0/mask/" + name,
-             cv::Mat(f.labels.height, f.labels.width, CV_16UC1,
-                     const_cast<std::uint16_t*>(f.labels.instance_mask.data())));
+    writePng(mav0_ + "/rgbd0/mask/" + name, cv::Mat(f.labels.height, f.labels.width, CV_16UC1,
+                                                    const_cast<std::uint16_t*>(f.labels.instance_mask.data())));
   }
   rgbd_csv_ << f.color.stamp << ",color/" << name << ",depth/" << name << ",mask/" << name << "\n";
   for (const services::AppleBox& b : f.labels.boxes) {
-    labels_csv_ << f.color.stamp << "," << b.id << "," << b.x_min << "," << b.y_min << "," << b.x_max
-                << "," << b.y_max << "," << b.visible_pixels << "," << b.visible_fraction << ","
-                << b.center_depth << "\n";
+    labels_csv_ << f.color.stamp << "," << b.id << "," << b.x_min << "," << b.y_min << "," << b.x_max << "," << b.y_max
+                << "," << b.visible_pixels << "," << b.visible_fraction << "," << b.center_depth << "\n";
   }
   ++rgbd_count_;
 }

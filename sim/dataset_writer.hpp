@@ -8,11 +8,11 @@
 #include <memory>
 #include <string>
 
+#include "description/sensor_params.hpp"
 #include "services/camera_frames.hpp"
-#include "sim/labelled_frame.hpp"
 #include "services/geometry.hpp"
 #include "services/sensor_data.hpp"
-#include "description/sensor_params.hpp"
+#include "sim/labelled_frame.hpp"
 
 namespace dronebee::sim {
 

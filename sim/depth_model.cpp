@@ -42,8 +42,8 @@ std::vector<float> applyDepthNoise(const std::vector<float>& truth, int width, i
       const std::size_t i = row + static_cast<std::size_t>(x);
       const double z = t[i];
       if (!(z >= min_depth && z <= max_depth)) continue;  // also +inf / NaN: nothing hit
-      const double zn[4] = {x > 0 ? t[i - 1] : none, x + 1 < width ? t[i + 1] : none,
-                            top ? none : t[i - w], bottom ? none : t[i + w]};
+      const double zn[4] = {x > 0 ? t[i - 1] : none, x + 1 < width ? t[i + 1] : none, top ? none : t[i - w],
+                            bottom ? none : t[i + w]};
       double jump, other;
       largestJump(z, zn, jump, other);
       double value = z;

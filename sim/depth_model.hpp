@@ -5,13 +5,15 @@
 // "flying pixels" mixing foreground and background, plus sparse random dropouts. 0 = invalid.
 #include <vector>
 
-#include "sim/random.hpp"
 #include "description/sensor_params.hpp"
+#include "sim/random.hpp"
 
 namespace dronebee::sim {
 
 /// sigma_z (m) of the model at depth z (m).
-inline double depthSigma(const description::DepthNoiseParams& p, double z) { return p.coeff * z * z; }
+inline double depthSigma(const description::DepthNoiseParams& p, double z) {
+  return p.coeff * z * z;
+}
 
 /// `truth`: row-major optical-axis depth (m), +inf or <= 0 where nothing was hit.
 std::vector<float> applyDepthNoise(const std::vector<float>& truth, int width, int height,

@@ -12,9 +12,15 @@ Eigen::Vector3d pulseForce(const ForcePulse& pulse, bt::Nanoseconds t) {
   double shape = 1.0;
   const double x = tau / pulse.duration;
   switch (pulse.shape) {
-    case PulseShape::kRectangle: shape = 1.0; break;
-    case PulseShape::kHalfSine: shape = std::sin(M_PI * x); break;
-    case PulseShape::kTriangle: shape = 1.0 - std::abs(2.0 * x - 1.0); break;
+    case PulseShape::kRectangle:
+      shape = 1.0;
+      break;
+    case PulseShape::kHalfSine:
+      shape = std::sin(M_PI * x);
+      break;
+    case PulseShape::kTriangle:
+      shape = 1.0 - std::abs(2.0 * x - 1.0);
+      break;
   }
   return pulse.magnitude * shape * pulse.direction.normalized();
 }

@@ -16,9 +16,9 @@ enum class PulseShape {
 };
 
 struct ForcePulse {
-  bt::Nanoseconds start = 0;   // sim time of onset
-  double duration = 0.5;       // s
-  double magnitude = 15.0;     // N, peak
+  bt::Nanoseconds start = 0;                             // sim time of onset
+  double duration = 0.5;                                 // s
+  double magnitude = 15.0;                               // N, peak
   Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  // world, normalised on use
   PulseShape shape = PulseShape::kRectangle;
 };

@@ -11,8 +11,8 @@ using services::AppleStatus;
 using services::GraspKind;
 }  // namespace
 
-Eigen::Vector3d closestOnSecondSegment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-                                       const Eigen::Vector3d& q0, const Eigen::Vector3d& q1) {
+Eigen::Vector3d closestOnSecondSegment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
+                                       const Eigen::Vector3d& q1) {
   // Ericson, Real-Time Collision Detection, 5.1.9.
   const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
   const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
@@ -43,15 +43,16 @@ Eigen::Vector3d closestOnSecondSegment(const Eigen::Vector3d& p0, const Eigen::V
 Gripper::Gripper(const description::GripperParams& params, double detach_force, std::uint64_t seed)
     : p_(params), detach_force_(detach_force), rng_(seed, "gripper") {}
 
-void Gripper::setTarget(double stroke) { target_ = std::clamp(stroke, 0.0, p_.stroke_max); }
+void Gripper::setTarget(double stroke) {
+  target_ = std::clamp(stroke, 0.0, p_.stroke_max);
+}
 
 double Gripper::jawRadius(double stroke) const {
   return p_.jaw_open_radius - (p_.jaw_open_radius - p_.jaw_closed_radius) * stroke / p_.stroke_max;
 }
 
 double Gripper::strokeForRadius(double radius) const {
-  const double s = (p_.jaw_open_radius - radius) / (p_.jaw_open_radius - p_.jaw_closed_radius) *
-                   p_.stroke_max;
+  const double s = (p_.jaw_open_radius - radius) / (p_.jaw_open_radius - p_.jaw_closed_radius) * p_.stroke_max;
   return std::clamp(s, 0.0, p_.stroke_max);
 }
 
@@ -70,8 +71,7 @@ void Gripper::update(double dt, const BodyState& s, World& world) {
     // Opening frees the object; so does a full-open command when the object was caught at the
     // open end of the stroke (contact at stroke 0: the stroke cannot drop below the contact).
     const bool caught_at_open_end = contact_stroke_ <= p_.release_margin;
-    if (stroke_ < contact_stroke_ - p_.release_margin || (caught_at_open_end && target_ <= 0.0))
-      release(s, world);
+    if (stroke_ < contact_stroke_ - p_.release_margin || (caught_at_open_end && target_ <= 0.0)) release(s, world);
   } else if (stroke_ > prev) {
     // Fingers closing: find the first object they touch (largest contact radius) this step.
     const double r_prev = jawRadius(prev), r_now = jawRadius(stroke_);
@@ -87,15 +87,13 @@ void Gripper::update(double dt, const BodyState& s, World& world) {
       const double along = d.dot(axis);
       const double rho = (d - along * axis).norm();
       if (std::abs(along) > half || rho >= r_prev) continue;
-      const double section = std::sqrt(std::max(a.radius * a.radius - along * along,
-                                                0.09 * a.radius * a.radius));
+      const double section = std::sqrt(std::max(a.radius * a.radius - along * along, 0.09 * a.radius * a.radius));
       const double r_contact = std::max(rho + section, p_.jaw_closed_radius);
       if (r_now <= r_contact && r_contact > best_r) {
         best_r = r_contact;
         best_apple = a.id;
-        best_kind = (rho <= p_.full_capture_offset && std::abs(along) <= p_.full_capture_offset)
-                        ? GraspKind::kFull
-                        : GraspKind::kPartial;
+        best_kind = (rho <= p_.full_capture_offset && std::abs(along) <= p_.full_capture_offset) ? GraspKind::kFull
+                                                                                                 : GraspKind::kPartial;
       }
     }
     for (const Batten& b : world.battens()) {

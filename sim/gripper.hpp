@@ -15,18 +15,18 @@
 
 #include <Eigen/Core>
 
-#include "services/ground_truth.hpp"
+#include "description/vehicle_params.hpp"
 #include "services/gripper_feedback.hpp"
+#include "services/ground_truth.hpp"
 #include "sim/random.hpp"
 #include "sim/rigid_body.hpp"
-#include "description/vehicle_params.hpp"
 #include "sim/world.hpp"
 
 namespace dronebee::sim {
 
 /// Closest points between segments p0-p1 and q0-q1: returns the point on q0-q1.
-Eigen::Vector3d closestOnSecondSegment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-                                       const Eigen::Vector3d& q0, const Eigen::Vector3d& q1);
+Eigen::Vector3d closestOnSecondSegment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
+                                       const Eigen::Vector3d& q1);
 
 class Gripper {
  public:

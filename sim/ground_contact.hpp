@@ -1,8 +1,8 @@
 #pragma once
 // Landing gear on the floor (z = 0): a spring-damper per foot, pushing only, with regularised
 // Coulomb friction (viscous below the friction cone, clipped to mu N).
-#include "sim/rigid_body.hpp"
 #include "description/vehicle_params.hpp"
+#include "sim/rigid_body.hpp"
 
 namespace dronebee::sim {
 

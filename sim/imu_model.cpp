@@ -15,8 +15,7 @@ ImuModel::ImuModel(const description::ImuParams& params, std::size_t rotor_count
 }
 
 services::ImuSample ImuModel::sample(bt::Nanoseconds stamp, const Eigen::Vector3d& specific_force,
-                                     const Eigen::Vector3d& rate,
-                                     const std::vector<double>& rotor_phase,
+                                     const Eigen::Vector3d& rate, const std::vector<double>& rotor_phase,
                                      const std::vector<double>& rotor_speed_ratio) {
   const double dt = 1.0 / p_.rate_hz;
   accel_bias_ += p_.accel_random_walk * std::sqrt(dt) * rng_.gaussian3();

@@ -8,9 +8,9 @@
 
 #include <Eigen/Core>
 
+#include "description/sensor_params.hpp"
 #include "services/sensor_data.hpp"
 #include "sim/random.hpp"
-#include "description/sensor_params.hpp"
 
 namespace dronebee::sim {
 
@@ -19,9 +19,8 @@ class ImuModel {
   ImuModel(const description::ImuParams& params, std::size_t rotor_count, std::uint64_t seed);
 
   /// `rotor_phase` (rad) and `rotor_speed_ratio` (speed / max speed) describe the vibration source.
-  services::ImuSample sample(bt::Nanoseconds stamp, const Eigen::Vector3d& specific_force,
-                             const Eigen::Vector3d& rate, const std::vector<double>& rotor_phase,
-                             const std::vector<double>& rotor_speed_ratio);
+  services::ImuSample sample(bt::Nanoseconds stamp, const Eigen::Vector3d& specific_force, const Eigen::Vector3d& rate,
+                             const std::vector<double>& rotor_phase, const std::vector<double>& rotor_speed_ratio);
   const Eigen::Vector3d& accelBias() const { return accel_bias_; }
   const Eigen::Vector3d& gyroBias() const { return gyro_bias_; }
   double period() const { return 1.0 / p_.rate_hz; }

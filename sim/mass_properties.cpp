@@ -2,10 +2,8 @@
 
 namespace dronebee::sim {
 
-Eigen::Matrix3d parallelAxis(const Eigen::Matrix3d& inertia_com, double mass,
-                             const Eigen::Vector3d& offset) {
-  return inertia_com +
-         mass * (offset.squaredNorm() * Eigen::Matrix3d::Identity() - offset * offset.transpose());
+Eigen::Matrix3d parallelAxis(const Eigen::Matrix3d& inertia_com, double mass, const Eigen::Vector3d& offset) {
+  return inertia_com + mass * (offset.squaredNorm() * Eigen::Matrix3d::Identity() - offset * offset.transpose());
 }
 
 description::RigidPart solidSphere(double mass, double radius, const Eigen::Vector3d& center) {

@@ -15,8 +15,7 @@ struct MassProperties {
 };
 
 /// Inertia about a point displaced by `offset` from the CoM (parallel-axis theorem).
-Eigen::Matrix3d parallelAxis(const Eigen::Matrix3d& inertia_com, double mass,
-                             const Eigen::Vector3d& offset);
+Eigen::Matrix3d parallelAxis(const Eigen::Matrix3d& inertia_com, double mass, const Eigen::Vector3d& offset);
 
 /// A solid sphere (an apple) as a rigid part.
 description::RigidPart solidSphere(double mass, double radius, const Eigen::Vector3d& center);

@@ -25,13 +25,11 @@ void SlamLikePoseSensor::capture(bt::Nanoseconds stamp, const services::Pose& tr
   // World-frame small-angle error, matching PoseStamped's covariance convention.
   const double angle = rot_err.norm();
   const Eigen::Quaterniond dq =
-      angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, rot_err / angle))
-                : Eigen::Quaterniond::Identity();
+      angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, rot_err / angle)) : Eigen::Quaterniond::Identity();
   out.pose.orientation = (dq * truth.orientation).normalized();
   out.covariance.setZero();
   out.covariance.topLeftCorner<3, 3>().diagonal().setConstant(p_.position_noise * p_.position_noise);
-  out.covariance.bottomRightCorner<3, 3>().diagonal().setConstant(p_.attitude_noise *
-                                                                  p_.attitude_noise);
+  out.covariance.bottomRightCorner<3, 3>().diagonal().setConstant(p_.attitude_noise * p_.attitude_noise);
   const bt::Nanoseconds latency = bt::fromSeconds(rng_.uniform(p_.latency_min, p_.latency_max));
   // A SLAM thread finishes frames in order.
   const bt::Nanoseconds at = std::max(stamp + latency, last_delivery_);

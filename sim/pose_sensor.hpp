@@ -8,9 +8,9 @@
 #include <deque>
 #include <vector>
 
+#include "description/sensor_params.hpp"
 #include "services/geometry.hpp"
 #include "sim/random.hpp"
-#include "description/sensor_params.hpp"
 
 namespace dronebee::sim {
 

@@ -11,9 +11,9 @@ namespace {
 
 constexpr double kNear = 0.03;  // m, near clipping plane
 constexpr float kAmbient = 0.42f;
-constexpr std::int32_t kEmpty = -1;       // prim: nothing drawn
-constexpr std::int32_t kAppleBase = -2;   // prim: kAppleBase - apple id
-constexpr double kSpanSlack = 1e-9;       // px: spans err on the side of covering shared edges
+constexpr std::int32_t kEmpty = -1;      // prim: nothing drawn
+constexpr std::int32_t kAppleBase = -2;  // prim: kAppleBase - apple id
+constexpr double kSpanSlack = 1e-9;      // px: spans err on the side of covering shared edges
 
 struct ClipVertex {
   Eigen::Vector3d p;  // camera frame
@@ -30,7 +30,9 @@ double pow40(double x) {
   return x20 * x20;
 }
 
-float luma(const Eigen::Vector3f& c) { return 0.299f * c.x() + 0.587f * c.y() + 0.114f * c.z(); }
+float luma(const Eigen::Vector3f& c) {
+  return 0.299f * c.x() + 0.587f * c.y() + 0.114f * c.z();
+}
 
 }  // namespace
 
@@ -49,8 +51,8 @@ void RenderBuffers::resize(int w, int h, std::size_t apples) {
 
 struct Renderer::Frame {
   PinholeView view;
-  Eigen::Matrix3d rt;        // world -> camera rotation
-  Eigen::Vector3d position;  // camera, world
+  Eigen::Matrix3d rt;         // world -> camera rotation
+  Eigen::Vector3d position;   // camera, world
   Eigen::Vector3d planes[4];  // side planes of the view frustum (camera frame, unit, inside >= 0)
 
   Frame(const CameraPose& pose, const PinholeView& v)
@@ -73,24 +75,23 @@ struct Renderer::Frame {
 };
 
 Renderer::Renderer(const World& world, std::uint64_t seed)
-    : world_(world), textures_(makeTextures(seed)),
-      light_dir_(Eigen::Vector3d(-0.3, 0.2, 1.0).normalized()) {
+    : world_(world), textures_(makeTextures(seed)), light_dir_(Eigen::Vector3d(-0.3, 0.2, 1.0).normalized()) {
   const WorldParams& p = world.params();
   const RoomParams& r = p.room;
   const Eigen::Vector3f white(1, 1, 1);
   // Room (inward-facing, textures in metres: floor 2 m, walls 4 m per repeat).
-  addQuad({r.x_min, r.y_min, 0}, {r.x_max - r.x_min, 0, 0}, {0, r.y_max - r.y_min, 0}, 0.5, 0.5,
-          TextureId::kFloor, white, false, false, static_triangles_);
-  addQuad({r.x_min, r.y_min, r.height}, {r.x_max - r.x_min, 0, 0}, {0, r.y_max - r.y_min, 0}, 0.5,
-          0.5, TextureId::kCeiling, white, false, false, static_triangles_);
-  addQuad({r.x_max, r.y_min, 0}, {0, r.y_max - r.y_min, 0}, {0, 0, r.height}, 0.25, 0.25,
-          TextureId::kWall, white, false, false, static_triangles_);
-  addQuad({r.x_min, r.y_max, 0}, {0, r.y_min - r.y_max, 0}, {0, 0, r.height}, 0.25, 0.25,
-          TextureId::kWall, Eigen::Vector3f(0.95f, 0.97f, 1.0f), false, false, static_triangles_);
-  addQuad({r.x_min, r.y_min, 0}, {r.x_max - r.x_min, 0, 0}, {0, 0, r.height}, 0.25, 0.25,
-          TextureId::kWall, Eigen::Vector3f(1.0f, 0.97f, 0.93f), false, false, static_triangles_);
-  addQuad({r.x_max, r.y_max, 0}, {r.x_min - r.x_max, 0, 0}, {0, 0, r.height}, 0.25, 0.25,
-          TextureId::kWall, Eigen::Vector3f(0.97f, 1.0f, 0.95f), false, false, static_triangles_);
+  addQuad({r.x_min, r.y_min, 0}, {r.x_max - r.x_min, 0, 0}, {0, r.y_max - r.y_min, 0}, 0.5, 0.5, TextureId::kFloor,
+          white, false, false, static_triangles_);
+  addQuad({r.x_min, r.y_min, r.height}, {r.x_max - r.x_min, 0, 0}, {0, r.y_max - r.y_min, 0}, 0.5, 0.5,
+          TextureId::kCeiling, white, false, false, static_triangles_);
+  addQuad({r.x_max, r.y_min, 0}, {0, r.y_max - r.y_min, 0}, {0, 0, r.height}, 0.25, 0.25, TextureId::kWall, white,
+          false, false, static_triangles_);
+  addQuad({r.x_min, r.y_max, 0}, {0, r.y_min - r.y_max, 0}, {0, 0, r.height}, 0.25, 0.25, TextureId::kWall,
+          Eigen::Vector3f(0.95f, 0.97f, 1.0f), false, false, static_triangles_);
+  addQuad({r.x_min, r.y_min, 0}, {r.x_max - r.x_min, 0, 0}, {0, 0, r.height}, 0.25, 0.25, TextureId::kWall,
+          Eigen::Vector3f(1.0f, 0.97f, 0.93f), false, false, static_triangles_);
+  addQuad({r.x_max, r.y_max, 0}, {r.x_min - r.x_max, 0, 0}, {0, 0, r.height}, 0.25, 0.25, TextureId::kWall,
+          Eigen::Vector3f(0.97f, 1.0f, 0.95f), false, false, static_triangles_);
   for (const OrientedBox& b : world.boxes()) addBox(b, static_triangles_);
   for (const Leaf& l : world.leaves()) {
     const Eigen::Vector3d e1 = 2 * l.half_length * l.u, e2 = 2 * l.half_width * l.v;
@@ -99,9 +100,8 @@ Renderer::Renderer(const World& world, std::uint64_t seed)
   }
 }
 
-void Renderer::addQuad(const Eigen::Vector3d& o, const Eigen::Vector3d& e1,
-                       const Eigen::Vector3d& e2, double u_scale, double v_scale, TextureId tex,
-                       const Eigen::Vector3f& tint, bool cull, bool leaf,
+void Renderer::addQuad(const Eigen::Vector3d& o, const Eigen::Vector3d& e1, const Eigen::Vector3d& e2, double u_scale,
+                       double v_scale, TextureId tex, const Eigen::Vector3f& tint, bool cull, bool leaf,
                        std::vector<Triangle>& into) const {
   // u along e1, v along e2, in texture repeats (scale = repeats per metre; 1 = whole quad for leaves).
   const double su = leaf ? 1.0 : e1.norm() * u_scale, sv = leaf ? 1.0 : e2.norm() * v_scale;
@@ -143,9 +143,8 @@ float Renderer::shade(const Eigen::Vector3d& normal, const Eigen::Vector3d& view
 
 void Renderer::drawTriangle(const Triangle& t, const Frame& f, RenderBuffers& out) const {
   if (!f.visible(f.toCamera(t.centre), t.radius)) return;  // frustum cull
-  ClipVertex in[3] = {{f.toCamera(t.a.p), t.a.u, t.a.v},
-                      {f.toCamera(t.b.p), t.b.u, t.b.v},
-                      {f.toCamera(t.c.p), t.c.u, t.c.v}};
+  ClipVertex in[3] = {
+      {f.toCamera(t.a.p), t.a.u, t.a.v}, {f.toCamera(t.b.p), t.b.u, t.b.v}, {f.toCamera(t.c.p), t.c.u, t.c.v}};
   if (t.cull && (f.rt * t.normal).dot(in[0].p) >= 0) return;  // back face
   // Clip against the near plane (Sutherland-Hodgman, one plane).
   ClipVertex poly[4];
@@ -181,23 +180,20 @@ void Renderer::drawTriangle(const Triangle& t, const Frame& f, RenderBuffers& ou
     // Barycentrics as affine functions of the pixel: w_e(x, y) = ea[e] x + eb[e] y + ec[e].
     const double ea[3] = {(sy[1] - sy[2]) * inv_area, (sy[2] - sy[0]) * inv_area, 0};
     const double eb[3] = {(sx[2] - sx[1]) * inv_area, (sx[0] - sx[2]) * inv_area, 0};
-    const double ec[3] = {(sx[1] * sy[2] - sx[2] * sy[1]) * inv_area,
-                          (sx[2] * sy[0] - sx[0] * sy[2]) * inv_area, 0};
+    const double ec[3] = {(sx[1] * sy[2] - sx[2] * sy[1]) * inv_area, (sx[2] * sy[0] - sx[0] * sy[2]) * inv_area, 0};
     const double ea2 = -ea[0] - ea[1], eb2 = -eb[0] - eb[1], ec2 = 1.0 - ec[0] - ec[1];
     const double A[3] = {ea[0], ea[1], ea2}, B[3] = {eb[0], eb[1], eb2}, C[3] = {ec[0], ec[1], ec2};
     if (id < 0) {
       auto plane = [&](const double* q) {
-        return Plane{q[2] + (q[0] - q[2]) * C[0] + (q[1] - q[2]) * C[1],
-                     (q[0] - q[2]) * A[0] + (q[1] - q[2]) * A[1],
+        return Plane{q[2] + (q[0] - q[2]) * C[0] + (q[1] - q[2]) * C[1], (q[0] - q[2]) * A[0] + (q[1] - q[2]) * A[1],
                      (q[0] - q[2]) * B[0] + (q[1] - q[2]) * B[1]};
       };
       const Eigen::Vector3d view_dir = (t.a.p - f.position).normalized();
       id = static_cast<std::int32_t>(records_.size());
       const Texture& tex = textures_[static_cast<std::size_t>(t.texture)];
       const Eigen::Vector3f tint_light = t.tint * shade(t.normal, view_dir);
-      records_.push_back(ShadeRecord{plane(iz), plane(uz), plane(vz), &tex, tint_light, t.leaf,
-                                     tex.texels.data(), tex.scale, tex.offset, tex.size - 1,
-                                     tex.shift,
+      records_.push_back(ShadeRecord{plane(iz), plane(uz), plane(vz), &tex, tint_light, t.leaf, tex.texels.data(),
+                                     tex.scale, tex.offset, tex.size - 1, tex.shift,
                                      tint_light.cwiseProduct(Eigen::Vector3f(0.299f, 0.587f, 0.114f))});
     }
     const ShadeRecord& rec = records_[static_cast<std::size_t>(id)];
@@ -306,7 +302,8 @@ void Renderer::drawApple(const Apple& a, const Frame& f, RenderBuffers& out) con
       pb[x] = id;
     }
   }
-  if (static_cast<std::size_t>(a.id) < out.apple_pixels.size()) out.apple_pixels[static_cast<std::size_t>(a.id)] = covered;
+  if (static_cast<std::size_t>(a.id) < out.apple_pixels.size())
+    out.apple_pixels[static_cast<std::size_t>(a.id)] = covered;
 }
 
 void Renderer::resolve(const Frame& f, RenderMode mode, RenderBuffers& out) const {
@@ -346,9 +343,8 @@ void Renderer::resolve(const Frame& f, RenderMode mode, RenderBuffers& out) cons
     const Eigen::Vector3f skin = a.color + Eigen::Vector3f(0.05f, 0.22f, 0.02f) * static_cast<float>(top * top);
     const float sp = speck.at(0.5 + 0.5 * nrm.x() + 0.3 * a.id, 0.5 + 0.5 * nrm.y()).x();
     const float lit = kAmbient + (1.0f - kAmbient) * static_cast<float>(lambert);
-    return Eigen::Vector3f((skin * lit * (0.85f + 0.15f * sp) +
-                            Eigen::Vector3f::Constant(static_cast<float>(0.5 * spec)))
-                               .cwiseMin(1.0f));
+    return Eigen::Vector3f(
+        (skin * lit * (0.85f + 0.15f * sp) + Eigen::Vector3f::Constant(static_cast<float>(0.5 * spec))).cwiseMin(1.0f));
   };
   const float inf = std::numeric_limits<float>::infinity();
   const ShadeRecord* records = records_.data();
@@ -387,8 +383,8 @@ void Renderer::resolve(const Frame& f, RenderMode mode, RenderBuffers& out) cons
           const int ty = static_cast<int>(run_vz * inv * rec.scale + rec.offset) & rec.mask;
           const Eigen::Vector3f& texel = rec.texels[(ty << rec.shift) + tx];
           if constexpr (kGreyMode) {
-            grey[i] = texel.x() * rec.luma_weights.x() + texel.y() * rec.luma_weights.y() +
-                      texel.z() * rec.luma_weights.z();
+            grey[i] =
+                texel.x() * rec.luma_weights.x() + texel.y() * rec.luma_weights.y() + texel.z() * rec.luma_weights.z();
           } else {
             color[i] = texel.cwiseProduct(rec.tint_light);
           }
@@ -427,8 +423,8 @@ void Renderer::resolve(const Frame& f, RenderMode mode, RenderBuffers& out) cons
   }
 }
 
-void Renderer::render(const CameraPose& pose, const PinholeView& view, RenderBuffers& out,
-                      RenderMode mode, const std::vector<PaintedBox>& extra) const {
+void Renderer::render(const CameraPose& pose, const PinholeView& view, RenderBuffers& out, RenderMode mode,
+                      const std::vector<PaintedBox>& extra) const {
   const std::size_t n = static_cast<std::size_t>(view.width * view.height);
   out.width = view.width;
   out.height = view.height;

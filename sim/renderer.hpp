@@ -59,8 +59,7 @@ class Renderer {
   Renderer(const World& world, std::uint64_t seed);
   /// Renders the world as it is now (apples where they hang, sway or are held), plus `extra`
   /// boxes (e.g. the vehicle's arm and jaw), in colour or grey.
-  void render(const CameraPose& pose, const PinholeView& view, RenderBuffers& out,
-              RenderMode mode = RenderMode::kColor,
+  void render(const CameraPose& pose, const PinholeView& view, RenderBuffers& out, RenderMode mode = RenderMode::kColor,
               const std::vector<PaintedBox>& extra = {}) const;
 
  private:
@@ -99,12 +98,11 @@ class Renderer {
   };
   struct Frame;  // per-render camera set-up and culling planes
 
-  void addQuad(const Eigen::Vector3d& o, const Eigen::Vector3d& e1, const Eigen::Vector3d& e2,
-               double u_scale, double v_scale, TextureId tex, const Eigen::Vector3f& tint,
-               bool cull, bool leaf, std::vector<Triangle>& into) const;
+  void addQuad(const Eigen::Vector3d& o, const Eigen::Vector3d& e1, const Eigen::Vector3d& e2, double u_scale,
+               double v_scale, TextureId tex, const Eigen::Vector3f& tint, bool cull, bool leaf,
+               std::vector<Triangle>& into) const;
   void addBox(const OrientedBox& box, std::vector<Triangle>& into) const;
-  void addBox(const OrientedBox& box, TextureId tex, const Eigen::Vector3f& tint,
-              std::vector<Triangle>& into) const;
+  void addBox(const OrientedBox& box, TextureId tex, const Eigen::Vector3f& tint, std::vector<Triangle>& into) const;
   void drawTriangle(const Triangle& t, const Frame& f, RenderBuffers& out) const;
   void drawApple(const Apple& a, const Frame& f, RenderBuffers& out) const;
   void resolve(const Frame& f, RenderMode mode, RenderBuffers& out) const;
@@ -113,7 +111,7 @@ class Renderer {
   const World& world_;
   std::vector<Texture> textures_;
   std::vector<Triangle> static_triangles_;
-  Eigen::Vector3d light_dir_;  // towards the light
+  Eigen::Vector3d light_dir_;                 // towards the light
   mutable std::vector<ShadeRecord> records_;  // per-frame scratch (pass 1 -> pass 2)
   mutable std::vector<Triangle> dynamic_;     // per-frame scratch (stems, vehicle parts)
 };

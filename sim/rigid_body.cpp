@@ -45,8 +45,7 @@ BodyAcceleration RigidBody::accelerations(const BodyState& s, const Wrench& w) c
   const Eigen::Vector3d gravity_body = r.transpose() * Eigen::Vector3d(0, 0, -kGravity * mp_.mass);
   Eigen::Matrix<double, 6, 1> rhs;
   rhs.head<3>() = w.force + gravity_body - mp_.mass * om.cross(om.cross(mp_.com));
-  rhs.tail<3>() =
-      w.torque + mp_.com.cross(gravity_body) - om.cross(mp_.inertia_origin * om);
+  rhs.tail<3>() = w.torque + mp_.com.cross(gravity_body) - om.cross(mp_.inertia_origin * om);
   const Eigen::Matrix<double, 6, 1> acc = spatial_inverse_ * rhs;
   BodyAcceleration out;
   out.linear_world = r * acc.head<3>();
@@ -60,8 +59,7 @@ void RigidBody::step(double dt, const WrenchFn& wrench) {
     Derivative d;
     d.dp = s.velocity;
     d.dv = a.linear_world;
-    const Eigen::Quaterniond omega(0, s.angular_velocity.x(), s.angular_velocity.y(),
-                                   s.angular_velocity.z());
+    const Eigen::Quaterniond omega(0, s.angular_velocity.x(), s.angular_velocity.y(), s.angular_velocity.z());
     d.dq = 0.5 * (s.orientation * omega).coeffs();
     d.dw = a.angular_body;
     return d;

@@ -17,10 +17,10 @@
 namespace dronebee::sim {
 
 struct BodyState {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();         // of O, world
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();         // of O, world
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();               // of O, world
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();               // of O, world
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // body -> world
-  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero(); // body
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();       // body
 };
 
 /// External wrench in body axes, torque about O. Gravity is added by the body itself.

@@ -22,7 +22,9 @@ void Rotors::update(double dt, const std::vector<double>& duty, double voltage, 
   }
 }
 
-double Rotors::thrust(std::size_t i) const { return p_.thrust_coeff * speeds_[i] * speeds_[i]; }
+double Rotors::thrust(std::size_t i) const {
+  return p_.thrust_coeff * speeds_[i] * speeds_[i];
+}
 
 double Rotors::shaftPower() const {
   double p = 0.0;
@@ -32,8 +34,7 @@ double Rotors::shaftPower() const {
 
 Wrench Rotors::wrench(const BodyState& s, const Eigen::Vector3d& air_velocity_world) const {
   Wrench out;
-  const Eigen::Vector3d v_air_body =
-      s.orientation.conjugate() * (s.velocity - air_velocity_world);
+  const Eigen::Vector3d v_air_body = s.orientation.conjugate() * (s.velocity - air_velocity_world);
   for (std::size_t i = 0; i < speeds_.size(); ++i) {
     const double w = speeds_[i];
     const Eigen::Vector3d& r = p_.positions[i];
@@ -48,7 +49,9 @@ Wrench Rotors::wrench(const BodyState& s, const Eigen::Vector3d& air_velocity_wo
   return out;
 }
 
-double Rotors::maxThrust() const { return p_.thrust_coeff * p_.max_speed * p_.max_speed; }
+double Rotors::maxThrust() const {
+  return p_.thrust_coeff * p_.max_speed * p_.max_speed;
+}
 
 double Rotors::speedForThrust(double thrust) const {
   return std::sqrt(std::max(0.0, thrust) / p_.thrust_coeff);

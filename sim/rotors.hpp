@@ -7,8 +7,8 @@
 
 #include <Eigen/Core>
 
-#include "sim/rigid_body.hpp"
 #include "description/vehicle_params.hpp"
+#include "sim/rigid_body.hpp"
 
 namespace dronebee::sim {
 

@@ -1,15 +1,15 @@
 #include "sim/simulator.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <optional>
-#include <cmath>
 #include <stdexcept>
 
+#include "description/description_files.hpp"
 #include "sim/autopilot.hpp"
 #include "sim/battery.hpp"
 #include "sim/camera_sensors.hpp"
-#include "description/description_files.hpp"
 #include "sim/config_loader.hpp"
 #include "sim/dryden.hpp"
 #include "sim/gripper.hpp"
@@ -24,8 +24,7 @@
 
 namespace dronebee::sim {
 
-SimulatorConfig SimulatorConfig::fromFiles(const std::string& vehicle_yaml,
-                                           const std::string& world_yaml,
+SimulatorConfig SimulatorConfig::fromFiles(const std::string& vehicle_yaml, const std::string& world_yaml,
                                            const std::string& sensors_yaml) {
   SimulatorConfig c;
   c.vehicle = description::loadVehicleParams(vehicle_yaml);
@@ -94,8 +93,8 @@ struct Simulator::Impl {
       double lowest = 0.0;
       for (const Eigen::Vector3d& f : config.vehicle.ground.feet) lowest = std::min(lowest, f.z());
       // Start resting on the gear at its static compression.
-      const double sink = empty_mass.mass * kGravity /
-                          (config.vehicle.ground.stiffness * config.vehicle.ground.feet.size());
+      const double sink =
+          empty_mass.mass * kGravity / (config.vehicle.ground.stiffness * config.vehicle.ground.feet.size());
       s.position = config.world.takeoff + Eigen::Vector3d(0, 0, -lowest - sink);
       armed = false;
     } else {
@@ -137,8 +136,8 @@ struct Simulator::Impl {
     Wrench w = rotors.wrench(s, wind);
     const Eigen::Vector3d v_air = s.orientation.conjugate() * (s.velocity - wind);
     const description::AeroParams& aero = config.vehicle.aero;
-    const Eigen::Vector3d drag = -0.5 * aero.air_density *
-                                 aero.drag_area.cwiseProduct(v_air.cwiseAbs()).cwiseProduct(v_air);
+    const Eigen::Vector3d drag =
+        -0.5 * aero.air_density * aero.drag_area.cwiseProduct(v_air.cwiseAbs()).cwiseProduct(v_air);
     w.force += drag;  // at the origin (simplification: no aerodynamic moment)
     const Wrench g = groundWrench(config.vehicle.ground, s);
     const Wrench c = gripper.contactWrench(s, world);
@@ -186,10 +185,8 @@ struct Simulator::Impl {
       d.z() = 0;
       const double dist = d.norm();
       if (dist >= wp.wash.radius || dist < 1e-6) continue;
-      const double v = wp.wash.induced_velocity * ratio * (1 - dist / wp.wash.radius) *
-                       (1 - dist / wp.wash.radius);
-      const double f = 0.5 * config.vehicle.aero.air_density * wp.wash.drag_coeff * M_PI *
-                       a.radius * a.radius * v * v;
+      const double v = wp.wash.induced_velocity * ratio * (1 - dist / wp.wash.radius) * (1 - dist / wp.wash.radius);
+      const double f = 0.5 * config.vehicle.aero.air_density * wp.wash.drag_coeff * M_PI * a.radius * a.radius * v * v;
       forces[i] = f * (d / dist + wp.wash.fluctuation * wash_noise[i]);
     }
     world.stepSway(kDt, forces);
@@ -214,8 +211,7 @@ struct Simulator::Impl {
     const Eigen::Vector3d& w = snap.state.angular_velocity;
     const Eigen::Vector3d a_imu_body = snap.state.orientation.conjugate() * snap.acc.linear_world +
                                        snap.acc.angular_body.cross(r) + w.cross(w.cross(r));
-    snap.specific_force =
-        a_imu_body + snap.state.orientation.conjugate() * Eigen::Vector3d(0, 0, kGravity);
+    snap.specific_force = a_imu_body + snap.state.orientation.conjugate() * Eigen::Vector3d(0, 0, kGravity);
     return snap;
   }
 
@@ -228,8 +224,8 @@ struct Simulator::Impl {
     const TurbulenceParams& tp = config.world.turbulence;
     const double airspeed = std::max(tp.mean_wind.norm(), s.velocity.norm());
     const Eigen::Vector3d gust = turbulence.step(kDt, airspeed);
-    const double near = 1.0 + (tp.near_trellis_gain - 1.0) *
-                                  std::exp(-world.distanceToTrellis(s.position) / tp.near_trellis_decay);
+    const double near =
+        1.0 + (tp.near_trellis_gain - 1.0) * std::exp(-world.distanceToTrellis(s.position) / tp.near_trellis_decay);
     wind = tp.enabled ? (tp.mean_wind + near * gust).eval() : Eigen::Vector3d::Zero().eval();
     gripper.update(kDt, s, world);
     if (gripper.payloadChanged()) updateMass();
@@ -258,8 +254,7 @@ struct Simulator::Impl {
         const bt::Nanoseconds ts = imu_clock.next();
         const double u = static_cast<double>(ts - prev.t) / static_cast<double>(cur.t - prev.t);
         const Eigen::Vector3d f = (1 - u) * prev.specific_force + u * cur.specific_force;
-        const Eigen::Vector3d w =
-            (1 - u) * prev.state.angular_velocity + u * cur.state.angular_velocity;
+        const Eigen::Vector3d w = (1 - u) * prev.state.angular_velocity + u * cur.state.angular_velocity;
         std::vector<double> phase(rotors.count()), ratio(rotors.count());
         for (std::size_t i = 0; i < rotors.count(); ++i) {
           phase[i] = rotor_phase[i] - rotors.speeds()[i] * bt::toSeconds(cur.t - ts);
@@ -364,10 +359,18 @@ void Simulator::setArmed(bool armed) {
   impl_->armed = armed;
 }
 
-void Simulator::setGripperTarget(double stroke) { impl_->gripper.setTarget(stroke); }
-void Simulator::openGripper() { impl_->gripper.setTarget(0.0); }
-void Simulator::closeGripper() { impl_->gripper.setTarget(impl_->config.vehicle.jaw.stroke_max); }
-void Simulator::addForcePulse(const ForcePulse& pulse) { impl_->pulses.add(pulse); }
+void Simulator::setGripperTarget(double stroke) {
+  impl_->gripper.setTarget(stroke);
+}
+void Simulator::openGripper() {
+  impl_->gripper.setTarget(0.0);
+}
+void Simulator::closeGripper() {
+  impl_->gripper.setTarget(impl_->config.vehicle.jaw.stroke_max);
+}
+void Simulator::addForcePulse(const ForcePulse& pulse) {
+  impl_->pulses.add(pulse);
+}
 
 void Simulator::attachPayload(double mass, const Eigen::Vector3d& body_position, double radius) {
   if (!(mass > 0) || !(radius >= 0) || !body_position.allFinite()) {
@@ -386,7 +389,9 @@ void Simulator::detachPayload() {
   impl_->refreshSnapshot();
 }
 
-bool Simulator::hasPayload() const { return impl_->payload.has_value(); }
+bool Simulator::hasPayload() const {
+  return impl_->payload.has_value();
+}
 
 int Simulator::addAppleOnStick(const StickApple& spec) {
   if (!spec.center.allFinite() || !(spec.radius > 0) || !(spec.mass > 0) || !(spec.stick_length >= 0)) {
@@ -433,8 +438,12 @@ void Simulator::step(bt::Nanoseconds dt) {
   for (auto& p : impl_->pose_sensor.deliver(now)) impl_->pose_queue.push_back(p);
 }
 
-bt::Nanoseconds Simulator::now() const { return impl_->clock->now(); }
-const bt::Clock& Simulator::clock() const { return *impl_->clock; }
+bt::Nanoseconds Simulator::now() const {
+  return impl_->clock->now();
+}
+const bt::Clock& Simulator::clock() const {
+  return *impl_->clock;
+}
 
 namespace {
 template <typename T>
@@ -445,10 +454,18 @@ std::vector<T> drain(std::vector<T>& queue) {
 }
 }  // namespace
 
-std::vector<services::ImuSample> Simulator::takeImu() { return drain(impl_->imu_queue); }
-std::vector<services::PoseStamped> Simulator::takePoses() { return drain(impl_->pose_queue); }
-std::vector<services::StereoFrame> Simulator::takeStereo() { return drain(impl_->stereo_queue); }
-std::vector<LabelledRgbdFrame> Simulator::takeRgbd() { return drain(impl_->rgbd_queue); }
+std::vector<services::ImuSample> Simulator::takeImu() {
+  return drain(impl_->imu_queue);
+}
+std::vector<services::PoseStamped> Simulator::takePoses() {
+  return drain(impl_->pose_queue);
+}
+std::vector<services::StereoFrame> Simulator::takeStereo() {
+  return drain(impl_->stereo_queue);
+}
+std::vector<LabelledRgbdFrame> Simulator::takeRgbd() {
+  return drain(impl_->rgbd_queue);
+}
 std::vector<services::GripperFeedback> Simulator::takeGripperFeedback() {
   return drain(impl_->gripper_queue);
 }
@@ -514,10 +531,20 @@ double Simulator::totalThrust() const {
   return t;
 }
 
-double Simulator::hoverThrustPercent() const { return impl_->hoverPercent(); }
-Eigen::Vector3d Simulator::imuAccelBias() const { return impl_->imu.accelBias(); }
-Eigen::Vector3d Simulator::imuGyroBias() const { return impl_->imu.gyroBias(); }
-Eigen::Vector3d Simulator::windAtVehicle() const { return impl_->wind; }
-const SimulatorConfig& Simulator::config() const { return impl_->config; }
+double Simulator::hoverThrustPercent() const {
+  return impl_->hoverPercent();
+}
+Eigen::Vector3d Simulator::imuAccelBias() const {
+  return impl_->imu.accelBias();
+}
+Eigen::Vector3d Simulator::imuGyroBias() const {
+  return impl_->imu.gyroBias();
+}
+Eigen::Vector3d Simulator::windAtVehicle() const {
+  return impl_->wind;
+}
+const SimulatorConfig& Simulator::config() const {
+  return impl_->config;
+}
 
 }  // namespace dronebee::sim

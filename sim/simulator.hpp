@@ -30,18 +30,18 @@
 #include <vector>
 
 #include "bt_core/clock.hpp"
+#include "description/sensor_params.hpp"
+#include "description/vehicle_params.hpp"
 #include "services/attitude_command.hpp"
 #include "services/battery_state.hpp"
 #include "services/camera_frames.hpp"
 #include "services/geometry.hpp"
-#include "services/ground_truth.hpp"
 #include "services/gripper_feedback.hpp"
+#include "services/ground_truth.hpp"
 #include "services/sensor_data.hpp"
 #include "sim/disturbances.hpp"
 #include "sim/labelled_frame.hpp"
-#include "description/sensor_params.hpp"
 #include "sim/stick_motion.hpp"
-#include "description/vehicle_params.hpp"
 #include "sim/world_params.hpp"
 
 namespace dronebee::sim {
@@ -70,28 +70,28 @@ struct SimulatorConfig {
 
 /// Ground-truth mass properties of the vehicle right now (changes with payload).
 struct MassTruth {
-  double mass = 0.0;                                    // kg
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();        // m, body
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();    // kg m^2, about the airframe origin
+  double mass = 0.0;                                  // kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      // m, body
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // kg m^2, about the airframe origin
 };
 
 /// An apple held on a stick (visual-servoing experiments): no stem, no sway; the stick (a thin
 /// box under the apple, drawn like a stem) holds it at `center` until a StickMotion moves it.
 struct StickApple {
-  Eigen::Vector3d center = Eigen::Vector3d(1.5, 0.0, 1.0);  // m, world, rest position
-  double radius = 0.04;                                      // m
-  double mass = 0.3;                                         // kg
+  Eigen::Vector3d center = Eigen::Vector3d(1.5, 0.0, 1.0);      // m, world, rest position
+  double radius = 0.04;                                         // m
+  double mass = 0.3;                                            // kg
   Eigen::Vector3f color = Eigen::Vector3f(0.7f, 0.08f, 0.05f);  // linear RGB 0..1
-  double stick_length = 0.6;                                 // m, below the apple
+  double stick_length = 0.6;                                    // m, below the apple
 };
 
 struct GripperTruth {
-  double stroke = 0.0;         // m, true actuator position
-  double target = 0.0;         // m
-  double jaw_radius = 0.0;     // m, current fingertip circle radius
+  double stroke = 0.0;                                   // m, true actuator position
+  double target = 0.0;                                   // m
+  double jaw_radius = 0.0;                               // m, current fingertip circle radius
   Eigen::Vector3d jaw_center = Eigen::Vector3d::Zero();  // m, world
   services::GraspKind grasp = services::GraspKind::kNone;
-  int apple_id = -1;           // apple in the jaw, -1 if none
+  int apple_id = -1;  // apple in the jaw, -1 if none
 };
 
 class Simulator {

@@ -10,12 +10,14 @@ namespace dronebee::sim {
 namespace {
 
 double hashUnit(int x, int y, std::uint64_t seed) {
-  const std::uint64_t h = mixSeed(seed ^ (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) ^
-                                  static_cast<std::uint32_t>(y));
+  const std::uint64_t h =
+      mixSeed(seed ^ (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) ^ static_cast<std::uint32_t>(y));
   return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);
 }
 
-double smooth(double t) { return t * t * (3 - 2 * t); }
+double smooth(double t) {
+  return t * t * (3 - 2 * t);
+}
 
 double latticeNoise(double x, double y, int period, std::uint64_t seed) {
   const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
@@ -45,7 +47,9 @@ Texture paint(int n, F f) {
   return t;
 }
 
-Eigen::Vector3f clamp01(const Eigen::Vector3f& c) { return c.cwiseMax(0.0f).cwiseMin(1.0f); }
+Eigen::Vector3f clamp01(const Eigen::Vector3f& c) {
+  return c.cwiseMax(0.0f).cwiseMin(1.0f);
+}
 
 }  // namespace
 
@@ -77,7 +81,10 @@ std::vector<Texture> makeTextures(std::uint64_t seed) {
   });
   // Walls: painted blocks with posters of random colours (one texture = 4 x 4 m).
   Rng poster_rng(s, "posters");
-  struct Rect { double u0, v0, u1, v1; Eigen::Vector3f c; };
+  struct Rect {
+    double u0, v0, u1, v1;
+    Eigen::Vector3f c;
+  };
   std::vector<Rect> posters;
   for (int i = 0; i < 14; ++i) {
     const double w = poster_rng.uniform(0.05, 0.18), h = poster_rng.uniform(0.05, 0.2);
@@ -134,9 +141,8 @@ std::vector<Texture> makeTextures(std::uint64_t seed) {
     return Eigen::Vector3f(0.35f, 0.28f, 0.12f);
   });
   // Plain white (flat-coloured parts: the tint is the colour).
-  t[static_cast<std::size_t>(TextureId::kPlain)] = paint(1, [](double, double) {
-    return Eigen::Vector3f(1.0f, 1.0f, 1.0f);
-  });
+  t[static_cast<std::size_t>(TextureId::kPlain)] =
+      paint(1, [](double, double) { return Eigen::Vector3f(1.0f, 1.0f, 1.0f); });
   return t;
 }
 

@@ -15,9 +15,9 @@ struct Texture {
   int size = 0;
   std::vector<Eigen::Vector3f> texels;
   // Set by setSize(): the sampling constants.
-  int shift = 0;           // log2(size)
-  double scale = 0;        // size
-  double offset = 0;       // 2^20 size: keeps the truncation a floor for |u|, |v| < 2^20 repeats
+  int shift = 0;      // log2(size)
+  double scale = 0;   // size
+  double offset = 0;  // 2^20 size: keeps the truncation a floor for |u|, |v| < 2^20 repeats
   void setSize(int n) {
     size = n;
     shift = 0;

@@ -31,8 +31,8 @@ Trajectory Trajectory::load(const std::string& name, const WorldParams& w) {
     const double y = 0.5 * w.rig.region_width - 0.2;
     const double lo = w.rig.region_bottom + 0.15, hi = w.rig.region_bottom + w.rig.region_height - 0.1;
     return Trajectory({at(0, home.x(), home.y(), 0), at(4, home.x(), home.y(), h), at(9, stand, 0, lo),
-                       at(14, stand, y, lo), at(19, stand, y, hi), at(27, stand, -y, hi),
-                       at(32, stand, -y, lo), at(37, stand, 0, lo), at(1e6, stand, 0, lo)});
+                       at(14, stand, y, lo), at(19, stand, y, hi), at(27, stand, -y, hi), at(32, stand, -y, lo),
+                       at(37, stand, 0, lo), at(1e6, stand, 0, lo)});
   }
   config::YamlReader file(name);
   std::vector<Waypoint> wps;
@@ -43,8 +43,7 @@ Trajectory Trajectory::load(const std::string& name, const WorldParams& w) {
   return Trajectory(std::move(wps));
 }
 
-void Trajectory::sample(double t, Eigen::Vector3d* p, Eigen::Vector3d* v, Eigen::Vector3d* a,
-                        double* yaw) const {
+void Trajectory::sample(double t, Eigen::Vector3d* p, Eigen::Vector3d* v, Eigen::Vector3d* a, double* yaw) const {
   if (t <= waypoints_.front().t || waypoints_.size() == 1) {
     *p = waypoints_.front().position;
     v->setZero();
@@ -89,7 +88,7 @@ services::AttitudeCommand WaypointPilot::command(double t, const services::Vehic
   const double ax = c * acc.x() + sn * acc.y(), ay = -sn * acc.x() + c * acc.y();
   const double up = kG + acc.z();
   services::AttitudeCommand cmd;
-  cmd.pitch = std::atan2(ax, up);   // nose down (positive pitch, FLU) accelerates forward
+  cmd.pitch = std::atan2(ax, up);                  // nose down (positive pitch, FLU) accelerates forward
   cmd.roll = std::atan2(-ay, std::hypot(ax, up));  // right roll (positive) accelerates to -y
   cmd.yaw = yaw;
   cmd.yaw_mode = services::YawMode::kAngle;

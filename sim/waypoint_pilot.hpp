@@ -15,7 +15,7 @@
 namespace dronebee::sim {
 
 struct Waypoint {
-  double t = 0.0;  // s from the start
+  double t = 0.0;                                      // s from the start
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m, world
   double yaw = 0.0;                                    // rad
 };
@@ -38,8 +38,7 @@ class WaypointPilot {
  public:
   explicit WaypointPilot(Trajectory trajectory);
   /// Command for the current true state at time t (s); `hover_percent` from the simulator.
-  services::AttitudeCommand command(double t, const services::VehicleState& state,
-                                    double hover_percent) const;
+  services::AttitudeCommand command(double t, const services::VehicleState& state, double hover_percent) const;
 
  private:
   Trajectory trajectory_;

@@ -51,8 +51,7 @@ void World::buildSkeleton() {
   }
   for (double y : {y0, y1}) {
     for (double z : {0.5 * s, r.height - 0.5 * s}) {
-      boxes_.push_back(boxAlong({x0, y, z}, {x1, y, z}, s, s, Eigen::Vector3d::UnitY(),
-                                BoxMaterial::kAluminium));
+      boxes_.push_back(boxAlong({x0, y, z}, {x1, y, z}, s, s, Eigen::Vector3d::UnitY(), BoxMaterial::kAluminium));
     }
   }
 }
@@ -114,8 +113,7 @@ void World::placeApples(std::uint64_t seed) {
       const double z = rng.uniform(rz0 + m, rz1 - m);
       // Edge band: the outer 20 % of the region on any side.
       const double band_y = 0.2 * 0.5 * r.region_width, band_z = 0.2 * 0.5 * r.region_height;
-      const bool in_band = y < ry0 + m + band_y || y > ry1 - m - band_y || z < rz0 + m + band_z ||
-                           z > rz1 - m - band_z;
+      const bool in_band = y < ry0 + m + band_y || y > ry1 - m - band_y || z < rz0 + m + band_z || z > rz1 - m - band_z;
       const double bias_draw = rng.uniform(0.0, 1.0);
       if (bias_draw < a.edge_bias && !in_band) continue;
       const Eigen::Vector3d c(r.front_x - a.standoff - apple.radius, y, z);
@@ -144,24 +142,22 @@ void World::placeLeaves(std::uint64_t seed) {
     leaf.center = c;
     const double angle = rng.uniform(0.0, 2.0 * M_PI);
     // Leaf plane mostly facing the drone (-x), tilted randomly.
-    const Eigen::Matrix3d tilt_rot =
-        (Eigen::AngleAxisd(rng.uniform(-tilt, tilt), Eigen::Vector3d::UnitY()) *
-         Eigen::AngleAxisd(rng.uniform(-tilt, tilt), Eigen::Vector3d::UnitZ()))
-            .toRotationMatrix();
+    const Eigen::Matrix3d tilt_rot = (Eigen::AngleAxisd(rng.uniform(-tilt, tilt), Eigen::Vector3d::UnitY()) *
+                                      Eigen::AngleAxisd(rng.uniform(-tilt, tilt), Eigen::Vector3d::UnitZ()))
+                                         .toRotationMatrix();
     leaf.u = tilt_rot * Eigen::Vector3d(0, std::cos(angle), std::sin(angle));
     leaf.v = tilt_rot * Eigen::Vector3d(0, -std::sin(angle), std::cos(angle));
     const double scale = rng.uniform(0.75, 1.25);
     leaf.half_length = 0.5 * r.leaf_length * scale;
     leaf.half_width = 0.5 * r.leaf_width * scale;
     const float shade = static_cast<float>(rng.uniform(0.6, 1.1));
-    leaf.color = Eigen::Vector3f(0.16f, 0.42f, 0.10f) * shade +
-                 Eigen::Vector3f(static_cast<float>(rng.uniform(0.0, 0.08)),
-                                 static_cast<float>(rng.uniform(0.0, 0.1)), 0.0f);
+    leaf.color =
+        Eigen::Vector3f(0.16f, 0.42f, 0.10f) * shade +
+        Eigen::Vector3f(static_cast<float>(rng.uniform(0.0, 0.08)), static_cast<float>(rng.uniform(0.0, 0.1)), 0.0f);
     return leaf;
   };
   for (int i = 0; i < r.leaf_count; ++i) {
-    const Eigen::Vector3d c(r.front_x + rng.uniform(-0.02, 0.03),
-                            rng.uniform(-0.5 * r.width, 0.5 * r.width),
+    const Eigen::Vector3d c(r.front_x + rng.uniform(-0.02, 0.03), rng.uniform(-0.5 * r.width, 0.5 * r.width),
                             rng.uniform(r.trellis_bottom, r.height));
     Leaf leaf = makeLeaf(c, 0.7);
     // Keep apples clear of the general foliage; occluders are added on purpose below.
@@ -194,8 +190,7 @@ double World::estimateVisibility(const Apple& apple) const {
       const double dz = (2.0 * (j + 0.5) / kGrid - 1.0) * apple.radius;
       if (dy * dy + dz * dz > apple.radius * apple.radius) continue;
       ++total;
-      const double x_surface = apple.rest_center.x() -
-                               std::sqrt(apple.radius * apple.radius - dy * dy - dz * dz);
+      const double x_surface = apple.rest_center.x() - std::sqrt(apple.radius * apple.radius - dy * dy - dz * dz);
       const Eigen::Vector3d origin(x_surface, apple.rest_center.y() + dy, apple.rest_center.z() + dz);
       for (const Leaf& leaf : leaves_) {
         // Ray towards the viewer: P(s) = origin - s e_x, s > 0; plane n . (P - c) = 0.
@@ -225,8 +220,8 @@ double World::distanceToTrellis(const Eigen::Vector3d& p) const {
 OrientedBox World::stemBox(const Apple& apple) const {
   if (apple.on_stick) {
     const Eigen::Vector3d bottom = apple.center - Eigen::Vector3d(0, 0, apple.radius * 0.9);
-    return boxAlong(bottom, bottom - Eigen::Vector3d(0, 0, apple.stick_length), 0.008, 0.008,
-                    Eigen::Vector3d::UnitX(), BoxMaterial::kStem);
+    return boxAlong(bottom, bottom - Eigen::Vector3d(0, 0, apple.stick_length), 0.008, 0.008, Eigen::Vector3d::UnitX(),
+                    BoxMaterial::kStem);
   }
   const Eigen::Vector3d top = apple.center + Eigen::Vector3d(0, 0, apple.radius * 0.9);
   return boxAlong(top, apple.stem_top, 0.004, 0.004, Eigen::Vector3d::UnitX(), BoxMaterial::kStem);

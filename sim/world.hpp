@@ -49,7 +49,7 @@ struct Apple {
   Eigen::Vector3f color = Eigen::Vector3f(0.7f, 0.08f, 0.05f);
   double visibility = 1.0;
   services::AppleStatus status = services::AppleStatus::kOnStem;
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();   // now (sway, held or fallen)
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // now (sway, held or fallen)
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   /// Held on a stick from below (World::addAppleOnStick) instead of hanging on a stem: it does
   /// not sway, and whoever holds the stick sets `center` and `velocity` (Simulator, StickMotion).

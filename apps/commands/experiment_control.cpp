@@ -67,7 +67,8 @@ CommandRun defineControl(CLI::App& app) {
 DRONEBEE_REGISTER_COMMAND(Command{
     {"experiment", "control"},
     "TMAF vs DA-style in the simulator with the EKF in the loop: hover (full and 50 % battery), "
-    "15 N pulses, apple grasp (pulled off its stem; bare attach), per-axis servoing; bound: what the autopilot allows any controller",
+    "15 N pulses, apple grasp (pulled off its stem; bare attach), per-axis servoing; bound: what the autopilot allows "
+    "any controller",
     &defineControl});
 
 }  // namespace dronebee::apps

@@ -75,9 +75,10 @@ int experimentHarvest(const HarvestOptions& h) {
   std::vector<experiments::TrialSpec> to_fly = share;
   if (h.resume) {
     const std::set<std::string> finished = experiments::finishedTrialKeys(h.jsonl);
-    to_fly.erase(std::remove_if(to_fly.begin(), to_fly.end(),
-                                [&](const experiments::TrialSpec& s) { return finished.count(experiments::trialKey(s)) != 0; }),
-                 to_fly.end());
+    to_fly.erase(
+        std::remove_if(to_fly.begin(), to_fly.end(),
+                       [&](const experiments::TrialSpec& s) { return finished.count(experiments::trialKey(s)) != 0; }),
+        to_fly.end());
     prepareJsonlForAppend(h.jsonl);
     std::cout << "resume: " << share.size() - to_fly.size() << " of " << share.size() << " missions already in "
               << h.jsonl << ", " << to_fly.size() << " to fly\n";
@@ -104,7 +105,9 @@ int experimentHarvest(const HarvestOptions& h) {
     std::set<std::string> in_share;
     for (const auto& s : share) in_share.insert(experiments::trialKey(s));
     results.erase(std::remove_if(results.begin(), results.end(),
-                                 [&](const experiments::TrialResult& r) { return in_share.count(experiments::trialKey(r.spec)) == 0; }),
+                                 [&](const experiments::TrialResult& r) {
+                                   return in_share.count(experiments::trialKey(r.spec)) == 0;
+                                 }),
                   results.end());
   }
   const auto groups = experiments::summarize(results);
@@ -118,12 +121,14 @@ CommandRun defineHarvest(CLI::App& app) {
   addTrialListOptions(app, h->list, "trials per paper experiment (default 5), or per axis with --servo (default 3)");
   CLI::Option* servo = app.add_flag("--servo", h->servo, "Exp \"servo\" instead (options below)");
   CLI::Option* jsonl = app.add_option("--jsonl", h->jsonl, "append each mission's result as it finishes (OUT.jsonl)");
-  app.add_option("--shard", h->shard, "fly only part I of N of the trials (every N-th from the I-th; merge the parts "
-                                      "with `experiment merge`)")
+  app.add_option("--shard", h->shard,
+                 "fly only part I of N of the trials (every N-th from the I-th; merge the parts "
+                 "with `experiment merge`)")
       ->check(checks::shard())
       ->excludes(servo);
-  app.add_flag("--resume", h->resume, "skip the missions already in the --jsonl file and append to it (same --config, "
-                                      "same working directory)")
+  app.add_flag("--resume", h->resume,
+               "skip the missions already in the --jsonl file and append to it (same --config, "
+               "same working directory)")
       ->needs(jsonl)
       ->excludes(servo);
   app.add_option("--jobs", h->jobs, "missions flown at once (default: the number of cores)")->check(checks::count());
@@ -136,8 +141,7 @@ CommandRun defineHarvest(CLI::App& app) {
   app.add_option("--amplitude", p.amplitude, "m")->check(checks::nonNegative())->group(servo_group);
   app.add_option("--period", p.period, "s")->check(checks::positive())->group(servo_group);
   app.add_option("--cycles", p.cycles, "periods of motion")->check(checks::count())->group(servo_group);
-  app.add_option("--below", p.below, "m, the jaw centre below the apple centre")
-      ->group(servo_group);
+  app.add_option("--below", p.below, "m, the jaw centre below the apple centre")->group(servo_group);
   app.add_option("--lead", p.lead, "s, how far ahead the hold extrapolates the apple")->group(servo_group);
   app.add_option("--map-walk", p.map_random_walk, "m/sqrt(s), the fruit map's motion prior")
       ->check(checks::nonNegative())

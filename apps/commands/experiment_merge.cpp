@@ -51,15 +51,16 @@ std::vector<experiments::TrialResult> inNamedOrder(const std::vector<experiments
 /// increasing seeds (100 n + t + 1, then 900 + t + 1).
 std::vector<experiments::TrialResult> inSeedOrder(const std::vector<experiments::TrialResult>& merged) {
   std::vector<experiments::TrialResult> results = experiments::inTrialOrder(merged, {});  // one per key
-  std::stable_sort(results.begin(), results.end(), [](const experiments::TrialResult& a, const experiments::TrialResult& b) {
-    return a.spec.seed < b.spec.seed;
-  });
+  std::stable_sort(
+      results.begin(), results.end(),
+      [](const experiments::TrialResult& a, const experiments::TrialResult& b) { return a.spec.seed < b.spec.seed; });
   return results;
 }
 
 int merge(const MergeOptions& m) {
   const std::vector<experiments::TrialResult> merged = experiments::readTrialsJsonl(m.parts);
-  const std::vector<experiments::TrialResult> results = m.list.named() ? inNamedOrder(merged, m.list) : inSeedOrder(merged);
+  const std::vector<experiments::TrialResult> results =
+      m.list.named() ? inNamedOrder(merged, m.list) : inSeedOrder(merged);
   const auto groups = experiments::summarize(results);
   experiments::printSummary(groups, std::cout);
   if (!m.json.empty()) openOutputFile(m.json) << experiments::trialsToJson(results, groups) << "\n";
@@ -68,14 +69,13 @@ int merge(const MergeOptions& m) {
 
 CommandRun defineMerge(CLI::App& app) {
   auto m = std::make_shared<MergeOptions>();
-  app.add_option("PARTS", m->parts, "the --jsonl files of the shards (PARTS.jsonl...)")
-      ->default_str("")
-      ->required();
+  app.add_option("PARTS", m->parts, "the --jsonl files of the shards (PARTS.jsonl...)")->default_str("")->required();
   app.add_option("--json", m->json, "write the results and group summaries as `experiment harvest --json` does (OUT)");
   addTrialListOptions(app, m->list, "trials per paper experiment, as in the run (default 5)");
-  app.footer("Without --campaign or --trials the missions are put in the order of their seeds, the order one\n"
-             "unsharded run flies them. With the run's --campaign, --missions, --seed-base (or --trials) and\n"
-             "--config, in that run's order exactly, with a warning for missions missing from the parts.\n");
+  app.footer(
+      "Without --campaign or --trials the missions are put in the order of their seeds, the order one\n"
+      "unsharded run flies them. With the run's --campaign, --missions, --seed-base (or --trials) and\n"
+      "--config, in that run's order exactly, with a warning for missions missing from the parts.\n");
   return [m] { return merge(*m); };
 }
 

@@ -6,7 +6,8 @@ namespace {
 
 DRONEBEE_REGISTER_COMMAND(Command{{"tree"}, "mission trees without a drone: validate, run, print, models, record", {}});
 DRONEBEE_REGISTER_COMMAND(Command{{"sim"}, "the simulated world: camera images, recorded datasets", {}});
-DRONEBEE_REGISTER_COMMAND(Command{{"experiment"}, "the experiments of the paper and the campaigns, in the simulator", {}});
+DRONEBEE_REGISTER_COMMAND(Command{
+    {"experiment"}, "the experiments of the paper and the campaigns, in the simulator", {}});
 
 }  // namespace
 }  // namespace dronebee::apps

@@ -43,16 +43,17 @@ int review(const ReviewOptions& o) {
   std::cout << "Mission review: " << o.bag << "\n";
   ros::printReview(log, r, std::cout);
   // `dronebee run --bag` and dronebee_mission record their harvest summary at the end.
-  if (log.report) std::cout << log.report->summary;
-  else std::cout << "\n(no mission report in the bag: recorded by `tree record`, or the run did not end)\n";
+  if (log.report)
+    std::cout << log.report->summary;
+  else
+    std::cout << "\n(no mission report in the bag: recorded by `tree record`, or the run did not end)\n";
   return kExitSuccess;
 }
 
 CommandRun defineReview(CLI::App& app) {
   auto o = std::make_shared<ReviewOptions>();
   app.add_option("FILE", o->bag, "the rosbag (FILE.bag)")->required();
-  o->at_given = app.add_option("--at", o->at, "the tree and blackboard at this mission time (s)")
-                    ->default_str("");
+  o->at_given = app.add_option("--at", o->at, "the tree and blackboard at this mission time (s)")->default_str("");
   app.add_option("--html", o->html, "write one self-contained HTML page (OUT.html) instead");
   app.add_option("--topic-prefix", o->topic_prefix, "the topics' namespace in the bag");
   return [o] { return review(*o); };

@@ -60,9 +60,8 @@ CommandRun defineRecord(CLI::App& app) {
   return [o] { return record(*o); };
 }
 
-DRONEBEE_REGISTER_COMMAND(Command{{"tree", "record"},
-                                  "`tree run` recording tree, transitions, ticks and blackboard into a rosbag",
-                                  &defineRecord});
+DRONEBEE_REGISTER_COMMAND(Command{
+    {"tree", "record"}, "`tree run` recording tree, transitions, ticks and blackboard into a rosbag", &defineRecord});
 
 }  // namespace
 }  // namespace dronebee::apps

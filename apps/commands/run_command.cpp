@@ -176,21 +176,23 @@ CommandRun defineRun(CLI::App& app) {
       app.add_option("--kill-switch-at", o->kill_switch_at,
                      "press the kill switch at this simulated time, s; negative: never (default: the config's; -1)")
           ->default_str("");
-  o->time_limit_given =
-      app.add_option("--time-limit", o->time_limit, "simulated seconds before the run is stopped (default: the config's; 900)")
-          ->default_str("")
-          ->check(checks::positive());
+  o->time_limit_given = app.add_option("--time-limit", o->time_limit,
+                                       "simulated seconds before the run is stopped (default: the config's; 900)")
+                            ->default_str("")
+                            ->check(checks::positive());
   app.add_flag("--realtime", o->realtime, "pace the simulation to the wall clock (for watching)");
   app.add_flag("--quiet", o->quiet, "no progress lines");
   app.add_option("--json", o->json, "write the mission report as JSON (OUT.json)");
   app.add_option("--trace", o->trace, "write one JSON line per tree status change (OUT.jsonl)");
   app.add_option("--bag", o->bag, "record the mission into a rosbag (OUT.bag; needs the ROS layer)");
   app.add_option("--telemetry", o->telemetry, "write the flight as CSV for plotting (OUT.csv)");
-  app.add_option("--telemetry-period", o->telemetry_period, "seconds between telemetry rows")->check(checks::positive());
+  app.add_option("--telemetry-period", o->telemetry_period, "seconds between telemetry rows")
+      ->check(checks::positive());
   return [o] { return runMission(*o); };
 }
 
-DRONEBEE_REGISTER_COMMAND(Command{{"run"}, "fly the harvest mission in the embedded simulator (the main job)", &defineRun});
+DRONEBEE_REGISTER_COMMAND(Command{
+    {"run"}, "fly the harvest mission in the embedded simulator (the main job)", &defineRun});
 
 }  // namespace
 }  // namespace dronebee::apps

@@ -86,13 +86,11 @@ int runRender(const RenderOptions& o) {
     }
     if (!rgbd.empty()) {
       sim::writeColorPng(out + "/rgb_" + n + ".png", rgbd.back().color);
-      sim::writeDepthPreviewPng(out + "/depth_" + n + ".png", rgbd.back().depth,
-                                config.sensors.rgbd.depth.max_depth);
+      sim::writeDepthPreviewPng(out + "/depth_" + n + ".png", rgbd.back().depth, config.sensors.rgbd.depth.max_depth);
       sim::writeLabelPreviewPng(out + "/labels_" + n + ".png", rgbd.back());
     }
-    std::cout << "view " << k << ": " << std::fixed << std::setprecision(2) << standoff
-              << " m from the trellis, " << (rgbd.empty() ? 0 : rgbd.back().labels.boxes.size())
-              << " apples in the RGB-D view\n";
+    std::cout << "view " << k << ": " << std::fixed << std::setprecision(2) << standoff << " m from the trellis, "
+              << (rgbd.empty() ? 0 : rgbd.back().labels.boxes.size()) << " apples in the RGB-D view\n";
   }
   sim::writeOpenCvStereoCalibration(out + "/stereo_calibration_opencv.yaml", config.sensors.stereo);
   std::cout << "wrote " << views << " views to " << out << "\n";
@@ -153,15 +151,15 @@ int runRecord(const RecordOptions& o) {
     sim.takePoses();
     sim.takeGripperFeedback();
     if (!o.quiet && i >= next_report) {
-      std::cerr << "\rrecord: " << std::fixed << std::setprecision(1) << i * 1e-3 << " / "
-                << duration << " s (" << (100 * i / steps) << " %), " << writer.stereoCount()
-                << " stereo, " << writer.rgbdCount() << " RGB-D frames" << std::flush;
+      std::cerr << "\rrecord: " << std::fixed << std::setprecision(1) << i * 1e-3 << " / " << duration << " s ("
+                << (100 * i / steps) << " %), " << writer.stereoCount() << " stereo, " << writer.rgbdCount()
+                << " RGB-D frames" << std::flush;
       next_report += 1000;
     }
   }
   if (!o.quiet) std::cerr << "\n";
-  std::cout << "wrote " << writer.stereoCount() << " stereo pairs and " << writer.rgbdCount()
-            << " RGB-D frames (" << duration << " s) to " << out << "/mav0\n";
+  std::cout << "wrote " << writer.stereoCount() << " stereo pairs and " << writer.rgbdCount() << " RGB-D frames ("
+            << duration << " s) to " << out << "/mav0\n";
   return kExitSuccess;
 }
 
@@ -169,17 +167,19 @@ CommandRun defineRecord(CLI::App& app) {
   auto o = std::make_shared<RecordOptions>();
   addWorldOptions(app, o->world);
   app.add_option("--trajectory", o->trajectory, "hover, approach, survey, or a waypoint YAML file");
-  o->duration_given = app.add_option("--duration", o->duration, "seconds to record (default: the trajectory's, at most 40)")
-                          ->default_str("")
-                          ->check(checks::positive());
-  o->skew_given = app.add_option("--skew", o->skew, "stereo time skew, s (default: the sensors file's)")->default_str("");
+  o->duration_given =
+      app.add_option("--duration", o->duration, "seconds to record (default: the trajectory's, at most 40)")
+          ->default_str("")
+          ->check(checks::positive());
+  o->skew_given =
+      app.add_option("--skew", o->skew, "stereo time skew, s (default: the sensors file's)")->default_str("");
   app.add_flag("--no-rgbd", o->no_rgbd, "no RGB-D frames (stereo and IMU only)");
   app.add_flag("--quiet", o->quiet, "no progress line");
   return [o] { return runRecord(*o); };
 }
 
-DRONEBEE_REGISTER_COMMAND(Command{{"sim", "render"},
-                                  "render a few frames from each camera (PNG) of a simulated world", &defineRender});
+DRONEBEE_REGISTER_COMMAND(Command{
+    {"sim", "render"}, "render a few frames from each camera (PNG) of a simulated world", &defineRender});
 DRONEBEE_REGISTER_COMMAND(Command{
     {"sim", "record"},
     "fly a trajectory (hover|approach|survey|FILE.yaml) and write a EuRoC-layout dataset + RGB-D labels",

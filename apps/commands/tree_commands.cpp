@@ -157,12 +157,13 @@ CommandRun definePrint(CLI::App& app) {
   return [o] { return print(*o); };
 }
 
-DRONEBEE_REGISTER_COMMAND(Command{{"tree", "validate"}, "check trees when they are built: errors as file:line: error: ... (exit 1)",
+DRONEBEE_REGISTER_COMMAND(Command{{"tree", "validate"},
+                                  "check trees when they are built: errors as file:line: error: ... (exit 1)",
                                   &defineValidate});
-DRONEBEE_REGISTER_COMMAND(Command{{"tree", "run"},
-                                  "tick a tree on a simulated clock; exit 0 SUCCESS, 1 FAILURE, 2 error", &defineRun});
-DRONEBEE_REGISTER_COMMAND(Command{{"tree", "models"}, "write the node models as a <TreeNodesModel> for Groot2",
-                                  &defineModels});
+DRONEBEE_REGISTER_COMMAND(Command{
+    {"tree", "run"}, "tick a tree on a simulated clock; exit 0 SUCCESS, 1 FAILURE, 2 error", &defineRun});
+DRONEBEE_REGISTER_COMMAND(Command{
+    {"tree", "models"}, "write the node models as a <TreeNodesModel> for Groot2", &defineModels});
 DRONEBEE_REGISTER_COMMAND(Command{{"tree", "print"}, "outline of a tree with its ports", &definePrint});
 
 }  // namespace

@@ -21,8 +21,12 @@ void* operator new(std::size_t n) {
   if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 namespace {
 
@@ -88,7 +92,9 @@ std::string repeat(const std::string& s, int n) {
   for (int i = 0; i < n; ++i) out += s;
   return out;
 }
-std::string flatSequence(int n) { return wrap("<Sequence>" + repeat("<Succeed/>", n) + "</Sequence>"); }
+std::string flatSequence(int n) {
+  return wrap("<Sequence>" + repeat("<Succeed/>", n) + "</Sequence>");
+}
 std::string portSequence(int n) {
   std::ostringstream body;
   body << "<Sequence>";
@@ -116,7 +122,9 @@ void runTicks(benchmark::State& state, const std::string& xml, bool observe = fa
   benchmark::DoNotOptimize(observer.changes);
 }
 
-void BM_A_FlatSequence(benchmark::State& state) { runTicks(state, flatSequence(static_cast<int>(state.range(0)))); }
+void BM_A_FlatSequence(benchmark::State& state) {
+  runTicks(state, flatSequence(static_cast<int>(state.range(0))));
+}
 BENCHMARK(BM_A_FlatSequence)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 void BM_B_ReactiveGuards(benchmark::State& state) {

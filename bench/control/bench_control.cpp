@@ -13,8 +13,7 @@ using namespace dronebee;
 void BM_FlightControllerStep(benchmark::State& state) {
   bt::SimClock clock;
   control::FlightControllerConfig config;
-  config.thrust_law = state.range(0) ? control::ThrustLawKind::kDaStyle
-                                     : control::ThrustLawKind::kTmaf;
+  config.thrust_law = state.range(0) ? control::ThrustLawKind::kDaStyle : control::ThrustLawKind::kTmaf;
   control::FlightController fc(config, clock);
   services::VehicleState s;
   s.pose.position = Eigen::Vector3d(0.1, -0.2, 1.0);

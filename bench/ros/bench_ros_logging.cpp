@@ -59,7 +59,8 @@ int main(int argc, char** argv) {
   const std::string bag = ros::test::scratchPath("bench.bag");
   const char* names[] = {"none", "queue", "bag"};
   double base = 0;
-  std::printf("%-6s %14s %10s %12s %9s %14s\n", "mode", "ticks/s (med)", "ratio", "close (ms)", "dropped", "bag MB/min");
+  std::printf("%-6s %14s %10s %12s %9s %14s\n", "mode", "ticks/s (med)", "ratio", "close (ms)", "dropped",
+              "bag MB/min");
   for (int mode = 0; mode < 3; ++mode) {
     std::vector<double> tps, close_ms;
     Run last;

@@ -9,9 +9,9 @@
 // Usage: bench_ros_mission [REPS=3]
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <vector>
 
@@ -34,7 +34,8 @@ struct Run {
 };
 
 Run flyOnce(bool bag, const std::string& path) {
-  runtime::MissionConfig c = runtime::loadMissionConfig(std::string(DRONEBEE_SOURCE_DIR) + "/configs/missions/harvest_sim.yaml");
+  runtime::MissionConfig c =
+      runtime::loadMissionConfig(std::string(DRONEBEE_SOURCE_DIR) + "/configs/missions/harvest_sim.yaml");
   c.apple_count = 1;
   std::unique_ptr<ros::TelemetryLog> log;
   runtime::RunOptions o;
@@ -97,10 +98,11 @@ int main(int argc, char** argv) {
   std::printf("%-5s %14.2f s %8.3f %13.2f s %8.3f %11s %9s %9s %12s\n", "none", none, 1.0, cnone, 1.0, "-", "-", "-",
               "-");
   std::printf("%-5s %14.2f s %8.3f %13.2f s %8.3f %11.1f %9llu %9llu %12.3f\n", "bag", bag, bag / none, cbag,
-              cbag / cnone, median(close_ms),
-              static_cast<unsigned long long>(last.records), static_cast<unsigned long long>(last.dropped),
-              last.bag_bytes / 1e6 / (last.flight_s / 60.0));
-  std::printf("mission: harvest_sim.yaml, 1 apple, seed 1, %.1f s of flight per run, %d repetitions each (ABBA order after a warm-up)\n",
-              last.flight_s, reps);
+              cbag / cnone, median(close_ms), static_cast<unsigned long long>(last.records),
+              static_cast<unsigned long long>(last.dropped), last.bag_bytes / 1e6 / (last.flight_s / 60.0));
+  std::printf(
+      "mission: harvest_sim.yaml, 1 apple, seed 1, %.1f s of flight per run, %d repetitions each (ABBA order after a "
+      "warm-up)\n",
+      last.flight_s, reps);
   return 0;
 }

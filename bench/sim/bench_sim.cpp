@@ -15,9 +15,9 @@ namespace {
 
 SimulatorConfig config(bool cameras, bool stereo = true) {
   const std::string root = DRONEBEE_SOURCE_DIR;
-  SimulatorConfig c = SimulatorConfig::fromFiles(root + "/configs/vehicle/drone_bee.yaml",
-                                                 root + "/configs/worlds/nominal.yaml",
-                                                 root + "/configs/sensors/default.yaml");
+  SimulatorConfig c =
+      SimulatorConfig::fromFiles(root + "/configs/vehicle/drone_bee.yaml", root + "/configs/worlds/nominal.yaml",
+                                 root + "/configs/sensors/default.yaml");
   c.enable_cameras = cameras;
   c.sensors.stereo.enabled = stereo;
   c.start_height = 1.15;
@@ -56,11 +56,17 @@ void runBench(benchmark::State& state, bool cameras, double seconds, bool stereo
   state.counters["sim_rate_cpu"] = cpu > 0 ? simulated / cpu : 0.0;
 }
 
-void BM_PhysicsAndFlightController(benchmark::State& state) { runBench(state, false, 10.0); }
-void BM_AllSensorsRendering(benchmark::State& state) { runBench(state, true, 1.0); }
+void BM_PhysicsAndFlightController(benchmark::State& state) {
+  runBench(state, false, 10.0);
+}
+void BM_AllSensorsRendering(benchmark::State& state) {
+  runBench(state, true, 1.0);
+}
 // The mission set-up on the SLAM-like pose sensor: no stereo images; RGB-D 30 Hz with labels,
 // IMU, pose sensor, gripper feedback, physics and flight controller (target >= 5x on one core).
-void BM_RgbdOnlyWithLabels(benchmark::State& state) { runBench(state, true, 2.0, false); }
+void BM_RgbdOnlyWithLabels(benchmark::State& state) {
+  runBench(state, true, 2.0, false);
+}
 
 BENCHMARK(BM_PhysicsAndFlightController)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_AllSensorsRendering)->Unit(benchmark::kMillisecond)->UseRealTime();

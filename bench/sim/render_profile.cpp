@@ -7,9 +7,9 @@
 // Profile only the rendering (the world and textures are built outside the collected region):
 //   valgrind --tool=callgrind --collect-atstart=no --toggle-collect='*renderViews*'
 //       build-sim/bench/sim/render_profile 1
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
-#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -49,10 +49,10 @@ std::vector<services::Pose> views(const SimulatorConfig& c) {
     v.push_back(p);
   };
   const double fx = c.world.rig.front_x;
-  add(0.0, 0.0, 1.15, 0.0);              // hover at take-off, 1.8 m from the rig
-  add(fx - 1.0, 0.0, 1.15, 0.0);         // 1 m from the rig
-  add(fx - 0.6 - 0.84, 0.2, 1.1, 0.0);   // jaw 0.6 m from the rig: servoing distance
-  add(0.5, 0.5, 1.5, 1.2);               // looking sideways at the room
+  add(0.0, 0.0, 1.15, 0.0);             // hover at take-off, 1.8 m from the rig
+  add(fx - 1.0, 0.0, 1.15, 0.0);        // 1 m from the rig
+  add(fx - 0.6 - 0.84, 0.2, 1.1, 0.0);  // jaw 0.6 m from the rig: servoing distance
+  add(0.5, 0.5, 1.5, 1.2);              // looking sideways at the room
   return v;
 }
 
@@ -70,8 +70,7 @@ __attribute__((noinline)) Frames renderViews(CameraSensors& cams, const services
   return f;
 }
 
-std::uint64_t run(CameraSensors& cams, const std::vector<services::Pose>& poses, int repeat,
-                  const char* out_dir) {
+std::uint64_t run(CameraSensors& cams, const std::vector<services::Pose>& poses, int repeat, const char* out_dir) {
   std::uint64_t h = 1469598103934665603ull;
   for (int r = 0; r < repeat; ++r) {
     for (std::size_t i = 0; i < poses.size(); ++i) {
@@ -85,8 +84,7 @@ std::uint64_t run(CameraSensors& cams, const std::vector<services::Pose>& poses,
       h = fnv(f.depth.data, h);
       if (r == 0) {
         std::printf("view %zu: cam0 %016llx cam1 %016llx rgb %016llx depth %016llx boxes %zu\n", i,
-                    static_cast<unsigned long long>(fnv(l.data)),
-                    static_cast<unsigned long long>(fnv(rr.data)),
+                    static_cast<unsigned long long>(fnv(l.data)), static_cast<unsigned long long>(fnv(rr.data)),
                     static_cast<unsigned long long>(fnv(f.color.data)),
                     static_cast<unsigned long long>(fnv(f.depth.data)), f.labels.boxes.size());
         if (out_dir) {
@@ -98,7 +96,8 @@ std::uint64_t run(CameraSensors& cams, const std::vector<services::Pose>& poses,
           d.width = f.depth.width;
           d.height = f.depth.height;
           d.channels = 1;
-          for (float z : f.depth.data) d.data.push_back(static_cast<std::uint8_t>(z <= 0 ? 0 : std::min(255.0f, z * 60.0f)));
+          for (float z : f.depth.data)
+            d.data.push_back(static_cast<std::uint8_t>(z <= 0 ? 0 : std::min(255.0f, z * 60.0f)));
           writePnm(base + "_depth.pgm", d);
         }
       }
@@ -116,9 +115,9 @@ int main(int argc, char** argv) {
   const char* out_dir = argc > 2 && std::string(argv[2]) != "-" ? argv[2] : nullptr;
   const bool arm = !(argc > 3 && std::string(argv[3]) == "noarm");
   const std::string root = DRONEBEE_SOURCE_DIR;
-  SimulatorConfig c = SimulatorConfig::fromFiles(root + "/configs/vehicle/drone_bee.yaml",
-                                                 root + "/configs/worlds/nominal.yaml",
-                                                 root + "/configs/sensors/default.yaml");
+  SimulatorConfig c =
+      SimulatorConfig::fromFiles(root + "/configs/vehicle/drone_bee.yaml", root + "/configs/worlds/nominal.yaml",
+                                 root + "/configs/sensors/default.yaml");
   World world(c.world, 1);
   CameraSensors cams(c.sensors, world, 1);
   if (arm) cams.setVehicleParts(vehicleParts(c.vehicle.jaw, c.vehicle.jaw.jaw_open_radius));

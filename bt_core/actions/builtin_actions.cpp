@@ -6,8 +6,7 @@ namespace dronebee::bt {
 
 namespace {
 std::shared_ptr<const Script> compileCode(const TreeNode& node) {
-  return Script::compile(node.getInput<std::string>("code").value(), *node.blackboard(),
-                         &node.config().context->enums);
+  return Script::compile(node.getInput<std::string>("code").value(), *node.blackboard(), &node.config().context->enums);
 }
 }  // namespace
 
@@ -34,8 +33,10 @@ SetBlackboardNode::SetBlackboardNode(std::string name, NodeConfig config)
 
 NodeStatus SetBlackboardNode::tick() {
   const PortBinding* value = binding("value");
-  if (value->entry) target_->copyFrom(*value->entry);
-  else target_->setFromText(value->text);
+  if (value->entry)
+    target_->copyFrom(*value->entry);
+  else
+    target_->setFromText(value->text);
   return NodeStatus::SUCCESS;
 }
 

@@ -9,9 +9,7 @@ namespace dronebee::bt {
 class UnsetBlackboardNode final : public SyncActionNode {
  public:
   using SyncActionNode::SyncActionNode;
-  static PortsList providedPorts() {
-    return {InputPort<std::string>("key", "Key of the entry to remove")};
-  }
+  static PortsList providedPorts() { return {InputPort<std::string>("key", "Key of the entry to remove")}; }
 
  protected:
   NodeStatus tick() override;

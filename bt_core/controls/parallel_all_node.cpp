@@ -10,8 +10,8 @@ NodeStatus ParallelAllNode::tick() {
   const std::size_t n = children_.size();
   const std::size_t threshold = resolveThreshold(getInput<int>("max_failures").value(), n);
   if (threshold > n)
-    throw RuntimeError("ParallelAll: max_failures " + std::to_string(threshold) + " exceeds its " +
-                       std::to_string(n) + " children");
+    throw RuntimeError("ParallelAll: max_failures " + std::to_string(threshold) + " exceeds its " + std::to_string(n) +
+                       " children");
   if (status() != NodeStatus::RUNNING || completed_.size() != n) {
     completed_.assign(n, false);
     done_ = 0;
@@ -22,10 +22,20 @@ NodeStatus ParallelAllNode::tick() {
   for (std::size_t i = 0; i < n; ++i) {
     if (completed_[i]) continue;
     switch (children_[i]->executeTick()) {
-      case NodeStatus::SUCCESS: completed_[i] = true; ++done_; break;
-      case NodeStatus::FAILURE: completed_[i] = true; ++done_; ++failures_; break;
-      case NodeStatus::SKIPPED: ++skipped; break;
-      default: break;
+      case NodeStatus::SUCCESS:
+        completed_[i] = true;
+        ++done_;
+        break;
+      case NodeStatus::FAILURE:
+        completed_[i] = true;
+        ++done_;
+        ++failures_;
+        break;
+      case NodeStatus::SKIPPED:
+        ++skipped;
+        break;
+      default:
+        break;
     }
   }
   if (skipped == n) return NodeStatus::SKIPPED;

@@ -22,25 +22,33 @@ NodeStatus ParallelNode::tick() {
   const std::size_t need_success = resolveThreshold(success_count, n);
   const std::size_t need_failure = resolveThreshold(getInput<int>("failure_count").value(), n);
   if (need_success > n)
-    throw RuntimeError("Parallel: success_count " + std::to_string(need_success) + " exceeds its " +
-                       std::to_string(n) + " children; it can never succeed");
+    throw RuntimeError("Parallel: success_count " + std::to_string(need_success) + " exceeds its " + std::to_string(n) +
+                       " children; it can never succeed");
   if (need_failure > n)
-    throw RuntimeError("Parallel: failure_count " + std::to_string(need_failure) + " exceeds its " +
-                       std::to_string(n) + " children; it can never fail");
+    throw RuntimeError("Parallel: failure_count " + std::to_string(need_failure) + " exceeds its " + std::to_string(n) +
+                       " children; it can never fail");
   if (status() != NodeStatus::RUNNING || completed_.size() != n) clear();
   setStatus(NodeStatus::RUNNING);
   std::size_t skipped = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!completed_[i]) {
       switch (children_[i]->executeTick()) {
-        case NodeStatus::SKIPPED: ++skipped; break;
-        case NodeStatus::SUCCESS: completed_[i] = true; ++successes_; break;
-        case NodeStatus::FAILURE: completed_[i] = true; ++failures_; break;
-        default: break;
+        case NodeStatus::SKIPPED:
+          ++skipped;
+          break;
+        case NodeStatus::SUCCESS:
+          completed_[i] = true;
+          ++successes_;
+          break;
+        case NodeStatus::FAILURE:
+          completed_[i] = true;
+          ++failures_;
+          break;
+        default:
+          break;
       }
     }
-    const bool succeeded = successes_ >= need_success ||
-                           (success_count < 0 && successes_ + skipped >= need_success);
+    const bool succeeded = successes_ >= need_success || (success_count < 0 && successes_ + skipped >= need_success);
     if (succeeded) {
       clear();
       resetChildren();

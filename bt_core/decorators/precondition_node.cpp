@@ -6,8 +6,7 @@ namespace dronebee::bt {
 
 PreconditionNode::PreconditionNode(std::string name, NodeConfig config)
     : DecoratorNode(std::move(name), std::move(config)) {
-  condition_ = Script::compile(getInput<std::string>("if").value(), *blackboard(),
-                               &this->config().context->enums);
+  condition_ = Script::compile(getInput<std::string>("if").value(), *blackboard(), &this->config().context->enums);
 }
 
 NodeStatus PreconditionNode::tick() {

@@ -28,9 +28,7 @@ class CountedLoopNode : public DecoratorNode {
 class RepeatNode final : public CountedLoopNode {
  public:
   using CountedLoopNode::CountedLoopNode;
-  static PortsList providedPorts() {
-    return {InputPort<int>("num_cycles", "repetitions; -1 repeats forever")};
-  }
+  static PortsList providedPorts() { return {InputPort<int>("num_cycles", "repetitions; -1 repeats forever")}; }
 
  protected:
   NodeStatus tick() override { return loop(getInput<int>("num_cycles").value(), NodeStatus::SUCCESS); }
@@ -40,9 +38,7 @@ class RepeatNode final : public CountedLoopNode {
 class RetryNode final : public CountedLoopNode {
  public:
   using CountedLoopNode::CountedLoopNode;
-  static PortsList providedPorts() {
-    return {InputPort<int>("num_attempts", "attempts; -1 retries forever")};
-  }
+  static PortsList providedPorts() { return {InputPort<int>("num_attempts", "attempts; -1 retries forever")}; }
 
  protected:
   NodeStatus tick() override { return loop(getInput<int>("num_attempts").value(), NodeStatus::FAILURE); }

@@ -17,8 +17,7 @@ NodeStatus TimeoutNode::tick() {
 }
 
 NodeStatus DelayNode::tick() {
-  const Nanoseconds delay =
-      static_cast<Nanoseconds>(getInput<unsigned>("delay_msec").value()) * kNanosPerMilli;
+  const Nanoseconds delay = static_cast<Nanoseconds>(getInput<unsigned>("delay_msec").value()) * kNanosPerMilli;
   if (!started_) {
     started_ = true;
     start_ = now();

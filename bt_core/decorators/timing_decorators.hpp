@@ -10,9 +10,7 @@ namespace dronebee::bt {
 class TimeoutNode final : public DecoratorNode {
  public:
   using DecoratorNode::DecoratorNode;
-  static PortsList providedPorts() {
-    return {InputPort<unsigned>("msec", "time allowed to the child [ms]")};
-  }
+  static PortsList providedPorts() { return {InputPort<unsigned>("msec", "time allowed to the child [ms]")}; }
 
  protected:
   NodeStatus tick() override;
@@ -25,9 +23,7 @@ class TimeoutNode final : public DecoratorNode {
 class DelayNode final : public DecoratorNode {
  public:
   using DecoratorNode::DecoratorNode;
-  static PortsList providedPorts() {
-    return {InputPort<unsigned>("delay_msec", "wait before ticking the child [ms]")};
-  }
+  static PortsList providedPorts() { return {InputPort<unsigned>("delay_msec", "wait before ticking the child [ms]")}; }
 
  protected:
   NodeStatus tick() override;

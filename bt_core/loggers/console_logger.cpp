@@ -18,8 +18,8 @@ void ConsoleLogger::onStatusChange(const StatusChange& c) {
   }
   char stamp[32];
   std::snprintf(stamp, sizeof stamp, "[%9.3f s]", toSeconds(c.stamp));
-  out_ << stamp << " tick " << c.tick << "  " << c.node.path() << "  " << toString(c.previous)
-       << " -> " << toString(c.current) << "\n";
+  out_ << stamp << " tick " << c.tick << "  " << c.node.path() << "  " << toString(c.previous) << " -> "
+       << toString(c.current) << "\n";
 }
 
 }  // namespace dronebee::bt

@@ -11,11 +11,21 @@ std::string jsonQuote(const std::string& s) {
   for (const char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (c < 0x20) {
           char buf[8];
@@ -33,11 +43,13 @@ void JsonlTraceLogger::onStatusChange(const StatusChange& c) {
   char t[32];
   std::snprintf(t, sizeof t, "%.9f", toSeconds(c.stamp));
   out_ << "{\"t\":" << t << ",\"t_ns\":" << c.stamp << ",\"tick\":" << c.tick << ",\"uid\":" << c.node.uid()
-       << ",\"path\":" << jsonQuote(c.node.path()) << ",\"id\":" << jsonQuote(c.node.registrationId())
-       << ",\"prev\":\"" << toString(c.previous) << "\",\"status\":\"" << toString(c.current) << "\"}\n";
+       << ",\"path\":" << jsonQuote(c.node.path()) << ",\"id\":" << jsonQuote(c.node.registrationId()) << ",\"prev\":\""
+       << toString(c.previous) << "\",\"status\":\"" << toString(c.current) << "\"}\n";
   ++lines_;
 }
 
-void JsonlTraceLogger::onTickEnd(std::uint64_t, Nanoseconds, NodeStatus) { out_.flush(); }
+void JsonlTraceLogger::onTickEnd(std::uint64_t, Nanoseconds, NodeStatus) {
+  out_.flush();
+}
 
 }  // namespace dronebee::bt

@@ -21,8 +21,8 @@ struct RecordedTransition {
 class TransitionRecorder final : public TreeObserver {
  public:
   void onStatusChange(const StatusChange& c) override {
-    transitions_.push_back({c.stamp, c.tick, c.node.uid(), c.node.path(), c.node.registrationId(),
-                            c.previous, c.current});
+    transitions_.push_back(
+        {c.stamp, c.tick, c.node.uid(), c.node.path(), c.node.registrationId(), c.previous, c.current});
   }
   const std::vector<RecordedTransition>& transitions() const { return transitions_; }
   /// "name:STATUS" for each change of nodes whose name is in `names` (all if empty): compact

@@ -16,28 +16,44 @@ ScriptValue concatenated(const std::string& a, const std::string& b) {
 }
 
 [[noreturn]] void typeError(const char* op, const ScriptValue& a, const ScriptValue& b) {
-  throw RuntimeError(std::string("script: operator '") + op + "' cannot combine " + a.typeName() +
-                     " (" + a.toText() + ") and " + b.typeName() + " (" + b.toText() + ")");
+  throw RuntimeError(std::string("script: operator '") + op + "' cannot combine " + a.typeName() + " (" + a.toText() +
+                     ") and " + b.typeName() + " (" + b.toText() + ")");
 }
 
 const char* spelling(BinaryOp op) {
   switch (op) {
-    case BinaryOp::Add: return "+";
-    case BinaryOp::Sub: return "-";
-    case BinaryOp::Mul: return "*";
-    case BinaryOp::Div: return "/";
-    case BinaryOp::Concat: return "..";
-    case BinaryOp::Equal: return "==";
-    case BinaryOp::NotEqual: return "!=";
-    case BinaryOp::Less: return "<";
-    case BinaryOp::LessEqual: return "<=";
-    case BinaryOp::Greater: return ">";
-    case BinaryOp::GreaterEqual: return ">=";
-    case BinaryOp::And: return "&&";
-    case BinaryOp::Or: return "||";
-    case BinaryOp::BitAnd: return "&";
-    case BinaryOp::BitOr: return "|";
-    case BinaryOp::BitXor: return "^";
+    case BinaryOp::Add:
+      return "+";
+    case BinaryOp::Sub:
+      return "-";
+    case BinaryOp::Mul:
+      return "*";
+    case BinaryOp::Div:
+      return "/";
+    case BinaryOp::Concat:
+      return "..";
+    case BinaryOp::Equal:
+      return "==";
+    case BinaryOp::NotEqual:
+      return "!=";
+    case BinaryOp::Less:
+      return "<";
+    case BinaryOp::LessEqual:
+      return "<=";
+    case BinaryOp::Greater:
+      return ">";
+    case BinaryOp::GreaterEqual:
+      return ">=";
+    case BinaryOp::And:
+      return "&&";
+    case BinaryOp::Or:
+      return "||";
+    case BinaryOp::BitAnd:
+      return "&";
+    case BinaryOp::BitOr:
+      return "|";
+    case BinaryOp::BitXor:
+      return "^";
   }
   return "?";
 }
@@ -73,12 +89,18 @@ ScriptValue compare(BinaryOp op, const ScriptValue& a, const ScriptValue& b) {
     typeError(spelling(op), a, b);
   }
   switch (op) {
-    case BinaryOp::Equal: return order == 0;
-    case BinaryOp::NotEqual: return order != 0;
-    case BinaryOp::Less: return order < 0;
-    case BinaryOp::LessEqual: return order <= 0;
-    case BinaryOp::Greater: return order > 0;
-    default: return order >= 0;
+    case BinaryOp::Equal:
+      return order == 0;
+    case BinaryOp::NotEqual:
+      return order != 0;
+    case BinaryOp::Less:
+      return order < 0;
+    case BinaryOp::LessEqual:
+      return order <= 0;
+    case BinaryOp::Greater:
+      return order > 0;
+    default:
+      return order >= 0;
   }
 }
 }  // namespace
@@ -87,8 +109,7 @@ bool truthOf(const ScriptValue& v) {
   if (v.isBool()) return v.asBool();
   if (v.isInt()) return v.asInt() != 0;
   if (v.isReal()) return v.asReal() != 0.0;
-  throw RuntimeError(std::string("script: a ") + v.typeName() + " (" + v.toText() +
-                     ") is not a condition");
+  throw RuntimeError(std::string("script: a ") + v.typeName() + " (" + v.toText() + ") is not a condition");
 }
 
 ScriptValue Variable::eval() const {
@@ -112,8 +133,7 @@ ScriptValue Unary::eval() const {
       if (v.isInt()) return ~v.asInt();
       break;
   }
-  throw RuntimeError(std::string("script: unary operator cannot apply to ") + v.typeName() + " (" +
-                     v.toText() + ")");
+  throw RuntimeError(std::string("script: unary operator cannot apply to ") + v.typeName() + " (" + v.toText() + ")");
 }
 
 ScriptValue applyBinary(BinaryOp op, const ScriptValue& a, const ScriptValue& b) {
@@ -164,7 +184,9 @@ ScriptValue Binary::eval() const {
   return applyBinary(op, lhs->eval(), rhs->eval());
 }
 
-ScriptValue Ternary::eval() const { return truthOf(cond->eval()) ? then->eval() : otherwise->eval(); }
+ScriptValue Ternary::eval() const {
+  return truthOf(cond->eval()) ? then->eval() : otherwise->eval();
+}
 
 ScriptValue Assignment::eval() const {
   Entry& e = *target->entry;
@@ -174,8 +196,7 @@ ScriptValue Assignment::eval() const {
       break;
     case AssignOp::Assign:
       if (!e.exists())
-        throw RuntimeError("script: variable '" + target->name +
-                           "' does not exist; use ':=' to create it");
+        throw RuntimeError("script: variable '" + target->name + "' does not exist; use ':=' to create it");
       break;
     default: {
       const ScriptValue old = target->eval();

@@ -38,8 +38,22 @@ struct Unary final : Expr {
 };
 
 enum class BinaryOp {
-  Add, Sub, Mul, Div, Concat, Equal, NotEqual, Less, LessEqual, Greater, GreaterEqual,
-  And, Or, BitAnd, BitOr, BitXor
+  Add,
+  Sub,
+  Mul,
+  Div,
+  Concat,
+  Equal,
+  NotEqual,
+  Less,
+  LessEqual,
+  Greater,
+  GreaterEqual,
+  And,
+  Or,
+  BitAnd,
+  BitOr,
+  BitXor
 };
 struct Binary final : Expr {
   Binary(BinaryOp o, ExprPtr l, ExprPtr r) : op(o), lhs(std::move(l)), rhs(std::move(r)) {}
@@ -56,8 +70,7 @@ struct Ternary final : Expr {
 
 enum class AssignOp { Create, Assign, Add, Sub, Mul, Div };
 struct Assignment final : Expr {
-  Assignment(AssignOp o, std::unique_ptr<Variable> t, ExprPtr v)
-      : op(o), target(std::move(t)), value(std::move(v)) {}
+  Assignment(AssignOp o, std::unique_ptr<Variable> t, ExprPtr v) : op(o), target(std::move(t)), value(std::move(v)) {}
   ScriptValue eval() const override;
   AssignOp op;
   std::unique_ptr<Variable> target;

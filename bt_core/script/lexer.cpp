@@ -7,15 +7,20 @@
 namespace dronebee::bt::script {
 
 namespace {
-bool isIdentStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == '@'; }
-bool isIdentChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
-bool isDigit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
+bool isIdentStart(char c) {
+  return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == '@';
+}
+bool isIdentChar(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
+bool isDigit(char c) {
+  return std::isdigit(static_cast<unsigned char>(c)) != 0;
+}
 
 // Longest first, so ":=" wins over ":" and "<=" over "<".
-constexpr std::string_view kOperators[] = {":=", "+=", "-=", "*=", "/=", "==", "!=", "<=", ">=",
-                                           "&&", "||", "..", "=",  "+",  "-",  "*",  "/",  "<",
-                                           ">",  "!",  "?",  ":",  "(",  ")",  "&",  "|",  "^",
-                                           "~"};
+constexpr std::string_view kOperators[] = {":=", "+=", "-=", "*=", "/=", "==", "!=", "<=", ">=", "&&",
+                                           "||", "..", "=",  "+",  "-",  "*",  "/",  "<",  ">",  "!",
+                                           "?",  ":",  "(",  ")",  "&",  "|",  "^",  "~"};
 }  // namespace
 
 std::vector<Token> tokenize(std::string_view src) {
@@ -70,7 +75,7 @@ std::vector<Token> tokenize(std::string_view src) {
       while (j < src.size() && isIdentChar(src[j])) ++j;
       std::string word(src.substr(i, j - i));
       if (word == "@") throw ScriptSyntaxError(col, "'@' must be followed by a key name");
-      const TokenKind kind = word == "true" ? TokenKind::True
+      const TokenKind kind = word == "true"    ? TokenKind::True
                              : word == "false" ? TokenKind::False
                                                : TokenKind::Identifier;
       out.push_back({kind, std::move(word), col});

@@ -11,7 +11,7 @@ enum class TokenKind { Integer, Real, String, Identifier, True, False, Operator,
 
 struct Token {
   TokenKind kind;
-  std::string text;  // identifier name, string contents, operator spelling, number spelling
+  std::string text;    // identifier name, string contents, operator spelling, number spelling
   std::size_t column;  // 1-based position in the source, for error messages
 };
 

@@ -19,8 +19,7 @@ constexpr int kMaxDepth = 128;  // deeper nesting is refused, never a stack over
 class Parser {
  public:
   using Resolver = std::function<Entry*(const std::string&)>;
-  Parser(std::vector<Token> tokens, Resolver resolve, const EnumTable* enums,
-         std::vector<std::string>& variables)
+  Parser(std::vector<Token> tokens, Resolver resolve, const EnumTable* enums, std::vector<std::string>& variables)
       : tokens_(std::move(tokens)), resolve_(std::move(resolve)), enums_(enums), variables_(variables) {}
 
   std::vector<ExprPtr> parseProgram() {
@@ -39,9 +38,7 @@ class Parser {
   }
 
  private:
-  const Token& peek(std::size_t ahead = 0) const {
-    return tokens_[std::min(pos_ + ahead, tokens_.size() - 1)];
-  }
+  const Token& peek(std::size_t ahead = 0) const { return tokens_[std::min(pos_ + ahead, tokens_.size() - 1)]; }
   bool isOp(std::string_view op, std::size_t ahead = 0) const {
     return peek(ahead).kind == TokenKind::Operator && peek(ahead).text == op;
   }
@@ -68,9 +65,9 @@ class Parser {
   ExprPtr expression() {
     DepthGuard guard(*this);
     if (peek().kind == TokenKind::Identifier && peek(1).kind == TokenKind::Operator) {
-      static const std::pair<std::string_view, AssignOp> kAssign[] = {
-          {":=", AssignOp::Create}, {"=", AssignOp::Assign}, {"+=", AssignOp::Add},
-          {"-=", AssignOp::Sub},    {"*=", AssignOp::Mul},   {"/=", AssignOp::Div}};
+      static const std::pair<std::string_view, AssignOp> kAssign[] = {{":=", AssignOp::Create}, {"=", AssignOp::Assign},
+                                                                      {"+=", AssignOp::Add},    {"-=", AssignOp::Sub},
+                                                                      {"*=", AssignOp::Mul},    {"/=", AssignOp::Div}};
       for (const auto& [spelling, op] : kAssign) {
         if (peek(1).text == spelling) {
           const std::string name = peek().text;
@@ -102,8 +99,7 @@ class Parser {
         {{"^", BinaryOp::BitXor}},
         {{"&", BinaryOp::BitAnd}},
         {{"==", BinaryOp::Equal}, {"!=", BinaryOp::NotEqual}},
-        {{"<=", BinaryOp::LessEqual}, {">=", BinaryOp::GreaterEqual}, {"<", BinaryOp::Less},
-         {">", BinaryOp::Greater}},
+        {{"<=", BinaryOp::LessEqual}, {">=", BinaryOp::GreaterEqual}, {"<", BinaryOp::Less}, {">", BinaryOp::Greater}},
         {{"..", BinaryOp::Concat}},
         {{"+", BinaryOp::Add}, {"-", BinaryOp::Sub}},
         {{"*", BinaryOp::Mul}, {"/", BinaryOp::Div}},
@@ -191,8 +187,7 @@ class Parser {
 
 Script::~Script() = default;
 
-std::shared_ptr<const Script> Script::compile(std::string_view source, Blackboard& blackboard,
-                                              const EnumTable* enums) {
+std::shared_ptr<const Script> Script::compile(std::string_view source, Blackboard& blackboard, const EnumTable* enums) {
   std::shared_ptr<Script> s(new Script());
   s->source_ = std::string(source);
   Parser parser(
@@ -216,6 +211,8 @@ ScriptValue Script::evaluate() const {
   return last;
 }
 
-bool Script::evaluateBool() const { return truthOf(evaluate()); }
+bool Script::evaluateBool() const {
+  return truthOf(evaluate());
+}
 
 }  // namespace dronebee::bt

@@ -20,8 +20,7 @@ struct Expr;
 class Script {
  public:
   /// Throws script::ScriptSyntaxError. `enums` may be null.
-  static std::shared_ptr<const Script> compile(std::string_view source, Blackboard& blackboard,
-                                               const EnumTable* enums);
+  static std::shared_ptr<const Script> compile(std::string_view source, Blackboard& blackboard, const EnumTable* enums);
   /// Parses without binding (for validation tools and fuzzing). Throws ScriptSyntaxError.
   static void checkSyntax(std::string_view source);
 

@@ -8,8 +8,7 @@ namespace dronebee::bt::script {
 class ScriptSyntaxError : public std::runtime_error {
  public:
   ScriptSyntaxError(std::size_t column, const std::string& message)
-      : std::runtime_error("script column " + std::to_string(column) + ": " + message),
-        column_(column) {}
+      : std::runtime_error("script column " + std::to_string(column) + ": " + message), column_(column) {}
   std::size_t column() const { return column_; }
 
  private:

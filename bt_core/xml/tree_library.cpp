@@ -11,7 +11,9 @@ using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 
 namespace {
-const char* attr(const XMLElement* e, const char* name) { return e->Attribute(name); }
+const char* attr(const XMLElement* e, const char* name) {
+  return e->Attribute(name);
+}
 
 std::string canonical(const std::string& path) {
   std::error_code ec;
@@ -65,14 +67,12 @@ void TreeLibrary::loadText(const std::string& xml, const std::string& name) {
   loadDocument(std::move(doc), name, true);
 }
 
-void TreeLibrary::loadDocument(std::unique_ptr<XMLDocument> doc, const std::string& file,
-                               bool top_level) {
+void TreeLibrary::loadDocument(std::unique_ptr<XMLDocument> doc, const std::string& file, bool top_level) {
   const XMLElement* root = doc->RootElement();
   if (!root || std::string(root->Name()) != "root")
     throw BuildError(file, root ? root->GetLineNum() : 1, "the document element must be <root>");
   if (const char* fmt = attr(root, "BTCPP_format"); fmt && std::string(fmt) != "4")
-    throw BuildError(file, root->GetLineNum(),
-                     std::string("BTCPP_format=\"") + fmt + "\" is not supported; use \"4\"");
+    throw BuildError(file, root->GetLineNum(), std::string("BTCPP_format=\"") + fmt + "\" is not supported; use \"4\"");
   const std::string dir = fs::path(file).parent_path().string();
 
   // Models first, so that subtree models are known whichever order the file uses.
@@ -87,8 +87,7 @@ void TreeLibrary::loadDocument(std::unique_ptr<XMLDocument> doc, const std::stri
       const fs::path inc = fs::path(p).is_absolute() ? fs::path(p) : fs::path(dir) / p;
       const std::string canon = canonical(inc.string());
       if (loaded_files_.count(canon)) continue;
-      if (!fs::exists(inc))
-        throw BuildError(file, e->GetLineNum(), "included file not found: " + inc.string());
+      if (!fs::exists(inc)) throw BuildError(file, e->GetLineNum(), "included file not found: " + inc.string());
       auto sub = std::make_unique<XMLDocument>();
       if (sub->LoadFile(inc.string().c_str()) != tinyxml2::XML_SUCCESS) throwParseError(*sub, inc.string());
       loaded_files_.insert(canon);
@@ -98,15 +97,14 @@ void TreeLibrary::loadDocument(std::unique_ptr<XMLDocument> doc, const std::stri
       if (!id || !*id) throw BuildError(file, e->GetLineNum(), "<BehaviorTree> needs an ID");
       if (trees_.count(id))
         throw BuildError(file, e->GetLineNum(),
-                         std::string("BehaviorTree '") + id + "' is defined twice (first in " +
-                             trees_.at(id).file + ":" +
-                             std::to_string(trees_.at(id).element->GetLineNum()) + ")");
+                         std::string("BehaviorTree '") + id + "' is defined twice (first in " + trees_.at(id).file +
+                             ":" + std::to_string(trees_.at(id).element->GetLineNum()) + ")");
       int children = 0;
       for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) ++children;
       if (children != 1)
-        throw BuildError(file, e->GetLineNum(),
-                         std::string("BehaviorTree '") + id + "' must have exactly one root node, has " +
-                             std::to_string(children));
+        throw BuildError(
+            file, e->GetLineNum(),
+            std::string("BehaviorTree '") + id + "' must have exactly one root node, has " + std::to_string(children));
       TreeSource src{id, e, file, std::nullopt};
       trees_.emplace(id, std::move(src));
     } else if (tag != "TreeNodesModel") {
@@ -142,12 +140,18 @@ void TreeLibrary::readModels(const XMLElement* models, const std::string& file) 
   for (const XMLElement* e = models->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
     NodeManifest m;
-    if (tag == "Action") m.kind = NodeKind::Action;
-    else if (tag == "Condition") m.kind = NodeKind::Condition;
-    else if (tag == "Control") m.kind = NodeKind::Control;
-    else if (tag == "Decorator") m.kind = NodeKind::Decorator;
-    else if (tag == "SubTree") m.kind = NodeKind::SubTree;
-    else throw BuildError(file, e->GetLineNum(), "unknown model element <" + tag + "> in <TreeNodesModel>");
+    if (tag == "Action")
+      m.kind = NodeKind::Action;
+    else if (tag == "Condition")
+      m.kind = NodeKind::Condition;
+    else if (tag == "Control")
+      m.kind = NodeKind::Control;
+    else if (tag == "Decorator")
+      m.kind = NodeKind::Decorator;
+    else if (tag == "SubTree")
+      m.kind = NodeKind::SubTree;
+    else
+      throw BuildError(file, e->GetLineNum(), "unknown model element <" + tag + "> in <TreeNodesModel>");
     const char* id = attr(e, "ID");
     if (!id || !*id) throw BuildError(file, e->GetLineNum(), "<" + tag + "> model needs an ID");
     m.id = id;
@@ -156,16 +160,21 @@ void TreeLibrary::readModels(const XMLElement* models, const std::string& file) 
     for (const XMLElement* p = e->FirstChildElement(); p; p = p->NextSiblingElement()) {
       const std::string ptag = p->Name();
       PortInfo port;
-      if (ptag == "input_port") port.direction = PortDirection::Input;
-      else if (ptag == "output_port") port.direction = PortDirection::Output;
-      else if (ptag == "inout_port") port.direction = PortDirection::InOut;
+      if (ptag == "input_port")
+        port.direction = PortDirection::Input;
+      else if (ptag == "output_port")
+        port.direction = PortDirection::Output;
+      else if (ptag == "inout_port")
+        port.direction = PortDirection::InOut;
       else if (ptag == "MetadataFields") {
         // BT.CPP's (and writeTreeNodesModel()'s) place for the description
         for (const XMLElement* f = p->FirstChildElement("Metadata"); f; f = f->NextSiblingElement("Metadata"))
           if (const char* d = attr(f, "description")) m.description = d;
         continue;
-      } else if (ptag == "description") continue;
-      else throw BuildError(file, p->GetLineNum(), "unknown port element <" + ptag + ">");
+      } else if (ptag == "description")
+        continue;
+      else
+        throw BuildError(file, p->GetLineNum(), "unknown port element <" + ptag + ">");
       const char* name = attr(p, "name");
       if (!name || !*name) throw BuildError(file, p->GetLineNum(), "<" + ptag + "> needs a name");
       port.name = name;
@@ -176,8 +185,10 @@ void TreeLibrary::readModels(const XMLElement* models, const std::string& file) 
       port.required = port.direction == PortDirection::Input && !port.default_text;
       m.ports.push_back(std::move(port));
     }
-    if (m.kind == NodeKind::SubTree) subtree_models_[m.id] = std::move(m);
-    else declared_[m.id] = std::move(m);
+    if (m.kind == NodeKind::SubTree)
+      subtree_models_[m.id] = std::move(m);
+    else
+      declared_[m.id] = std::move(m);
   }
 }
 

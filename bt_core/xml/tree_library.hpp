@@ -33,8 +33,7 @@ class TreeLibrary {
   const std::string& mainTree() const { return main_tree_; }
 
  private:
-  void loadDocument(std::unique_ptr<tinyxml2::XMLDocument> doc, const std::string& file,
-                    bool top_level);
+  void loadDocument(std::unique_ptr<tinyxml2::XMLDocument> doc, const std::string& file, bool top_level);
   void readModels(const tinyxml2::XMLElement* models, const std::string& file);
 
   std::vector<std::unique_ptr<tinyxml2::XMLDocument>> documents_;

@@ -37,8 +37,7 @@ void ClosedLoop::step() {
   const services::FlightSetpoint sp = controller_->setpoint();
   const services::AxisSetpoint* axes[3] = {&sp.x, &sp.y, &sp.z};
   for (int i = 0; i < 3; ++i) {
-    s.setpoint[i] =
-        axes[i]->mode == services::AxisMode::kPosition ? axes[i]->position : s.position[i];
+    s.setpoint[i] = axes[i]->mode == services::AxisMode::kPosition ? axes[i]->position : s.position[i];
   }
   s.accel_desired = controller_->desiredAcceleration();
   s.accel_fed_back = controller_->filteredAcceleration();

@@ -23,7 +23,7 @@ struct LoopConfig {
 
 /// One control period, as recorded for scoring and plots.
 struct LoopSample {
-  double t = 0.0;  // s
+  double t = 0.0;                                      // s
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // truth
   Eigen::Vector3d estimate = Eigen::Vector3d::Zero();  // EKF
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // truth
@@ -32,8 +32,8 @@ struct LoopSample {
   Eigen::Vector3d accel_desired = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_fed_back = Eigen::Vector3d::Zero();  // what the thrust law was fed
   Eigen::Vector3d accel_true = Eigen::Vector3d::Zero();      // truth, gravity-free, world
-  double roll_command = 0.0;   // rad, to the autopilot
-  double pitch_command = 0.0;  // rad
+  double roll_command = 0.0;                                 // rad, to the autopilot
+  double pitch_command = 0.0;                                // rad
   double thrust_percent = 0.0;
   bool thrust_saturated = false;
   bool tilt_saturated = false;

@@ -30,8 +30,7 @@ struct Setup {
 
   LoopConfig config(ThrustLawKind law, double soc) const {
     LoopConfig c;
-    c.sim = sim::SimulatorConfig::fromFiles(options.vehicle_yaml, options.world_yaml,
-                                            options.sensors_yaml);
+    c.sim = sim::SimulatorConfig::fromFiles(options.vehicle_yaml, options.world_yaml, options.sensors_yaml);
     c.sim.enable_cameras = false;  // control experiments need IMU + pose sensor only
     c.sim.enable_labels = false;
     c.sim.vehicle.battery.initial_soc = soc;
@@ -41,8 +40,7 @@ struct Setup {
     // starting value, DA-style as its thrust model (N per %). At 50 % battery that model is
     // wrong, which is the case the paper makes.
     c.controller.hover_thrust_percent = hover_percent_full;
-    c.controller.da_style.newtons_per_percent =
-        c.controller.da_style.mass_estimate * kGravity / hover_percent_full;
+    c.controller.da_style.newtons_per_percent = c.controller.da_style.mass_estimate * kGravity / hover_percent_full;
     c.ekf = estimation::loadEkfConfig(options.ekf_yaml);
     c.seed = options.seed;
     return c;
@@ -50,8 +48,8 @@ struct Setup {
 };
 
 double calibrateHoverPercent(const ExperimentOptions& options) {
-  sim::SimulatorConfig c = sim::SimulatorConfig::fromFiles(
-      options.vehicle_yaml, options.world_yaml, options.sensors_yaml);
+  sim::SimulatorConfig c =
+      sim::SimulatorConfig::fromFiles(options.vehicle_yaml, options.world_yaml, options.sensors_yaml);
   c.enable_cameras = false;
   c.start_height = kHoverAltitude;
   c.vehicle.battery.initial_soc = 1.0;
@@ -65,8 +63,7 @@ std::string takeOffAndSettle(ClosedLoop& loop, double settle) {
   loop.run(0.5);
   if (auto r = loop.controller().arm(); !r) return "arm refused: " + r.reason;
   if (auto r = loop.controller().takeOff(kHoverAltitude); !r) return "take-off refused: " + r.reason;
-  const bool done =
-      loop.runUntil([&] { return loop.controller().phase() == FlightPhase::kFlying; }, 20.0);
+  const bool done = loop.runUntil([&] { return loop.controller().phase() == FlightPhase::kFlying; }, 20.0);
   // The world origin is the take-off point: hover right above it (also when the take-off never
   // settled inside its tolerance; the scored figures then show how far off it stays).
   loop.controller().goTo(Eigen::Vector3d(0.0, 0.0, kHoverAltitude), 0.0);
@@ -99,8 +96,7 @@ void addSaturation(CaseResult& r) {
 // ---- experiments -------------------------------------------------------------------------
 
 CaseResult hover(const Setup& setup, ThrustLawKind law, double soc, double seconds) {
-  CaseResult r{"hover", control::toString(law), "battery " + std::to_string(int(soc * 100)) + " %",
-               {}, {}, {}};
+  CaseResult r{"hover", control::toString(law), "battery " + std::to_string(int(soc * 100)) + " %", {}, {}, {}};
   ClosedLoop loop(setup.config(law, soc));
   r.note = takeOffAndSettle(loop, 5.0);
   const std::size_t first = loop.samples().size();
@@ -265,14 +261,12 @@ constexpr double kGraspMargin = 0.03;
 /// The largest contact radius trellis wood would offer the closing fingers with the jaw (axis +x,
 /// yaw 0) at `jaw`, as sim/gripper.cpp computes it (rho + half thickness, for battens crossing
 /// the fingers' axial span); 0 if none.
-double battenContactRadius(const sim::World& world, const Eigen::Vector3d& jaw,
-                           double finger_length) {
+double battenContactRadius(const sim::World& world, const Eigen::Vector3d& jaw, double finger_length) {
   const double half = 0.5 * finger_length;
   const Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
   double worst = 0.0;
   for (const sim::Batten& b : world.battens()) {
-    const Eigen::Vector3d q =
-        sim::closestOnSecondSegment(jaw - half * axis, jaw + half * axis, b.a, b.b);
+    const Eigen::Vector3d q = sim::closestOnSecondSegment(jaw - half * axis, jaw + half * axis, b.a, b.b);
     const double along = (q - jaw).dot(axis);
     if (std::abs(along) > half + b.half_thickness) continue;
     worst = std::max(worst, ((q - jaw) - along * axis).norm() + b.half_thickness);
@@ -520,11 +514,11 @@ CaseResult servo(const Setup& setup, ThrustLawKind law) {
 /// 45 deg (roll and pitch).
 CaseResult bound(const Setup& setup, double delay, double direction_deg) {
   char condition[96];
-  std::snprintf(condition, sizeof condition, "15 N half-sine %g s at %g deg, reacts after %g s",
-                kScoredPulseDuration, direction_deg, delay);
+  std::snprintf(condition, sizeof condition, "15 N half-sine %g s at %g deg, reacts after %g s", kScoredPulseDuration,
+                direction_deg, delay);
   CaseResult r{"bound", "oracle", condition, {}, {}, {}};
-  sim::SimulatorConfig c = sim::SimulatorConfig::fromFiles(
-      setup.options.vehicle_yaml, setup.options.world_yaml, setup.options.sensors_yaml);
+  sim::SimulatorConfig c =
+      sim::SimulatorConfig::fromFiles(setup.options.vehicle_yaml, setup.options.world_yaml, setup.options.sensors_yaml);
   c.enable_cameras = false;
   c.enable_labels = false;
   c.start_height = kHoverAltitude;
@@ -558,8 +552,8 @@ CaseResult bound(const Setup& setup, double delay, double direction_deg) {
     if (pushing_back) {
       const Eigen::Vector3d force = -std::tan(tilt) * d + Eigen::Vector3d::UnitZ();
       const double up = (g.pose.orientation * Eigen::Vector3d::UnitZ()).z();
-      cmd = control::toAttitudeCommand(control::desiredRotation(force, 0.0).rotation,
-                                       hover / std::max(0.5, up), sim.now());
+      cmd = control::toAttitudeCommand(control::desiredRotation(force, 0.0).rotation, hover / std::max(0.5, up),
+                                       sim.now());
     } else {
       cmd = control::toAttitudeCommand(Eigen::Matrix3d::Identity(), hover, sim.now());
     }
@@ -568,9 +562,7 @@ CaseResult bound(const Setup& setup, double delay, double direction_deg) {
     if (t >= onset) peak = std::max(peak, (sim.groundTruth().pose.position - start).norm());
     if (stopped) break;
   }
-  r.metrics = {{"reaction_delay", delay, "s"},
-               {"peak_moved", peak, "m"},
-               {"stop_time", stop_time, "s"}};
+  r.metrics = {{"reaction_delay", delay, "s"}, {"peak_moved", peak, "m"}, {"stop_time", stop_time, "s"}};
   return r;
 }
 

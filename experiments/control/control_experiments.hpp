@@ -36,8 +36,7 @@ struct ExperimentOptions {
   double pulse_seconds = 120.0;
   /// Half-sine pulse durations (s) to run; the first is the one scored against the paper.
   std::vector<double> pulse_durations = {kScoredPulseDuration, 1.0};
-  std::vector<std::string> experiments = {"hover", "pulses", "grasp", "attach",
-                                          "servo",  "bound"};
+  std::vector<std::string> experiments = {"hover", "pulses", "grasp", "attach", "servo", "bound"};
 };
 
 /// One named figure of one run (e.g. "rmse_m" = 0.021).
@@ -54,7 +53,7 @@ struct CaseResult {
   std::string condition;   // e.g. "battery 50 %"
   std::vector<Metric> metrics;
   std::vector<LoopSample> trace;  // the scored window only
-  std::string note;        // what went wrong, if anything
+  std::string note;               // what went wrong, if anything
 
   double metric(const std::string& name) const;
 };

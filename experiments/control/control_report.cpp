@@ -56,7 +56,9 @@ std::string jsonString(const std::string& s) {
   return out + "\"";
 }
 
-std::string jsonNumber(double v) { return std::isfinite(v) ? num(v) : "null"; }
+std::string jsonNumber(double v) {
+  return std::isfinite(v) ? num(v) : "null";
+}
 
 /// The oracle bound against reaction time, with what the two laws and the paper reach on the
 /// scored pulse drawn across it: where a law's line meets the oracle's curve is the reaction
@@ -82,12 +84,10 @@ void writeBoundPlot(const std::vector<CaseResult>& results, const std::string& d
   };
   for (const CaseResult& r : results) {
     if (r.experiment != "pulses" || r.condition != "6 x 15 N half-sine 0.25 s") continue;
-    level(r.law + " moved (max)", r.metric("peak_moved_max"),
-          r.law == "TMAF" ? "#d62728" : "#ff7f0e");
+    level(r.law + " moved (max)", r.metric("peak_moved_max"), r.law == "TMAF" ? "#d62728" : "#ff7f0e");
   }
   level("paper TMAF 0.07", 0.07, "#7f7f7f");
-  writeSvgPlot(dir + "/bound.svg",
-               "15 N half-sine 0.25 s: oracle (full tilt after a reaction time) vs the laws",
+  writeSvgPlot(dir + "/bound.svg", "15 N half-sine 0.25 s: oracle (full tilt after a reaction time) vs the laws",
                "oracle reaction time after the push's onset [s]", {panel});
 }
 
@@ -95,16 +95,15 @@ void writeBoundPlot(const std::vector<CaseResult>& results, const std::string& d
 
 void printResultTable(const std::vector<CaseResult>& results, std::ostream& out) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-7s %-9s %-30s %-24s %12s %8s\n", "exp", "law", "condition",
-                "metric", "ours", "paper");
+  std::snprintf(line, sizeof line, "%-7s %-9s %-30s %-24s %12s %8s\n", "exp", "law", "condition", "metric", "ours",
+                "paper");
   out << line;
   for (const CaseResult& r : results) {
     for (const Metric& m : r.metrics) {
       const PaperFigure* p = paperFor(r, m.name);
       const std::string paper = p ? num(r.law == "TMAF" ? p->tmaf : p->da) : "";
-      std::snprintf(line, sizeof line, "%-7s %-9s %-30s %-24s %12s %8s\n", r.experiment.c_str(),
-                    r.law.c_str(), r.condition.c_str(), (m.name + " [" + m.unit + "]").c_str(),
-                    num(m.value).c_str(), paper.c_str());
+      std::snprintf(line, sizeof line, "%-7s %-9s %-30s %-24s %12s %8s\n", r.experiment.c_str(), r.law.c_str(),
+                    r.condition.c_str(), (m.name + " [" + m.unit + "]").c_str(), num(m.value).c_str(), paper.c_str());
       out << line;
     }
     if (!r.note.empty()) out << "        note: " << r.note << "\n";
@@ -119,9 +118,8 @@ void writeResultFiles(const std::vector<CaseResult>& results, const std::string&
   for (const CaseResult& r : results) {
     for (const Metric& m : r.metrics) {
       const PaperFigure* p = paperFor(r, m.name);
-      summary << r.experiment << "," << r.law << ",\"" << r.condition << "\"," << m.name << ","
-              << m.unit << "," << num(m.value) << ","
-              << (p ? num(r.law == "TMAF" ? p->tmaf : p->da) : "") << "\n";
+      summary << r.experiment << "," << r.law << ",\"" << r.condition << "\"," << m.name << "," << m.unit << ","
+              << num(m.value) << "," << (p ? num(r.law == "TMAF" ? p->tmaf : p->da) : "") << "\n";
     }
     if (r.trace.empty()) continue;  // e.g. the oracle bound: figures only
     std::ofstream trace(dir + "/" + slug(r.experiment + "_" + r.law + "_" + r.condition) + ".csv");
@@ -129,10 +127,9 @@ void writeResultFiles(const std::vector<CaseResult>& results, const std::string&
              "thrust_saturated,tilt_saturated,ax_sp,ay_sp,az_sp,ax_fb,ay_fb,az_fb,ax,ay,az,"
              "roll_cmd,pitch_cmd\n";
     for (const LoopSample& s : r.trace) {
-      trace << s.t << "," << s.position.x() << "," << s.position.y() << "," << s.position.z()
-            << "," << s.estimate.x() << "," << s.estimate.y() << "," << s.estimate.z() << ","
-            << s.setpoint.x() << "," << s.setpoint.y() << "," << s.setpoint.z() << ","
-            << s.rpy.x() << "," << s.rpy.y() << "," << s.rpy.z() << "," << s.thrust_percent
+      trace << s.t << "," << s.position.x() << "," << s.position.y() << "," << s.position.z() << "," << s.estimate.x()
+            << "," << s.estimate.y() << "," << s.estimate.z() << "," << s.setpoint.x() << "," << s.setpoint.y() << ","
+            << s.setpoint.z() << "," << s.rpy.x() << "," << s.rpy.y() << "," << s.rpy.z() << "," << s.thrust_percent
             << "," << s.thrust_saturated << "," << s.tilt_saturated;
       for (const Eigen::Vector3d* v : {&s.accel_desired, &s.accel_fed_back, &s.accel_true}) {
         trace << "," << v->x() << "," << v->y() << "," << v->z();
@@ -143,8 +140,7 @@ void writeResultFiles(const std::vector<CaseResult>& results, const std::string&
   // One plot per experiment: position error (and pitch for the grasp), every case overlaid.
   const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"};
   for (const char* experiment : {"hover", "pulses", "grasp", "attach", "servo"}) {
-    Panel error{"|p - p_sp| [m]", {}}, z{"z - z_sp [m]", {}}, pitch{"pitch [deg]", {}},
-        x{"x [m]", {}};
+    Panel error{"|p - p_sp| [m]", {}}, z{"z - z_sp [m]", {}}, pitch{"pitch [deg]", {}}, x{"x [m]", {}};
     int k = 0;
     for (const CaseResult& r : results) {
       if (r.experiment != experiment || r.trace.empty()) continue;
@@ -174,8 +170,7 @@ void writeResultFiles(const std::vector<CaseResult>& results, const std::string&
     }
     if (std::string(experiment) == "servo") panels = {x, error, z};
     writeSvgPlot(dir + "/" + experiment + ".svg",
-                 std::string("control experiment: ") + experiment + " (truth; EKF in the loop)",
-                 "t [s]", panels);
+                 std::string("control experiment: ") + experiment + " (truth; EKF in the loop)", "t [s]", panels);
   }
   writeBoundPlot(results, dir);
 }
@@ -185,14 +180,14 @@ void writeResultJson(const std::vector<CaseResult>& results, const ExperimentOpt
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot write");
   out << "{\n  \"seed\": " << options.seed << ",\n  \"note\": "
-      << jsonString("DA-style is Hamandi-style direct acceleration feedback as described in the "
-                    "issue, not the paper's exact law")
+      << jsonString(
+             "DA-style is Hamandi-style direct acceleration feedback as described in the "
+             "issue, not the paper's exact law")
       << ",\n  \"cases\": [\n";
   for (std::size_t i = 0; i < results.size(); ++i) {
     const CaseResult& r = results[i];
-    out << "    {\"experiment\": " << jsonString(r.experiment) << ", \"law\": "
-        << jsonString(r.law) << ", \"condition\": " << jsonString(r.condition)
-        << ", \"note\": " << jsonString(r.note) << ", \"metrics\": {";
+    out << "    {\"experiment\": " << jsonString(r.experiment) << ", \"law\": " << jsonString(r.law)
+        << ", \"condition\": " << jsonString(r.condition) << ", \"note\": " << jsonString(r.note) << ", \"metrics\": {";
     for (std::size_t j = 0; j < r.metrics.size(); ++j) {
       const Metric& m = r.metrics[j];
       out << (j ? ", " : "") << jsonString(m.name) << ": " << jsonNumber(m.value);
@@ -201,8 +196,7 @@ void writeResultJson(const std::vector<CaseResult>& results, const ExperimentOpt
     bool first = true;
     for (const Metric& m : r.metrics) {
       if (const PaperFigure* p = paperFor(r, m.name)) {
-        out << (first ? "" : ", ") << jsonString(m.name) << ": "
-            << jsonNumber(r.law == "TMAF" ? p->tmaf : p->da);
+        out << (first ? "" : ", ") << jsonString(m.name) << ": " << jsonNumber(r.law == "TMAF" ? p->tmaf : p->da);
         first = false;
       }
     }

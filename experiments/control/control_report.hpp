@@ -12,7 +12,6 @@ namespace dronebee::experiments {
 void printResultTable(const std::vector<CaseResult>& results, std::ostream& out);
 /// summary.csv, <experiment>_<law>_<condition>.csv traces and <experiment>.svg plots in `dir`.
 void writeResultFiles(const std::vector<CaseResult>& results, const std::string& dir);
-void writeResultJson(const std::vector<CaseResult>& results, const ExperimentOptions& options,
-                     const std::string& path);
+void writeResultJson(const std::vector<CaseResult>& results, const ExperimentOptions& options, const std::string& path);
 
 }  // namespace dronebee::experiments

@@ -57,12 +57,15 @@ std::vector<TrialSpec> shardOf(const std::vector<TrialSpec>& trials, const Shard
     throw std::invalid_argument("shard index " + std::to_string(shard.index) + " of " + std::to_string(shard.count) +
                                 ": expected 0 <= index < count");
   std::vector<TrialSpec> out;
-  for (std::size_t i = static_cast<std::size_t>(shard.index); i < trials.size(); i += static_cast<std::size_t>(shard.count))
+  for (std::size_t i = static_cast<std::size_t>(shard.index); i < trials.size();
+       i += static_cast<std::size_t>(shard.count))
     out.push_back(trials[i]);
   return out;
 }
 
-std::string trialKey(const TrialSpec& spec) { return detail::specJson(spec); }
+std::string trialKey(const TrialSpec& spec) {
+  return detail::specJson(spec);
+}
 
 std::set<std::string> finishedTrialKeys(const std::string& jsonl_path) {
   std::set<std::string> keys;

@@ -19,7 +19,8 @@ std::vector<TrialSpec> paperExperiments(const runtime::MissionConfig& base, int 
   // Exp-1: 2 to 8 fruits on the rig (paper: grasp success 66-100 %).
   for (int n : {2, 3, 6, 8})
     for (int t = 0; t < trials_per_group; ++t)
-      out.push_back({std::to_string(n) + " fruits", base.world, n, static_cast<std::uint64_t>(100 * n + t + 1), base.battery_soc, 0.0});
+      out.push_back({std::to_string(n) + " fruits", base.world, n, static_cast<std::uint64_t>(100 * n + t + 1),
+                     base.battery_soc, 0.0});
   // Exp-2/3: 5 fruits at varied positions, edges of the region included (paper: 4-11 s per fruit).
   const std::string edges = runtime::resolveConfigPath("configs/worlds/edges.yaml", base.source, "world");
   for (int t = 0; t < trials_per_group; ++t)
@@ -135,9 +136,10 @@ std::string trialsToJson(const std::vector<TrialResult>& results, const std::vec
   for (std::size_t i = 0; i < groups.size(); ++i) {
     const auto& g = groups[i];
     j << (i ? "," : "") << "{\"group\":" << bt::jsonQuote(g.group) << ",\"missions\":" << g.missions
-      << ",\"failed_missions\":" << g.failed_missions << ",\"attempted\":" << g.attempted << ",\"grasped\":" << g.grasped
-      << ",\"delivered\":" << g.delivered << ",\"dropped\":" << g.dropped << ",\"grasp_success\":" << g.grasp_success()
-      << ",\"time_per_fruit_mean_s\":" << g.time_per_fruit_mean << ",\"time_per_fruit_std_s\":" << g.time_per_fruit_std << "}";
+      << ",\"failed_missions\":" << g.failed_missions << ",\"attempted\":" << g.attempted
+      << ",\"grasped\":" << g.grasped << ",\"delivered\":" << g.delivered << ",\"dropped\":" << g.dropped
+      << ",\"grasp_success\":" << g.grasp_success() << ",\"time_per_fruit_mean_s\":" << g.time_per_fruit_mean
+      << ",\"time_per_fruit_std_s\":" << g.time_per_fruit_std << "}";
   }
   j << "],\"trials\":[";
   for (std::size_t i = 0; i < results.size(); ++i) j << (i ? "," : "") << trialToJson(results[i]);
@@ -145,6 +147,8 @@ std::string trialsToJson(const std::vector<TrialResult>& results, const std::vec
   return j.str();
 }
 
-std::string trialToJson(const TrialResult& r) { return detail::trialJson(r); }
+std::string trialToJson(const TrialResult& r) {
+  return detail::trialJson(r);
+}
 
 }  // namespace dronebee::experiments

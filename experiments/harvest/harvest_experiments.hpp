@@ -35,8 +35,9 @@ std::vector<TrialSpec> paperExperiments(const runtime::MissionConfig& base, int 
 std::vector<TrialSpec> campaign(const runtime::MissionConfig& base, int missions, std::uint64_t seed_base = 1);
 
 /// Runs every trial (in `jobs` threads), calling `on_done` (serialised) as each finishes.
-std::vector<TrialResult> runTrials(const runtime::MissionConfig& base, const std::vector<TrialSpec>& trials, int jobs,
-                                   const std::function<void(const TrialResult&, std::size_t done, std::size_t total)>& on_done);
+std::vector<TrialResult> runTrials(
+    const runtime::MissionConfig& base, const std::vector<TrialSpec>& trials, int jobs,
+    const std::function<void(const TrialResult&, std::size_t done, std::size_t total)>& on_done);
 
 struct GroupSummary {
   std::string group;

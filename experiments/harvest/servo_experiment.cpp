@@ -21,9 +21,13 @@ namespace {
 
 constexpr const char* kHoldLeaf = "HoldStandoff";
 
-int axisIndex(char axis) { return axis == 'x' ? 0 : axis == 'y' ? 1 : 2; }
+int axisIndex(char axis) {
+  return axis == 'x' ? 0 : axis == 'y' ? 1 : 2;
+}
 
-double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+double wrapAngle(double a) {
+  return std::atan2(std::sin(a), std::cos(a));
+}
 
 // The standard deviation from sums, clamped against rounding below zero.
 double stdevOf(long n, double sum, double sum_sq) {
@@ -33,8 +37,7 @@ double stdevOf(long n, double sum, double sum_sq) {
 }
 
 std::string failureOf(bt::TreeNode* node) {
-  if (auto* a = dynamic_cast<actions::TimedAction*>(node); a && !a->failureReason().empty())
-    return a->failureReason();
+  if (auto* a = dynamic_cast<actions::TimedAction*>(node); a && !a->failureReason().empty()) return a->failureReason();
   return "no reason given";
 }
 
@@ -75,7 +78,9 @@ void DeviationStats::merge(const DeviationStats& o) {
   yaw_max = std::max(yaw_max, o.yaw_max);
 }
 
-Eigen::Vector3d DeviationStats::mean() const { return n ? Eigen::Vector3d(sum / n) : Eigen::Vector3d::Zero(); }
+Eigen::Vector3d DeviationStats::mean() const {
+  return n ? Eigen::Vector3d(sum / n) : Eigen::Vector3d::Zero();
+}
 
 Eigen::Vector3d DeviationStats::stdev() const {
   Eigen::Vector3d s;
@@ -83,15 +88,21 @@ Eigen::Vector3d DeviationStats::stdev() const {
   return s;
 }
 
-double DeviationStats::yawMean() const { return n ? yaw_sum / n : 0.0; }
-double DeviationStats::yawStdev() const { return stdevOf(n, yaw_sum, yaw_sum_sq); }
+double DeviationStats::yawMean() const {
+  return n ? yaw_sum / n : 0.0;
+}
+double DeviationStats::yawStdev() const {
+  return stdevOf(n, yaw_sum, yaw_sum_sq);
+}
 
-ServoTrial runServoTrial(const runtime::MissionConfig& base, const ServoExperimentParams& p, char axis, std::uint64_t seed) {
+ServoTrial runServoTrial(const runtime::MissionConfig& base, const ServoExperimentParams& p, char axis,
+                         std::uint64_t seed) {
   ServoTrial t;
   t.axis = axis;
   t.seed = seed;
   try {
-    if (p.shape != "sine" && p.shape != "steps") throw std::runtime_error("unknown stick motion shape '" + p.shape + "'");
+    if (p.shape != "sine" && p.shape != "steps")
+      throw std::runtime_error("unknown stick motion shape '" + p.shape + "'");
     runtime::MissionConfig c = base;
     c.seed = seed;
     c.apple_count = 0;  // the stick apple is the only one
@@ -155,8 +166,8 @@ ServoTrial runServoTrial(const runtime::MissionConfig& base, const ServoExperime
     while (now_s() < t.motion_start_s + motion_s - 1e-9) {
       mission.step();
       if (hold->status() != bt::NodeStatus::RUNNING)
-        throw std::runtime_error("the hold ended during the motion at " + std::to_string(now_s()) + " s: " +
-                                 failureOf(hold));
+        throw std::runtime_error("the hold ended during the motion at " + std::to_string(now_s()) +
+                                 " s: " + failureOf(hold));
       if (crashed()) throw std::runtime_error("crashed during the motion");
       const auto truth = sim.groundTruth();
       const Eigen::Vector3d apple = sim.apples()[static_cast<std::size_t>(id)].center;
@@ -172,8 +183,9 @@ ServoTrial runServoTrial(const runtime::MissionConfig& base, const ServoExperime
   return t;
 }
 
-std::vector<ServoTrial> runServoExperiment(const runtime::MissionConfig& base, const ServoExperimentParams& p, int jobs,
-                                           const std::function<void(const ServoTrial&, std::size_t, std::size_t)>& on_done) {
+std::vector<ServoTrial> runServoExperiment(
+    const runtime::MissionConfig& base, const ServoExperimentParams& p, int jobs,
+    const std::function<void(const ServoTrial&, std::size_t, std::size_t)>& on_done) {
   std::vector<std::pair<char, std::uint64_t>> specs;
   const char axes[] = {'x', 'y', 'z'};
   for (int a = 0; a < 3; ++a)
@@ -274,7 +286,8 @@ std::string servoToJson(const ServoExperimentParams& p, const std::vector<ServoT
   std::ostringstream j;
   j << "{\"experiment\":\"servo\",\"params\":{\"seed\":" << p.seed << ",\"trials_per_axis\":" << p.trials_per_axis
     << ",\"shape\":" << bt::jsonQuote(p.shape) << ",\"amplitude_m\":" << p.amplitude << ",\"period_s\":" << p.period
-    << ",\"cycles\":" << p.cycles << ",\"settle_s\":" << p.settle_s << ",\"standoff_m\":" << p.standoff << ",\"below_m\":" << p.below << ",\"lead_s\":" << p.lead << ",\"map_random_walk\":" << p.map_random_walk
+    << ",\"cycles\":" << p.cycles << ",\"settle_s\":" << p.settle_s << ",\"standoff_m\":" << p.standoff
+    << ",\"below_m\":" << p.below << ",\"lead_s\":" << p.lead << ",\"map_random_walk\":" << p.map_random_walk
     << ",\"apple\":[" << p.apple.x() << "," << p.apple.y() << "," << p.apple.z() << "]},\"groups\":[";
   for (std::size_t i = 0; i < groups.size(); ++i) {
     j << (i ? "," : "") << "{\"group\":" << bt::jsonQuote(groups[i].group) << ",\"trials\":" << groups[i].trials
@@ -285,8 +298,9 @@ std::string servoToJson(const ServoExperimentParams& p, const std::vector<ServoT
   j << "],\"trials\":[";
   for (std::size_t i = 0; i < trials.size(); ++i) {
     const auto& t = trials[i];
-    j << (i ? "," : "") << "{\"axis\":\"" << t.axis << "\",\"seed\":" << t.seed << ",\"error\":" << bt::jsonQuote(t.error)
-      << ",\"motion_start_s\":" << t.motion_start_s << ",\"track_lost_s\":" << t.track_lost_s << ",";
+    j << (i ? "," : "") << "{\"axis\":\"" << t.axis << "\",\"seed\":" << t.seed
+      << ",\"error\":" << bt::jsonQuote(t.error) << ",\"motion_start_s\":" << t.motion_start_s
+      << ",\"track_lost_s\":" << t.track_lost_s << ",";
     statsJson(j, t.stats);
     j << "}";
   }

@@ -18,14 +18,14 @@
 namespace dronebee::experiments {
 
 struct ServoExperimentParams {
-  std::uint64_t seed = 1;        // trial k of axis a flies seed + 10 a + k (a = 0, 1, 2 for x, y, z)
+  std::uint64_t seed = 1;  // trial k of axis a flies seed + 10 a + k (a = 0, 1, 2 for x, y, z)
   int trials_per_axis = 3;
-  std::string shape = "sine";    // "sine" or "steps" (sim/stick_motion.hpp)
-  double amplitude = 0.10;       // m, along the moved axis
-  double period = 10.0;          // s
-  int cycles = 2;                // periods moved (measured over all of them)
-  double settle_s = 5.0;         // HoldStandoff runs this long on the resting apple first
-  double standoff = 0.20;        // m, jaw centre before the apple centre (the paper's 0.20 m)
+  std::string shape = "sine";  // "sine" or "steps" (sim/stick_motion.hpp)
+  double amplitude = 0.10;     // m, along the moved axis
+  double period = 10.0;        // s
+  int cycles = 2;              // periods moved (measured over all of them)
+  double settle_s = 5.0;       // HoldStandoff runs this long on the resting apple first
+  double standoff = 0.20;      // m, jaw centre before the apple centre (the paper's 0.20 m)
   // m, jaw centre below the apple centre. With the simulator's RGB-D mount (configs/sensors:
   // 2 cm under the arm root, looking along the arm) the open jaw hides 88 % of an apple held
   // level with it at 0.20 m, and the colour track is lost within a second; 6 cm lower, 74 % of
@@ -46,30 +46,29 @@ struct ServoExperimentParams {
   // camera sees it over the vehicle's own open jaw when the target is selected (level with the
   // jaw, the jaw sits on the line of sight and the map's sight check rejects the apple).
   Eigen::Vector3d apple = Eigen::Vector3d(1.3, 0.0, 1.25);
-  double apple_radius = 0.04;    // m
+  double apple_radius = 0.04;  // m
   std::string tree = "trees/experiments/servo.xml";
-  double start_limit_s = 60.0;   // sim time by which the hold must have started
+  double start_limit_s = 60.0;  // sim time by which the hold must have started
 };
 
 /// Running per-axis statistics of |deviation| (exactly poolable across trials).
 struct DeviationStats {
   long n = 0;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sum_sq = Eigen::Vector3d::Zero(),
-                  max = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sum_sq = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();
   double yaw_sum = 0, yaw_sum_sq = 0, yaw_max = 0;  // rad
 
   void add(const Eigen::Vector3d& deviation, double yaw_deviation);
   void merge(const DeviationStats& other);
-  Eigen::Vector3d mean() const;  // m, mean |deviation| per axis
-  Eigen::Vector3d stdev() const; // m, standard deviation of |deviation| per axis
-  double yawMean() const;        // rad
-  double yawStdev() const;       // rad
+  Eigen::Vector3d mean() const;   // m, mean |deviation| per axis
+  Eigen::Vector3d stdev() const;  // m, standard deviation of |deviation| per axis
+  double yawMean() const;         // rad
+  double yawStdev() const;        // rad
 };
 
 struct ServoTrial {
   char axis = 'x';  // the axis the stick moves along
   std::uint64_t seed = 1;
-  std::string error;  // set when the trial could not be measured (with why)
+  std::string error;          // set when the trial could not be measured (with why)
   double motion_start_s = 0;  // sim time the stick started moving
   double track_lost_s = 0;    // time during the motion that perception reported the track lost
   DeviationStats stats;
@@ -86,8 +85,9 @@ struct ServoGroup {
 ServoTrial runServoTrial(const runtime::MissionConfig& base, const ServoExperimentParams& params, char axis,
                          std::uint64_t seed);
 /// Every trial, x then y then z, in `jobs` threads; `on_done` (serialised) as each finishes.
-std::vector<ServoTrial> runServoExperiment(const runtime::MissionConfig& base, const ServoExperimentParams& params, int jobs,
-                                           const std::function<void(const ServoTrial&, std::size_t, std::size_t)>& on_done);
+std::vector<ServoTrial> runServoExperiment(
+    const runtime::MissionConfig& base, const ServoExperimentParams& params, int jobs,
+    const std::function<void(const ServoTrial&, std::size_t, std::size_t)>& on_done);
 std::vector<ServoGroup> summarizeServo(const std::vector<ServoTrial>& trials);
 void printServoSummary(const std::vector<ServoGroup>& groups, std::ostream& out);
 /// One row per trial, then one per group: the figures of the JSON, in cm and degrees.

@@ -162,7 +162,7 @@ class Reader {
   }
   void operator()(const char* key, int& v) {
     const auto& x = at(key);
-    const bool fits = x.is_number_unsigned()   ? x.get<std::uint64_t>() <= std::numeric_limits<int>::max()
+    const bool fits = x.is_number_unsigned()  ? x.get<std::uint64_t>() <= std::numeric_limits<int>::max()
                       : x.is_number_integer() ? x.get<std::int64_t>() >= std::numeric_limits<int>::min()
                                               : false;
     if (!fits) fail(key, "a whole number that fits an int");

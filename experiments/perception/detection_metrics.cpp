@@ -27,22 +27,25 @@ double boxArea(const AppleBox& g) {
   return static_cast<double>(g.x_max - g.x_min + 1) * (g.y_max - g.y_min + 1);
 }
 
-bool inRange(double area, const SizeRange& r) { return area >= r.min_area && area < r.max_area; }
+bool inRange(double area, const SizeRange& r) {
+  return area >= r.min_area && area < r.max_area;
+}
 
 }  // namespace
 
 DetectionEvaluator::DetectionEvaluator(int min_visible_pixels, double operating_confidence)
     : min_visible_pixels_(min_visible_pixels), operating_confidence_(operating_confidence) {}
 
-void DetectionEvaluator::addFrame(const std::vector<FruitDetection>& detections,
-                                  const std::vector<AppleBox>& truth) {
+void DetectionEvaluator::addFrame(const std::vector<FruitDetection>& detections, const std::vector<AppleBox>& truth) {
   frames_.push_back({detections, truth});
   for (const AppleBox& g : truth) ignored_ += g.visible_pixels < min_visible_pixels_;
 }
 
-double DetectionEvaluator::averagePrecision(const SizeRange& range, double t,
-                                            DetectionScores* at_op) const {
-  struct Hit { double conf; bool tp; };
+double DetectionEvaluator::averagePrecision(const SizeRange& range, double t, DetectionScores* at_op) const {
+  struct Hit {
+    double conf;
+    bool tp;
+  };
   std::vector<Hit> hits;
   int positives = 0;
   for (const Frame& f : frames_) {
@@ -52,9 +55,8 @@ double DetectionEvaluator::averagePrecision(const SizeRange& range, double t,
       positives += !ignore[g];
     }
     std::vector<FruitDetection> dets = f.dets;
-    std::stable_sort(dets.begin(), dets.end(), [](const FruitDetection& a, const FruitDetection& b) {
-      return a.confidence > b.confidence;
-    });
+    std::stable_sort(dets.begin(), dets.end(),
+                     [](const FruitDetection& a, const FruitDetection& b) { return a.confidence > b.confidence; });
     for (const FruitDetection& d : dets) {
       // Best unmatched counted box first; an ignored box only absorbs what matches nothing else.
       // Every box, ignored or not, is matched at most once, as COCO's evaluateImg does for all

@@ -26,9 +26,9 @@ std::vector<SizeRange> defaultSizeRanges();
 
 struct DetectionScores {
   std::string range;
-  int ground_truth = 0;     // counted boxes (not ignored) in the range
-  int detections = 0;       // at the operating confidence, matched or false, in the range
-  double precision = 0;     // at IoU 0.5 and the operating confidence
+  int ground_truth = 0;  // counted boxes (not ignored) in the range
+  int detections = 0;    // at the operating confidence, matched or false, in the range
+  double precision = 0;  // at IoU 0.5 and the operating confidence
   double recall = 0;
   double ap50 = 0;
   double ap50_95 = 0;
@@ -39,8 +39,7 @@ class DetectionEvaluator {
   /// `min_visible_pixels`: ground truth showing fewer is ignored. `operating_confidence`: the
   /// threshold at which precision and recall are quoted.
   explicit DetectionEvaluator(int min_visible_pixels = 25, double operating_confidence = 0.3);
-  void addFrame(const std::vector<services::FruitDetection>& detections,
-                const std::vector<services::AppleBox>& truth);
+  void addFrame(const std::vector<services::FruitDetection>& detections, const std::vector<services::AppleBox>& truth);
   DetectionScores score(const SizeRange& range) const;
   int ignoredBoxes() const { return ignored_; }
 

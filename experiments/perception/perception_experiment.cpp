@@ -79,9 +79,8 @@ PerceptionExperimentResult runPerceptionExperiment(const PerceptionExperimentOpt
   const double half = 0.5 * cfg.world.rig.region_width + 0.15;
   const double mid = cfg.world.rig.region_bottom + 0.5 * cfg.world.rig.region_height;
   // A far row that sees the whole region, then two near rows (upper and lower half).
-  const std::vector<Row> rows = {{1.4, mid, -half, half},
-                                 {0.9, mid + 0.17, half, -half},
-                                 {0.9, mid - 0.17, -half, half}};
+  const std::vector<Row> rows = {
+      {1.4, mid, -half, half}, {0.9, mid + 0.17, half, -half}, {0.9, mid - 0.17, -half, half}};
 
   PerceptionExperimentResult res;
   res.world = cfg.world.name;
@@ -203,8 +202,8 @@ PerceptionExperimentResult runPerceptionExperiment(const PerceptionExperimentOpt
         pending.push_back({std::move(f), simulator.groundTruth().pose, s.velocity, simulator.apples()});
       }
       // A frame is processed once a pose at or after its stamp has arrived (poses come late).
-      while (!pending.empty() && (!o.pose_from_sensor ||
-                                  (!poses.empty() && poses.back().stamp >= pending.front().frame.color.stamp))) {
+      while (!pending.empty() &&
+             (!o.pose_from_sensor || (!poses.empty() && poses.back().stamp >= pending.front().frame.color.stamp))) {
         processFrame(pending.front());
         pending.pop_front();
       }

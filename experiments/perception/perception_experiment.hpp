@@ -18,11 +18,11 @@ struct PerceptionExperimentOptions {
   std::string world_yaml = "configs/worlds/nominal.yaml";
   std::string sensors_yaml = "configs/sensors/default.yaml";
   std::uint64_t seed = 1;
-  double speed = 0.3;            // m/s along each row
-  bool pose_from_sensor = true;  // the SLAM-like pose sensor (noisy, drifting); false: ground truth
-  bool depth_noise = true;       // false: perfect depth (to separate the noise's share)
-  int occupancy_every = 10;      // frames between depth insertions into the OctoMap
-  int min_visible_pixels = 25;   // ground truth with fewer visible pixels is ignored
+  double speed = 0.3;                // m/s along each row
+  bool pose_from_sensor = true;      // the SLAM-like pose sensor (noisy, drifting); false: ground truth
+  bool depth_noise = true;           // false: perfect depth (to separate the noise's share)
+  int occupancy_every = 10;          // frames between depth insertions into the OctoMap
+  int min_visible_pixels = 25;       // ground truth with fewer visible pixels is ignored
   double map_match_distance = 0.05;  // m, instance within this of an apple counts as that apple
   /// s, a frame whose nearest pose reading is further than this in time updates no map (the
   /// stack knows no pose for it; the pose sensor runs at ~15 Hz).
@@ -32,7 +32,7 @@ struct PerceptionExperimentOptions {
 struct DepthBinError {
   double depth_min = 0, depth_max = 0;  // m, apple centre depth
   int count = 0;
-  double mean = 0, p95 = 0;             // m, |camera-frame centre error|
+  double mean = 0, p95 = 0;  // m, |camera-frame centre error|
 };
 
 struct StageTime {
@@ -44,14 +44,14 @@ struct PerceptionExperimentResult {
   std::string world;
   int frames = 0;
   int ignored_boxes = 0;
-  int frames_without_pose = 0;  // frames with no pose reading within max_pose_gap: not mapped
+  int frames_without_pose = 0;             // frames with no pose reading within max_pose_gap: not mapped
   std::vector<DetectionScores> detection;  // by size range
   std::vector<DepthBinError> centroid;     // camera frame, against depth, true pose
   DepthBinError centroid_all;
-  double single_reading_world_mean = 0;    // m, one frame's world estimate with the pose used
+  double single_reading_world_mean = 0;  // m, one frame's world estimate with the pose used
   // The map after the pass.
-  int apples_seen = 0;       // apples that were detectable in enough frames to expect an instance
-  int instances = 0;         // confirmed instances
+  int apples_seen = 0;  // apples that were detectable in enough frames to expect an instance
+  int instances = 0;    // confirmed instances
   int matched = 0, duplicates = 0, false_instances = 0, missed = 0;
   double map_error_mean = 0, map_error_p95 = 0, map_error_max = 0;  // m, matched instances
   /// The error all matched instances share (their mean error vector, m): with the pose sensor,

@@ -10,8 +10,7 @@
 namespace dronebee::experiments {
 namespace {
 
-constexpr double kWidth = 900, kPanelHeight = 220, kLeft = 70, kRight = 160, kTop = 40,
-                 kGap = 40;
+constexpr double kWidth = 900, kPanelHeight = 220, kLeft = 70, kRight = 160, kTop = 40, kGap = 40;
 
 std::string fmt(double v) {
   char buf[32];
@@ -44,18 +43,17 @@ void writeSvgPlot(const std::string& path, const std::string& title, const std::
     y0 -= pad, y1 += pad;
     const auto px = [&](double x) { return kLeft + (x - x0) / (x1 - x0) * plot_w; };
     const auto py = [&](double y) { return top + (y1 - y) / (y1 - y0) * kPanelHeight; };
-    out << "<rect x='" << kLeft << "' y='" << top << "' width='" << plot_w << "' height='"
-        << kPanelHeight << "' fill='none' stroke='#888'/>\n";
+    out << "<rect x='" << kLeft << "' y='" << top << "' width='" << plot_w << "' height='" << kPanelHeight
+        << "' fill='none' stroke='#888'/>\n";
     for (int i = 0; i <= 4; ++i) {
       const double yv = y0 + (y1 - y0) * i / 4.0, xv = x0 + (x1 - x0) * i / 4.0;
-      out << "<line x1='" << kLeft << "' x2='" << kLeft + plot_w << "' y1='" << py(yv) << "' y2='"
-          << py(yv) << "' stroke='#eee'/><text x='" << kLeft - 6 << "' y='" << py(yv) + 4
-          << "' text-anchor='end'>" << fmt(yv) << "</text>\n<text x='" << px(xv) << "' y='"
-          << top + kPanelHeight + 15 << "' text-anchor='middle'>" << fmt(xv) << "</text>\n";
+      out << "<line x1='" << kLeft << "' x2='" << kLeft + plot_w << "' y1='" << py(yv) << "' y2='" << py(yv)
+          << "' stroke='#eee'/><text x='" << kLeft - 6 << "' y='" << py(yv) + 4 << "' text-anchor='end'>" << fmt(yv)
+          << "</text>\n<text x='" << px(xv) << "' y='" << top + kPanelHeight + 15 << "' text-anchor='middle'>"
+          << fmt(xv) << "</text>\n";
     }
-    out << "<text x='18' y='" << top + kPanelHeight / 2 << "' transform='rotate(-90 18 "
-        << top + kPanelHeight / 2 << ")' text-anchor='middle'>" << panels[p].y_label
-        << "</text>\n";
+    out << "<text x='18' y='" << top + kPanelHeight / 2 << "' transform='rotate(-90 18 " << top + kPanelHeight / 2
+        << ")' text-anchor='middle'>" << panels[p].y_label << "</text>\n";
     for (std::size_t k = 0; k < panels[p].series.size(); ++k) {
       const Series& s = panels[p].series[k];
       // Thin the polyline to about two points per pixel: files stay small, shape stays exact.
@@ -64,12 +62,12 @@ void writeSvgPlot(const std::string& path, const std::string& title, const std::
       for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); i += stride) {
         out << px(s.x[i]) << "," << py(s.y[i]) << " ";
       }
-      out << "'/>\n<text x='" << kLeft + plot_w + 10 << "' y='" << top + 16 + 16 * k
-          << "' fill='" << s.color << "'>" << s.label << "</text>\n";
+      out << "'/>\n<text x='" << kLeft + plot_w + 10 << "' y='" << top + 16 + 16 * k << "' fill='" << s.color << "'>"
+          << s.label << "</text>\n";
     }
   }
-  out << "<text x='" << kLeft + plot_w / 2 << "' y='" << height - 5
-      << "' text-anchor='middle'>" << x_label << "</text>\n</svg>\n";
+  out << "<text x='" << kLeft + plot_w / 2 << "' y='" << height - 5 << "' text-anchor='middle'>" << x_label
+      << "</text>\n</svg>\n";
 }
 
 }  // namespace dronebee::experiments

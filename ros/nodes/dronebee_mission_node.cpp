@@ -16,13 +16,13 @@
 // Publishes the estimated pose, odometry, detections, the fruit map (MarkerArray), the recorder
 // topics (tree, status changes, ticks, blackboard, service calls), a last ControlStep with done
 // and the latched mission report. Kill switch: std_msgs/Bool, latched.
-#include <algorithm>
 #include <dronebee_msgs/ControlStep.h>
 #include <dronebee_msgs/SimStep.h>
 #include <dronebee_msgs/SimTruth.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
 #include <std_msgs/Float64.h>
+#include <algorithm>
 
 #include <chrono>
 #include <deque>
@@ -56,8 +56,9 @@ struct Inbox {
 
 template <class M, class F>
 ::ros::Subscriber subscribe(::ros::NodeHandle& nh, const char* topic, std::uint32_t queue, F f) {
-  return nh.subscribe<M>(topic, queue, [f](const typename M::ConstPtr& m) { f(*m); }, ::ros::VoidConstPtr(),
-                         ::ros::TransportHints().tcpNoDelay());
+  return nh.subscribe<M>(
+      topic, queue, [f](const typename M::ConstPtr& m) { f(*m); }, ::ros::VoidConstPtr(),
+      ::ros::TransportHints().tcpNoDelay());
 }
 
 /// Free-running: the newest colour/depth pair with equal stamps (the two images travel on
@@ -107,7 +108,8 @@ int run() {
   // from its thread (never slowing the loop) and written to the bag when there is one.
 
   Inbox in;
-  auto s1 = subscribe<dronebee_msgs::SimStep>(nh, dr::topics::kSimStep, 1000, [&](const auto& m) { in.steps.push_back(m); });
+  auto s1 =
+      subscribe<dronebee_msgs::SimStep>(nh, dr::topics::kSimStep, 1000, [&](const auto& m) { in.steps.push_back(m); });
   auto s2 = subscribe<sensor_msgs::Imu>(nh, dr::topics::kImu, 10000, [&](const auto& m) { in.imu.push_back(m); });
   auto s3 = subscribe<geometry_msgs::PoseWithCovarianceStamped>(nh, dr::topics::kSlamLikePose, 1000,
                                                                 [&](const auto& m) { in.poses.push_back(m); });
@@ -117,7 +119,8 @@ int run() {
   auto s6 = subscribe<sensor_msgs::Image>(nh, dr::topics::kDepth, 100, [&](const auto& m) { in.depth.push_back(m); });
   auto s7 = subscribe<sensor_msgs::BatteryState>(nh, dr::topics::kBattery, 1000,
                                                  [&](const auto& m) { in.battery.push_back(m); });
-  auto s8 = subscribe<std_msgs::Bool>(nh, dr::topics::kKillSwitch, 10, [&](const auto& m) { in.kill = in.kill || m.data; });
+  auto s8 =
+      subscribe<std_msgs::Bool>(nh, dr::topics::kKillSwitch, 10, [&](const auto& m) { in.kill = in.kill || m.data; });
   auto s9 = subscribe<dronebee_msgs::SimTruth>(nh, dr::topics::kSimPeriodTruth, 1000,
                                                [&](const auto& m) { in.truth.push_back(m); });
 
@@ -136,8 +139,9 @@ int run() {
   } else {
     // With /use_sim_time, ROS time is 0 until the first /clock.
     if (!dr::spinUntil([] { return ::ros::Time::isValid() && !::ros::Time::now().isZero(); }, connect_timeout)) {
-      ROS_ERROR("dronebee_mission: no ROS time within %.0f s (wall): /use_sim_time is true and nothing publishes /clock",
-                connect_timeout);
+      ROS_ERROR(
+          "dronebee_mission: no ROS time within %.0f s (wall): /use_sim_time is true and nothing publishes /clock",
+          connect_timeout);
       return 3;
     }
     ROS_INFO("dronebee_mission: free-running on %s time from %.3f s; tree %s", use_sim_time ? "/clock" : "wall",
@@ -185,7 +189,8 @@ int run() {
       recorder.logFruitMap(t, core.fruitMap().instances(true));
       next_map = t + dronebee::bt::fromSeconds(map_period_s);
     }
-    if (!truth.empty() && !truth.latest().crash.empty()) outcome = truth.latest().crash;
+    if (!truth.empty() && !truth.latest().crash.empty())
+      outcome = truth.latest().crash;
     else if (out.status == dronebee::bt::NodeStatus::SUCCESS || out.status == dronebee::bt::NodeStatus::FAILURE)
       outcome = std::string(dronebee::bt::toString(out.status));
     else if (dronebee::bt::toSeconds(t) >= c.time_limit_s)
@@ -210,9 +215,10 @@ int run() {
     const double step_timeout = first_step ? std::max(nm.step_timeout_s, connect_timeout) : nm.step_timeout_s;
     if (!dr::spinUntil(complete, step_timeout)) {
       if (!::ros::ok()) break;
-      ROS_ERROR("dronebee_mission: no complete SimStep after t = %.3f s within %.1f s (wall) "
-                "(is dronebee_sim in lockstep too? ~lockstep)",
-                dronebee::bt::toSeconds(clock->now()), step_timeout);
+      ROS_ERROR(
+          "dronebee_mission: no complete SimStep after t = %.3f s within %.1f s (wall) "
+          "(is dronebee_sim in lockstep too? ~lockstep)",
+          dronebee::bt::toSeconds(clock->now()), step_timeout);
       outcome = "simulator lost";
       rc = 3;
       break;
@@ -232,7 +238,8 @@ int run() {
       in.depth.pop_front();
     }
     core.addRgbd(frames);
-    for (std::uint32_t i = 0; i < s.battery; ++i, in.battery.pop_front()) core.setBattery(dr::fromMsg(in.battery.front()));
+    for (std::uint32_t i = 0; i < s.battery; ++i, in.battery.pop_front())
+      core.setBattery(dr::fromMsg(in.battery.front()));
     for (std::uint32_t i = 0; i < s.truth; ++i, in.truth.pop_front()) truth.observe(dr::fromMsg(in.truth.front()));
 
     dronebee_msgs::ControlStep step = controlAt(s.stamp);
@@ -274,8 +281,10 @@ int run() {
     // on: SetpointMonitor::reached() with hold_time 0 judges only tracking records stamped >= now
     // and, finding none when the newest is older than now, says "reached" (on ROS time alone
     // Retreat, Deliver and ReturnToHover ended at once and the apple fell beside the basket).
-    if (!fresh_imu()) ++imu_silent;
-    else if ((in.imu.back().header.stamp - now) < period) now = in.imu.back().header.stamp;
+    if (!fresh_imu())
+      ++imu_silent;
+    else if ((in.imu.back().header.stamp - now) < period)
+      now = in.imu.back().header.stamp;
     // else: the sample is ahead of /clock (its update trails): ROS time, behind the state's stamp
     if (now <= last) now = last + ::ros::Duration(0, 1);  // the core's clock never goes back
     last = now;
@@ -302,25 +311,27 @@ int run() {
     }
   }
   if (!nm.lockstep)
-    ROS_INFO("dronebee_mission: free-running: %llu control periods, %llu skipped (late), %llu on ROS time (no new "
-             "IMU sample), %llu images dropped (stale)",
-             static_cast<unsigned long long>(periods), static_cast<unsigned long long>(skipped),
-             static_cast<unsigned long long>(imu_silent), static_cast<unsigned long long>(frames_dropped));
+    ROS_INFO(
+        "dronebee_mission: free-running: %llu control periods, %llu skipped (late), %llu on ROS time (no new "
+        "IMU sample), %llu images dropped (stale)",
+        static_cast<unsigned long long>(periods), static_cast<unsigned long long>(skipped),
+        static_cast<unsigned long long>(imu_silent), static_cast<unsigned long long>(frames_dropped));
   core.halt();
   const rt::TruthReport truth_report = truth.report();
-  const rt::MissionReport report =
-      rt::assembleReport(core.onboardReport(outcome.empty() ? "interrupted" : outcome),
-                         truth.empty() ? nullptr : &truth_report,
-                         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
+  const rt::MissionReport report = rt::assembleReport(
+      core.onboardReport(outcome.empty() ? "interrupted" : outcome), truth.empty() ? nullptr : &truth_report,
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
   std::ostringstream summary;
   report.print(summary);
   recorder.logReport(clock->now(), report.outcome, summary.str(), report.toJson());
   core.setServiceCallLogger(nullptr);
   recorder.close();
   const auto rs = recorder.stats();
-  ROS_INFO_STREAM("dronebee_mission: " << summary.str() << (!truth.empty() ? "" : "(no simulator truth: grasp kinds and the rig unknown)\n")
-                                       << "recorder: " << rs.written << " records, " << rs.dropped << " dropped"
-                                       << (rs.error.empty() ? "" : ", error: " + rs.error));
+  ROS_INFO_STREAM(
+      "dronebee_mission: " << summary.str()
+                           << (!truth.empty() ? "" : "(no simulator truth: grasp kinds and the rig unknown)\n")
+                           << "recorder: " << rs.written << " records, " << rs.dropped << " dropped"
+                           << (rs.error.empty() ? "" : ", error: " + rs.error));
   dr::spinUntil([] { return false; }, 0.5);  // the latched report and the last messages leave first
   if (rc) return rc;
   return report.outcome == "SUCCESS" ? 0 : 1;

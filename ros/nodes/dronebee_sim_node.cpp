@@ -166,13 +166,15 @@ int run() {
       while (!in.steps.empty() && dr::fromRosTime(in.steps.front().stamp) < t) in.steps.pop_front();
       while (!in.commands.empty() && dr::fromRosTime(in.commands.front().header.stamp) < t) in.commands.pop_front();
       return !in.steps.empty() && dr::fromRosTime(in.steps.front().stamp) == t && !in.commands.empty() &&
-             dr::fromRosTime(in.commands.front().header.stamp) == t && in.gripper.size() >= in.steps.front().gripper_commands;
+             dr::fromRosTime(in.commands.front().header.stamp) == t &&
+             in.gripper.size() >= in.steps.front().gripper_commands;
     };
     if (!dr::spinUntil(answered, nm.step_timeout_s)) {
       if (!::ros::ok()) break;
-      ROS_ERROR("dronebee_sim: no ControlStep/command for t = %.3f s within %.1f s (wall); stopping "
-                "(is dronebee_mission in lockstep too? ~lockstep)",
-                dronebee::bt::toSeconds(t), nm.step_timeout_s);
+      ROS_ERROR(
+          "dronebee_sim: no ControlStep/command for t = %.3f s within %.1f s (wall); stopping "
+          "(is dronebee_mission in lockstep too? ~lockstep)",
+          dronebee::bt::toSeconds(t), nm.step_timeout_s);
       rc = 3;
       break;
     }

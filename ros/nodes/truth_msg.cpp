@@ -29,9 +29,8 @@ runtime::PeriodTruth fromMsg(const dronebee_msgs::SimTruth& m) {
   t.grasp = m.grasp;
   t.grasp_apple = m.grasp_apple;
   t.miss = m.miss;
-  for (std::size_t i = 0; i < m.apple_status.size() && i < m.apple_x.size() && i < m.apple_y.size() &&
-                          i < m.apple_z.size();
-       ++i)
+  for (std::size_t i = 0;
+       i < m.apple_status.size() && i < m.apple_x.size() && i < m.apple_y.size() && i < m.apple_z.size(); ++i)
     t.apples.push_back(runtime::AppleState{static_cast<services::AppleStatus>(m.apple_status[i]),
                                            Eigen::Vector3d(m.apple_x[i], m.apple_y[i], m.apple_z[i])});
   t.energy_wh = m.energy_wh;

@@ -1,8 +1,8 @@
 #include "runtime/sim/sim_mission.hpp"
 
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <thread>
 
 #include "runtime/mission_core.hpp"
@@ -30,11 +30,21 @@ SimMission::SimMission(const MissionConfig& config, const RunOptions& options)
 
 SimMission::~SimMission() = default;
 
-bt::Tree& SimMission::tree() { return impl_->core.tree(); }
-sim::Simulator& SimMission::simulator() { return impl_->side.simulator(); }
-const services::FruitMap& SimMission::fruitMap() const { return impl_->core.fruitMap(); }
-void SimMission::setServiceCallLogger(services::ServiceCallLogger* logger) { impl_->core.setServiceCallLogger(logger); }
-MissionCore& SimMission::core() { return impl_->core; }
+bt::Tree& SimMission::tree() {
+  return impl_->core.tree();
+}
+sim::Simulator& SimMission::simulator() {
+  return impl_->side.simulator();
+}
+const services::FruitMap& SimMission::fruitMap() const {
+  return impl_->core.fruitMap();
+}
+void SimMission::setServiceCallLogger(services::ServiceCallLogger* logger) {
+  impl_->core.setServiceCallLogger(logger);
+}
+MissionCore& SimMission::core() {
+  return impl_->core;
+}
 
 bt::NodeStatus SimMission::step() {
   Impl& m = *impl_;
@@ -95,8 +105,7 @@ MissionReport SimMission::run() {
       options_.on_telemetry(tm);
       next_telemetry += options_.telemetry_period_s;
     }
-    if (options_.realtime)
-      std::this_thread::sleep_until(wall0 + std::chrono::nanoseconds(m.clock->now()));
+    if (options_.realtime) std::this_thread::sleep_until(wall0 + std::chrono::nanoseconds(m.clock->now()));
     if (s == bt::NodeStatus::SUCCESS || s == bt::NodeStatus::FAILURE) {
       outcome = std::string(bt::toString(s));
       break;

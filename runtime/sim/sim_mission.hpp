@@ -13,14 +13,14 @@
 #include <Eigen/Core>
 
 #include "bt_core/tree.hpp"
+#include "runtime/mission_config.hpp"
+#include "runtime/mission_report.hpp"
 #include "services/attitude_command.hpp"
 #include "services/battery_state.hpp"
 #include "services/fruit_map.hpp"
 #include "services/geometry.hpp"
 #include "services/localization.hpp"
 #include "services/service_call_logger.hpp"
-#include "runtime/mission_config.hpp"
-#include "runtime/mission_report.hpp"
 
 namespace dronebee::sim {
 class Simulator;

@@ -19,7 +19,8 @@ LinkFaults linkFaultsAt(const MissionConfig& c, double now_s) {
   LinkFaults f;
   f.drop_poses = c.pose_outage_at_s >= 0 && now_s >= c.pose_outage_at_s && now_s < c.pose_outage_at_s + c.pose_outage_s;
   if (c.pose_bias_at_s >= 0 && now_s >= c.pose_bias_at_s) f.pose_bias_x = c.pose_bias_x;
-  f.drop_frames = c.rgbd_outage_at_s >= 0 && now_s >= c.rgbd_outage_at_s && now_s < c.rgbd_outage_at_s + c.rgbd_outage_s;
+  f.drop_frames =
+      c.rgbd_outage_at_s >= 0 && now_s >= c.rgbd_outage_at_s && now_s < c.rgbd_outage_at_s + c.rgbd_outage_s;
   return f;
 }
 

@@ -21,5 +21,4 @@ struct LinkFaults {
 };
 LinkFaults linkFaultsAt(const MissionConfig& c, double now_s);
 
-
 }  // namespace dronebee::runtime

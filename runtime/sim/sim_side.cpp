@@ -20,7 +20,9 @@ void SimSide::apply(const ControlOutput& c) {
   simulator_->setArmed(c.armed);
 }
 
-void SimSide::setGripperTarget(double stroke) { simulator_->setGripperTarget(stroke); }
+void SimSide::setGripperTarget(double stroke) {
+  simulator_->setGripperTarget(stroke);
+}
 
 void SimSide::step(bt::Nanoseconds period) {
   simulator_->step(period);
@@ -45,7 +47,9 @@ SensorBatch SimSide::takeSensors() {
   return b;
 }
 
-services::BatteryState SimSide::battery() const { return simulator_->battery(); }
+services::BatteryState SimSide::battery() const {
+  return simulator_->battery();
+}
 
 PeriodTruth SimSide::truth() const {
   PeriodTruth t;

@@ -10,10 +10,14 @@ namespace dronebee::runtime {
 
 const char* graspName(services::GraspKind kind) {
   switch (kind) {
-    case services::GraspKind::kFull: return "full";
-    case services::GraspKind::kPartial: return "partial";
-    case services::GraspKind::kTrellis: return "trellis";
-    case services::GraspKind::kNone: return "none";
+    case services::GraspKind::kFull:
+      return "full";
+    case services::GraspKind::kPartial:
+      return "partial";
+    case services::GraspKind::kTrellis:
+      return "trellis";
+    case services::GraspKind::kNone:
+      return "none";
   }
   return "none";
 }

@@ -31,7 +31,9 @@ const char* TelemetryCsv::header() {
          "cmd_pitch_deg,thrust_percent,battery_soc,battery_voltage,leaf";
 }
 
-TelemetryCsv::TelemetryCsv(std::ostream& out) : out_(out) { out_ << header() << "\n"; }
+TelemetryCsv::TelemetryCsv(std::ostream& out) : out_(out) {
+  out_ << header() << "\n";
+}
 
 void TelemetryCsv::write(const MissionTelemetry& s) {
   double roll = 0, pitch = 0;

@@ -65,9 +65,7 @@ TEST_F(FlightLeaves, ArmMotorsHaltedDisarms) {
 
 TEST_F(FlightLeaves, TakeOffClimbsToTheAltitudeAndSucceedsWhenFlying) {
   EXPECT_CALL(flight, takeOff(1.5)).WillOnce(Return(FlightCommandResult::ok()));
-  EXPECT_CALL(flight, phase())
-      .WillOnce(Return(FlightPhase::kTakingOff))
-      .WillOnce(Return(FlightPhase::kFlying));
+  EXPECT_CALL(flight, phase()).WillOnce(Return(FlightPhase::kTakingOff)).WillOnce(Return(FlightPhase::kFlying));
   build("<TakeOff altitude=\"1.5\"/>");
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
   EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
@@ -209,9 +207,7 @@ TEST_F(FlightLeaves, LandHaltedKeepsDescending) {
 // ---- Disarm ---------------------------------------------------------------------------------
 
 TEST_F(FlightLeaves, DisarmStopsTheMotorsOnTheGround) {
-  EXPECT_CALL(flight, phase())
-      .WillOnce(Return(FlightPhase::kIdle))
-      .WillOnce(Return(FlightPhase::kDisarmed));
+  EXPECT_CALL(flight, phase()).WillOnce(Return(FlightPhase::kIdle)).WillOnce(Return(FlightPhase::kDisarmed));
   EXPECT_CALL(flight, disarm()).WillOnce(Return(FlightCommandResult::ok()));
   build("<Disarm/>");
   EXPECT_EQ(tick(), NodeStatus::SUCCESS);

@@ -11,7 +11,9 @@ using ::testing::DoubleNear;
 using ::testing::Field;
 using ::testing::HasSubstr;
 
-MATCHER_P2(Near3, expected, tol, "") { return (arg - expected).cwiseAbs().maxCoeff() <= tol; }
+MATCHER_P2(Near3, expected, tol, "") {
+  return (arg - expected).cwiseAbs().maxCoeff() <= tol;
+}
 
 class FlyToLeaves : public LeafTest {};
 
@@ -66,8 +68,9 @@ TEST_F(FlyToLeaves, RetreatKeepsPullingWhileTheVehicleMovesBack) {
 }
 
 TEST_F(FlyToLeaves, RetreatArrivesOnPositionAloneAtAnySpeed) {
-  EXPECT_CALL(flight, setpointReached(::testing::AllOf(Field(&services::SetpointTolerance::position, 0.18),
-                                                       Field(&services::SetpointTolerance::velocity, ::testing::Gt(10.0)))))
+  EXPECT_CALL(flight,
+              setpointReached(::testing::AllOf(Field(&services::SetpointTolerance::position, 0.18),
+                                               Field(&services::SetpointTolerance::velocity, ::testing::Gt(10.0)))))
       .WillOnce(Return(true));
   build("<Retreat distance=\"0.25\" tolerance=\"0.18\"/>");
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
@@ -81,7 +84,8 @@ TEST_F(FlyToLeaves, AFlightWaitsForLocalizationToComeBackInsteadOfFailing) {
       .WillOnce(Return(estimateAt({0.5, 0.0, 1.0}, 0.0, services::LocalizationHealth::kStale)))
       .WillRepeatedly(Return(estimateAt({0.5, 0.0, 1.0})));
   EXPECT_CALL(flight, holdPosition()).Times(1);
-  EXPECT_CALL(flight, goTo(Near3(Eigen::Vector3d(-0.5, -1.0, 1.0), 1e-12), _)).WillOnce(Return(FlightCommandResult::ok()));
+  EXPECT_CALL(flight, goTo(Near3(Eigen::Vector3d(-0.5, -1.0, 1.0), 1e-12), _))
+      .WillOnce(Return(FlightCommandResult::ok()));
   build("<Deliver/>");
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
   EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);  // still stale: no go-to yet
@@ -110,8 +114,7 @@ TEST_F(FlyToLeaves, DeliverFliesToTheSpotKeepingTheHeading) {
   ON_CALL(localization, estimate()).WillByDefault(Return(estimateAt({0.5, 0.0, 1.0}, 0.3)));
   EXPECT_CALL(flight, goTo(Near3(Eigen::Vector3d(-0.5, -1.0, 1.0), 1e-12), DoubleNear(0.3, 1e-9)))
       .WillOnce(Return(FlightCommandResult::ok()));
-  EXPECT_CALL(flight, setpointReached(Field(&services::SetpointTolerance::position, 0.10)))
-      .WillOnce(Return(true));
+  EXPECT_CALL(flight, setpointReached(Field(&services::SetpointTolerance::position, 0.10))).WillOnce(Return(true));
   build("<Deliver/>");
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
   EXPECT_EQ(tickAfter(0.02), NodeStatus::SUCCESS);
@@ -141,7 +144,8 @@ TEST_F(FlyToLeaves, DeliverWithARadiusStopsAtTheNearEdgeOfTheBasket) {
 
 TEST_F(FlyToLeaves, DeliverWithARadiusFliesNowhereWhenAlreadyOverTheBasket) {
   ON_CALL(localization, estimate()).WillByDefault(Return(estimateAt({-0.45, -1.0, 1.2})));
-  EXPECT_CALL(flight, goTo(Near3(Eigen::Vector3d(-0.45, -1.0, 1.0), 1e-12), _)).WillOnce(Return(FlightCommandResult::ok()));
+  EXPECT_CALL(flight, goTo(Near3(Eigen::Vector3d(-0.45, -1.0, 1.0), 1e-12), _))
+      .WillOnce(Return(FlightCommandResult::ok()));
   build("<Deliver radius=\"0.2\"/>");
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
 }

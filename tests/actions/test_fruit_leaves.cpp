@@ -39,9 +39,9 @@ TEST_F(FruitLeaves, DetectFruitMapsForTheObserveTimeThenCountsTheApplesNotHarves
       .WillOnce(Return(framesSoFar(2)))  // at 1.0 s: too few frames yet
       .WillRepeatedly(Return(framesSoFar(6)));
   EXPECT_CALL(fruit_map, instances(false))
-      .WillOnce(Return(std::vector<services::FruitInstance>{
-          fruit(1, FruitState::kSeen), fruit(2, FruitState::kDelivered), fruit(3, FruitState::kTargeted),
-          fruit(4, FruitState::kFailed)}));
+      .WillOnce(
+          Return(std::vector<services::FruitInstance>{fruit(1, FruitState::kSeen), fruit(2, FruitState::kDelivered),
+                                                      fruit(3, FruitState::kTargeted), fruit(4, FruitState::kFailed)}));
   build("<DetectFruit min_confidence=\"0.7\" count=\"{apples_left}\"/>");
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
   EXPECT_EQ(tickAfter(0.5), NodeStatus::RUNNING);  // observing
@@ -83,9 +83,9 @@ TEST_F(FruitLeaves, SelectTargetQueriesFromTheVehiclePoseMarksTheAppleTargetedAn
   ON_CALL(localization, estimate()).WillByDefault(Return(estimateAt({1.0, 0.0, 1.0}, 0.0)));
   const Eigen::Vector3d camera = Eigen::Vector3d(1.0, 0.0, 1.0) + services::VehicleGeometry{}.camera_body;
   EXPECT_CALL(fruit_map, selectTarget(AllOf(Field(&services::TargetQuery::policy, "lowest_first"),
-                                           Field(&services::TargetQuery::viewpoint, camera),
-                                           Field(&services::TargetQuery::vehicle, Eigen::Vector3d(1.0, 0.0, 1.0)),
-                                           Field(&services::TargetQuery::max_range, DoubleNear(2.0, 1e-12)))))
+                                            Field(&services::TargetQuery::viewpoint, camera),
+                                            Field(&services::TargetQuery::vehicle, Eigen::Vector3d(1.0, 0.0, 1.0)),
+                                            Field(&services::TargetQuery::max_range, DoubleNear(2.0, 1e-12)))))
       .WillOnce(Return(std::optional<int>(7)));
   EXPECT_CALL(fruit_map, markState(7, FruitState::kTargeted)).WillOnce(Return(true));
   build("<SelectTarget policy=\"lowest_first\" max_range=\"2.0\" target=\"{target}\"/>");

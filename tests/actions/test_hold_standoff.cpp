@@ -157,7 +157,9 @@ TEST_F(HoldStandoffTest, FollowsAFreshInstanceWhenItsOwnIsGoneFromTheMap) {
   EXPECT_CALL(perception, target())
       .WillOnce(Return(appleAt({1.2, 0.0, 1.0}, 0)))
       .WillOnce(Return(services::TargetEstimate{}))  // merged away
-      .WillRepeatedly(::testing::Invoke([&] { return appleAt({1.2, 0.02, 1.0}, clock->now()); }));
+      .WillRepeatedly(::testing::Invoke([&] {
+        return appleAt({1.2, 0.02, 1.0}, clock->now());
+      }));
   services::FruitInstance seven;
   seven.id = 7;
   seven.position = Eigen::Vector3d(1.2, 0.02, 1.0);

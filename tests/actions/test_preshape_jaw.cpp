@@ -118,7 +118,8 @@ TEST_F(PreshapeJawTest, TimesOutAndHaltStopsTheJawWhereItIs) {
   build("<PreshapeJaw target=\"7\" timeout=\"1\"/>");
   EXPECT_EQ(tick(), NodeStatus::RUNNING);
   EXPECT_CALL(gripper, setStroke(0.012)).Times(2);  // frozen at the timeout, then at the halt
-  EXPECT_CALL(gripper, setStroke(DoubleNear(geometry.strokeForJawRadius(0.07), 1e-12))).Times(1);  // ticked again: restarts
+  EXPECT_CALL(gripper, setStroke(DoubleNear(geometry.strokeForJawRadius(0.07), 1e-12)))
+      .Times(1);  // ticked again: restarts
   EXPECT_EQ(tickAfter(1.0), NodeStatus::FAILURE);
   EXPECT_THAT(failureReason("PreshapeJaw"), HasSubstr("timed out"));
   EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);

@@ -27,10 +27,30 @@ TEST_F(Registration, RegistersEveryHarvestingLeafWithTheServicesItNeeds) {
     EXPECT_NE(s.services, 0u) << s.id;
     EXPECT_NE(f.manifest(s.id), nullptr) << s.id;
   }
-  for (const char* id : {"ArmMotors", "TakeOff", "Hover", "DetectFruit", "SelectTarget", "OpenGripper", "PreshapeJaw",
-                         "VisualServo", "Grasp", "Retreat", "Deliver", "Release", "ReturnToHover", "Land",
-                         "Disarm", "MarkTarget", "HoldStandoff", "IsHoverStable", "HasTarget", "TargetReached", "IsGrasped",
-                         "BatteryAbove", "KillSwitchReleased", "LocalizationHealthy"})
+  for (const char* id : {"ArmMotors",
+                         "TakeOff",
+                         "Hover",
+                         "DetectFruit",
+                         "SelectTarget",
+                         "OpenGripper",
+                         "PreshapeJaw",
+                         "VisualServo",
+                         "Grasp",
+                         "Retreat",
+                         "Deliver",
+                         "Release",
+                         "ReturnToHover",
+                         "Land",
+                         "Disarm",
+                         "MarkTarget",
+                         "HoldStandoff",
+                         "IsHoverStable",
+                         "HasTarget",
+                         "TargetReached",
+                         "IsGrasped",
+                         "BatteryAbove",
+                         "KillSwitchReleased",
+                         "LocalizationHealthy"})
     EXPECT_TRUE(ids.count(id)) << id;
   EXPECT_EQ(ids.size(), 24u);
 }
@@ -159,8 +179,7 @@ TEST_F(Registration, RegisteredModelsAgreeWithTreesHarvestNodesXml) {
   for (const auto& [id, m] : declared)
     EXPECT_TRUE(registered.count(id)) << id << " is declared but has no implementation";
   if (::testing::Test::HasFailure())
-    std::cout << "the registered models, to paste into trees/harvest_nodes.xml:\n"
-              << bt::writeTreeNodesModel(f, false);
+    std::cout << "the registered models, to paste into trees/harvest_nodes.xml:\n" << bt::writeTreeNodesModel(f, false);
 }
 
 // ---- service-call logging -------------------------------------------------------------------

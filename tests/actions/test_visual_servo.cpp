@@ -160,7 +160,8 @@ TEST_F(VisualServoTest, TheServoTakesOverOnlyOnceTheVehicleIsSlow) {
   EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
   ::testing::Mock::VerifyAndClearExpectations(&flight);
   e.state.velocity = Eigen::Vector3d(0.1, 0, 0);
-  EXPECT_CALL(flight, setSetpoint(_)).WillOnce(::testing::DoAll(::testing::SaveArg<0>(&last), Return(FlightCommandResult::ok())));
+  EXPECT_CALL(flight, setSetpoint(_))
+      .WillOnce(::testing::DoAll(::testing::SaveArg<0>(&last), Return(FlightCommandResult::ok())));
   EXPECT_EQ(tickAfter(0.02), NodeStatus::RUNNING);
   EXPECT_EQ(last.x.mode, AxisMode::kVelocity);
 }

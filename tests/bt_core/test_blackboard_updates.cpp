@@ -121,14 +121,16 @@ TEST_F(BtTest, UnsetBlackboardRemovesTheEntrySoItMustBeCreatedAgain) {
   auto tree = build(R"(<Sequence><Script code="x := 1"/><UnsetBlackboard key="x"/></Sequence>)");
   EXPECT_EQ(tick(tree), S::SUCCESS);
   EXPECT_FALSE(tree.rootBlackboard()->get<int>("x").has_value());
-  auto assign = build(R"(<Sequence><Script code="x := 1"/><UnsetBlackboard key="x"/><Script code="x = 2"/></Sequence>)");
+  auto assign =
+      build(R"(<Sequence><Script code="x := 1"/><UnsetBlackboard key="x"/><Script code="x = 2"/></Sequence>)");
   try {
     tick(assign);
     FAIL() << "x = 2 assigned a removed entry";
   } catch (const NodeError& e) {
     EXPECT_NE(e.message().find("does not exist"), std::string::npos) << e.what();
   }
-  auto create = build(R"(<Sequence><Script code="x := 1"/><UnsetBlackboard key="x"/><Script code="x := 2"/></Sequence>)");
+  auto create =
+      build(R"(<Sequence><Script code="x := 1"/><UnsetBlackboard key="x"/><Script code="x := 2"/></Sequence>)");
   EXPECT_EQ(tick(create), S::SUCCESS);
   EXPECT_EQ(create.rootBlackboard()->get<int>("x"), 2);
   auto missing = build(R"(<UnsetBlackboard key="never_there"/>)");

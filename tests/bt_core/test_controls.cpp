@@ -50,7 +50,8 @@ TEST_F(BtTest, SequenceWithMemoryResumesAtTheFailedChild) {
 }
 
 TEST_F(BtTest, ReactiveSequenceRechecksConditionsEveryTick) {
-  auto tree = build(R"(<ReactiveSequence><Flag name="guard" value="true"/><Async name="act" ticks="3"/></ReactiveSequence>)");
+  auto tree =
+      build(R"(<ReactiveSequence><Flag name="guard" value="true"/><Async name="act" ticks="3"/></ReactiveSequence>)");
   EXPECT_EQ(tick(tree), S::RUNNING);
   EXPECT_EQ(tick(tree), S::RUNNING);
   EXPECT_EQ(tick(tree), S::RUNNING);
@@ -60,7 +61,8 @@ TEST_F(BtTest, ReactiveSequenceRechecksConditionsEveryTick) {
 }
 
 TEST_F(BtTest, ReactiveSequenceHaltsRunningActionWhenGuardFails) {
-  auto tree = build(R"(<ReactiveSequence><Flag name="guard" value="{ok}"/><Async name="act" ticks="5"/></ReactiveSequence>)");
+  auto tree =
+      build(R"(<ReactiveSequence><Flag name="guard" value="{ok}"/><Async name="act" ticks="5"/></ReactiveSequence>)");
   tree.rootBlackboard()->set("ok", true);
   EXPECT_EQ(tick(tree), S::RUNNING);
   tree.rootBlackboard()->set("ok", false);
@@ -90,7 +92,8 @@ TEST_F(BtTest, FallbackResumesRunningChild) {
 }
 
 TEST_F(BtTest, ReactiveFallbackHaltsRunningChildWhenEarlierOneSucceeds) {
-  auto tree = build(R"(<ReactiveFallback><Flag name="done" value="{done}"/><Async name="work" ticks="9"/></ReactiveFallback>)");
+  auto tree =
+      build(R"(<ReactiveFallback><Flag name="done" value="{done}"/><Async name="work" ticks="9"/></ReactiveFallback>)");
   tree.rootBlackboard()->set("done", false);
   EXPECT_EQ(tick(tree), S::RUNNING);
   tree.rootBlackboard()->set("done", true);
@@ -150,7 +153,8 @@ TEST_F(BtTest, ParallelAllWaitsForEveryChildAndCountsFailures) {
 }
 
 TEST_F(BtTest, IfThenElseTakesTheRightBranch) {
-  auto tree = build(R"(<IfThenElse><Flag name="c" value="{c}"/><Probe name="then"/><Probe name="else" result="FAILURE"/></IfThenElse>)");
+  auto tree = build(
+      R"(<IfThenElse><Flag name="c" value="{c}"/><Probe name="then"/><Probe name="else" result="FAILURE"/></IfThenElse>)");
   tree.rootBlackboard()->set("c", true);
   EXPECT_EQ(tick(tree), S::SUCCESS);
   tree.rootBlackboard()->set("c", false);
@@ -174,7 +178,8 @@ TEST_F(BtTest, IfThenElseDoesNotRecheckConditionWhileBranchRuns) {
 }
 
 TEST_F(BtTest, WhileDoElseHaltsTheRunningBranchWhenTheConditionChanges) {
-  auto tree = build(R"(<WhileDoElse><Flag name="c" value="{c}"/><Async name="do" ticks="9"/><Async name="else" ticks="9"/></WhileDoElse>)");
+  auto tree = build(
+      R"(<WhileDoElse><Flag name="c" value="{c}"/><Async name="do" ticks="9"/><Async name="else" ticks="9"/></WhileDoElse>)");
   tree.rootBlackboard()->set("c", true);
   EXPECT_EQ(tick(tree), S::RUNNING);
   tree.rootBlackboard()->set("c", false);
@@ -282,7 +287,8 @@ TEST_F(BtTest, AsyncSequenceDoesNotYieldAfterAChildThatWasRunning) {
 }
 
 TEST_F(BtTest, AsyncSequenceFailsAndRestartsLikeSequence) {
-  auto tree = build(R"(<AsyncSequence><Probe name="a"/><Probe name="b" result="FAILURE"/><Probe name="c"/></AsyncSequence>)");
+  auto tree =
+      build(R"(<AsyncSequence><Probe name="a"/><Probe name="b" result="FAILURE"/><Probe name="c"/></AsyncSequence>)");
   EXPECT_EQ(tree.tickExactlyOnce(), S::RUNNING);
   EXPECT_EQ(tree.tickExactlyOnce(), S::FAILURE);
   EXPECT_EQ(tree.tickExactlyOnce(), S::RUNNING);  // from a again
@@ -299,7 +305,8 @@ TEST_F(BtTest, AsyncFallbackYieldsAfterEachChildThatFailedInTheTickItStarted) {
   EXPECT_EQ(ticks("a"), 1);
   EXPECT_EQ(ticks("b"), 1);
   EXPECT_EQ(ticks("c"), 1);
-  auto once = build(R"(<AsyncFallback><Probe name="x" result="FAILURE"/><Probe name="y" result="FAILURE"/></AsyncFallback>)");
+  auto once =
+      build(R"(<AsyncFallback><Probe name="x" result="FAILURE"/><Probe name="y" result="FAILURE"/></AsyncFallback>)");
   EXPECT_EQ(tick(once), S::FAILURE);  // woken up at once; FAILURE after the last child
   EXPECT_EQ(ticks("x") + ticks("y"), 2);
 }
@@ -393,7 +400,8 @@ TEST_F(BtTest, TryCatchOfSkippedTryChildrenIsSkippedAndNeedsTwoChildren) {
 }
 
 TEST_F(BtTest, HaltTreeHaltsEveryRunningNode) {
-  auto tree = build(R"(<Parallel success_count="-1"><Async name="a" ticks="9"/><Async name="b" ticks="9"/></Parallel>)");
+  auto tree =
+      build(R"(<Parallel success_count="-1"><Async name="a" ticks="9"/><Async name="b" ticks="9"/></Parallel>)");
   tick(tree);
   tree.haltTree();
   EXPECT_EQ(halts("a"), 1);

@@ -1,6 +1,6 @@
 // Conformance: decorators, including the clock-driven ones (no timer threads, no sleeps).
-#include "tests/bt_core/bt_fixture.hpp"
 #include "bt_core/decorators/loop_node.hpp"
+#include "tests/bt_core/bt_fixture.hpp"
 
 namespace dronebee::bt::testing {
 namespace {
@@ -53,7 +53,8 @@ TEST_F(BtTest, RepeatForeverRunsOneCyclePerTickInsteadOfHanging) {
 }
 
 TEST_F(BtTest, RetryUntilSuccessfulGivesUpAfterNumAttempts) {
-  auto tree = build(R"(<RetryUntilSuccessful num_attempts="3"><Probe name="p" result="FAILURE"/></RetryUntilSuccessful>)");
+  auto tree =
+      build(R"(<RetryUntilSuccessful num_attempts="3"><Probe name="p" result="FAILURE"/></RetryUntilSuccessful>)");
   EXPECT_EQ(tick(tree), S::FAILURE);
   EXPECT_EQ(ticks("p"), 3);
 }
@@ -149,7 +150,8 @@ TEST_F(BtTest, LoopIntPopsOneValuePerIterationFromALiteralQueue) {
 }
 
 TEST_F(BtTest, LoopStringConsumesASharedQueueFromTheBlackboard) {
-  auto tree = build(R"(<LoopString queue="{names}" value="{name}" if_empty="FAILURE"><Script code="last := name"/></LoopString>)");
+  auto tree = build(
+      R"(<LoopString queue="{names}" value="{name}" if_empty="FAILURE"><Script code="last := name"/></LoopString>)");
   auto q = std::make_shared<std::deque<std::string>>(std::deque<std::string>{"apple", "pear"});
   tree.rootBlackboard()->set<SharedQueue<std::string>>("names", q);
   EXPECT_EQ(tick(tree), S::RUNNING);

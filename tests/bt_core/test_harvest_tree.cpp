@@ -20,7 +20,8 @@ Outcome fly(const std::string& mocks) {
   auto clock = std::make_shared<SimClock>();
   BehaviorTreeFactory factory;
   factory.setClock(clock);
-  factory.setMocks(std::make_shared<MockSet>(MockSet::fromFile(std::string(DRONEBEE_SOURCE_DIR) + "/trees/mocks/" + mocks)));
+  factory.setMocks(
+      std::make_shared<MockSet>(MockSet::fromFile(std::string(DRONEBEE_SOURCE_DIR) + "/trees/mocks/" + mocks)));
   factory.registerBehaviorTreeFromFile(std::string(DRONEBEE_SOURCE_DIR) + "/trees/harvest.xml");
   Tree tree = factory.createMainTree();
   TransitionRecorder rec;

@@ -1,7 +1,7 @@
 // Conformance: built-in leaves, pre/post conditions and the scripting language.
-#include "tests/bt_core/bt_fixture.hpp"
 #include "bt_core/script/script.hpp"
 #include "bt_core/script/syntax_error.hpp"
+#include "tests/bt_core/bt_fixture.hpp"
 
 namespace dronebee::bt::testing {
 namespace {
@@ -16,7 +16,8 @@ TEST_F(BtTest, AlwaysSuccessAndAlwaysFailure) {
 }
 
 TEST_F(BtTest, ScriptEvaluatesArithmeticWithPrecedenceAndTypes) {
-  auto tree = build(R"(<Script code="a := 2 + 3 * 4; b := (2 + 3) * 4; c := 7 / 2; d := 8 / 2; e := -a + 1.5; f := 0x10 | 1"/>)");
+  auto tree = build(
+      R"(<Script code="a := 2 + 3 * 4; b := (2 + 3) * 4; c := 7 / 2; d := 8 / 2; e := -a + 1.5; f := 0x10 | 1"/>)");
   EXPECT_EQ(tick(tree), S::SUCCESS);
   auto bb = tree.rootBlackboard();
   EXPECT_EQ(bb->get<int>("a"), 14);
@@ -28,7 +29,8 @@ TEST_F(BtTest, ScriptEvaluatesArithmeticWithPrecedenceAndTypes) {
 }
 
 TEST_F(BtTest, ScriptStringsComparisonsLogicAndTernary) {
-  auto tree = build(R"(<Script code="s := 'apple' .. '_' .. 3; big := 5 > 3 && !(2 == 3); t := big ? 'yes' : 'no'; cmp := 'a' < 'b'"/>)");
+  auto tree = build(
+      R"(<Script code="s := 'apple' .. '_' .. 3; big := 5 > 3 && !(2 == 3); t := big ? 'yes' : 'no'; cmp := 'a' < 'b'"/>)");
   tick(tree);
   auto bb = tree.rootBlackboard();
   EXPECT_EQ(bb->get<std::string>("s"), "apple_3");
@@ -43,7 +45,8 @@ TEST_F(BtTest, ScriptLogicShortCircuitsSoAMissingVariableIsNotRead) {
 }
 
 TEST_F(BtTest, ScriptCompoundAssignment) {
-  auto tree = build(R"(<Sequence><Script code="n := 10; n += 5; n -= 3; n *= 2; n /= 4; s := 'ab'; s += 'cd'"/></Sequence>)");
+  auto tree =
+      build(R"(<Sequence><Script code="n := 10; n += 5; n -= 3; n *= 2; n /= 4; s := 'ab'; s += 'cd'"/></Sequence>)");
   tick(tree);
   EXPECT_EQ(tree.rootBlackboard()->get<int>("n"), 6);
   EXPECT_EQ(tree.rootBlackboard()->get<std::string>("s"), "abcd");
@@ -51,7 +54,8 @@ TEST_F(BtTest, ScriptCompoundAssignment) {
 
 TEST_F(BtTest, ScriptUsesRegisteredEnums) {
   factory.registerScriptingEnum("HOVERING", 3);
-  auto tree = build(R"(<Sequence><Script code="phase := HOVERING"/><ScriptCondition code="phase == HOVERING"/></Sequence>)");
+  auto tree =
+      build(R"(<Sequence><Script code="phase := HOVERING"/><ScriptCondition code="phase == HOVERING"/></Sequence>)");
   EXPECT_EQ(tick(tree), S::SUCCESS);
   EXPECT_EQ(tree.rootBlackboard()->get<int>("phase"), 3);
 }
@@ -197,7 +201,8 @@ TEST_F(BtTest, SkipIfSkipsTheNodeWhichStaysIdle) {
 }
 
 TEST_F(BtTest, SuccessIfAndFailureIfDecideWithoutTicking) {
-  auto tree = build(R"(<Sequence><Probe name="a" result="FAILURE" _successIf="true"/><Probe name="b" _failureIf="1 == 1"/></Sequence>)");
+  auto tree = build(
+      R"(<Sequence><Probe name="a" result="FAILURE" _successIf="true"/><Probe name="b" _failureIf="1 == 1"/></Sequence>)");
   EXPECT_EQ(tick(tree), S::FAILURE);
   EXPECT_EQ(ticks("a"), 0);
   EXPECT_EQ(ticks("b"), 0);

@@ -73,11 +73,14 @@ TEST_F(BtTest, JsonlTraceHasOneLinePerTransition) {
   tick(tree, 1500);
   EXPECT_EQ(trace.linesWritten(), 4u);
   const std::string first = out.str().substr(0, out.str().find('\n'));
-  EXPECT_EQ(first, R"({"t":1.500000000,"t_ns":1500000000,"tick":1,"uid":1,"path":"Main/Sequence","id":"Sequence","prev":"IDLE","status":"RUNNING"})");
+  EXPECT_EQ(
+      first,
+      R"({"t":1.500000000,"t_ns":1500000000,"tick":1,"uid":1,"path":"Main/Sequence","id":"Sequence","prev":"IDLE","status":"RUNNING"})");
 }
 
 TEST_F(BtTest, MocksSubstituteByIdWithStatusSequence) {
-  auto mocks = std::make_shared<MockSet>(MockSet::fromJson(R"({"mocks":[{"id":"Probe","sequence":["FAILURE","SUCCESS"]}]})"));
+  auto mocks =
+      std::make_shared<MockSet>(MockSet::fromJson(R"({"mocks":[{"id":"Probe","sequence":["FAILURE","SUCCESS"]}]})"));
   factory.setMocks(mocks);
   auto tree = build(R"(<Probe name="p"/>)");
   EXPECT_EQ(tick(tree), S::FAILURE);
@@ -104,7 +107,8 @@ TEST_F(BtTest, MocksRunForTicksOrClockTimeThenWriteOutputsAndRunScripts) {
 TEST_F(BtTest, MockOutputsAreConvertedToThePortTypes) {
   factory.registerSimpleAction("Detect", [](TreeNode&) { return S::FAILURE; },
                                {OutputPort<int>("count", "apples seen")});
-  factory.setMocks(std::make_shared<MockSet>(MockSet::fromJson(R"({"mocks":[{"id":"Detect","outputs":{"count":3}}]})")));
+  factory.setMocks(
+      std::make_shared<MockSet>(MockSet::fromJson(R"({"mocks":[{"id":"Detect","outputs":{"count":3}}]})")));
   auto tree = build(R"(<Detect count="{n}"/>)");
   EXPECT_EQ(tick(tree), S::SUCCESS);
   EXPECT_EQ(tree.rootBlackboard()->get<int>("n"), 3);
@@ -112,7 +116,7 @@ TEST_F(BtTest, MockOutputsAreConvertedToThePortTypes) {
 
 TEST_F(BtTest, MalformedMockFilesAreReportedClearly) {
   EXPECT_THROW(MockSet::fromJson("{"), BuildError);
-  EXPECT_THROW(MockSet::fromJson(R"({"mocks":[{"status":"SUCCESS"}]})"), BuildError);   // no id/path
+  EXPECT_THROW(MockSet::fromJson(R"({"mocks":[{"status":"SUCCESS"}]})"), BuildError);  // no id/path
   EXPECT_THROW(MockSet::fromJson(R"({"mocks":[{"id":"X","status":"MAYBE"}]})"), BuildError);
   EXPECT_THROW(MockSet::fromJson(R"({"mocks":[{"id":"X","speed":3}]})"), BuildError);
   try {
@@ -154,10 +158,8 @@ NodeManifest hoverManifest() {
   m.id = "Hover";
   m.kind = NodeKind::Action;
   m.description = "hold position & altitude";
-  m.ports = {InputPort<double>("altitude", 1.5, "hover altitude [m]"),
-             InputPort<unsigned>("msec", "how long [ms]"),
-             OutputPort<std::vector<double>>("path", "the waypoints flown"),
-             BidirectionalPort("memo", "anything"),
+  m.ports = {InputPort<double>("altitude", 1.5, "hover altitude [m]"), InputPort<unsigned>("msec", "how long [ms]"),
+             OutputPort<std::vector<double>>("path", "the waypoints flown"), BidirectionalPort("memo", "anything"),
              OptionalInputPort<AnyValue>("entry", "an entry to watch")};
   return m;
 }
@@ -266,7 +268,8 @@ TEST_F(BtTest, SameTreeAndClockGiveTheSameTrace) {
     }
     std::vector<std::string> out;
     for (const auto& t : rec.transitions())
-      out.push_back(std::to_string(t.stamp - rec.transitions().front().stamp) + t.path + std::string(toString(t.current)));
+      out.push_back(std::to_string(t.stamp - rec.transitions().front().stamp) + t.path +
+                    std::string(toString(t.current)));
     return out;
   };
   const auto first = run();

@@ -12,10 +12,13 @@ class TypedNode final : public SyncActionNode {
  public:
   using SyncActionNode::SyncActionNode;
   static PortsList providedPorts() {
-    return {InputPort<int>("count", 1, "an int"), InputPort<double>("speed", 0.5, "a double [m/s]"),
+    return {InputPort<int>("count", 1, "an int"),
+            InputPort<double>("speed", 0.5, "a double [m/s]"),
             InputPort<std::vector<double>>("point", "0;0;0", "x;y;z [m]"),
-            InputPort<Mode>("mode", "Position", "an enum"), InputPort<bool>("flag", false, "a bool"),
-            OutputPort<int>("doubled", "2 * count"), OutputPort<std::string>("summary", "text")};
+            InputPort<Mode>("mode", "Position", "an enum"),
+            InputPort<bool>("flag", false, "a bool"),
+            OutputPort<int>("doubled", "2 * count"),
+            OutputPort<std::string>("summary", "text")};
   }
 
  protected:

@@ -11,8 +11,9 @@ namespace {
 using S = NodeStatus;
 
 TEST_F(BtTest, SubTreeRemapsAPortOntoAParentKey) {
-  auto tree = build(R"(<Sequence><Script code="goal := 3"/><SubTree ID="Child" target="{goal}" out="{result}"/></Sequence>)",
-                    R"(<BehaviorTree ID="Child"><Script code="out := target * 10"/></BehaviorTree>)");
+  auto tree =
+      build(R"(<Sequence><Script code="goal := 3"/><SubTree ID="Child" target="{goal}" out="{result}"/></Sequence>)",
+            R"(<BehaviorTree ID="Child"><Script code="out := target * 10"/></BehaviorTree>)");
   EXPECT_EQ(tick(tree), S::SUCCESS);
   EXPECT_EQ(tree.rootBlackboard()->get<int>("result"), 30);
 }
@@ -40,7 +41,8 @@ TEST_F(BtTest, AtPrefixReachesTheRootBlackboardFromAnyDepth) {
 }
 
 TEST_F(BtTest, SubTreeLiteralPortIsTypedByTheNodesThatUseIt) {
-  auto tree = build(R"(<SubTree ID="Child" n="2"/>)", R"(<BehaviorTree ID="Child"><Async name="a" ticks="{n}"/></BehaviorTree>)");
+  auto tree = build(R"(<SubTree ID="Child" n="2"/>)",
+                    R"(<BehaviorTree ID="Child"><Async name="a" ticks="{n}"/></BehaviorTree>)");
   EXPECT_EQ(tick(tree), S::RUNNING);
   EXPECT_EQ(tick(tree), S::RUNNING);
   EXPECT_EQ(tick(tree), S::SUCCESS);
@@ -53,7 +55,8 @@ TEST_F(BtTest, SubTreeTypeConflictsAcrossTheRemapAreBuildErrors) {
 }
 
 TEST_F(BtTest, SubTreeMissingARequiredRemapIsABuildError) {
-  const std::string model = R"(<TreeNodesModel><SubTree ID="Child"><input_port name="target"/></SubTree></TreeNodesModel>
+  const std::string model =
+      R"(<TreeNodesModel><SubTree ID="Child"><input_port name="target"/></SubTree></TreeNodesModel>
       <BehaviorTree ID="Child"><Script code="x := target"/></BehaviorTree>)";
   try {
     build(R"(<SubTree ID="Child"/>)", model);
@@ -109,7 +112,8 @@ TEST_F(BtTest, IncludePathsAreRelativeToTheIncludingFile) {
 
 TEST_F(BtTest, MalformedXmlNamesTheLine) {
   try {
-    factory.createTreeFromText("<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"M\">\n<Sequence>\n</BehaviorTree>\n</root>");
+    factory.createTreeFromText(
+        "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"M\">\n<Sequence>\n</BehaviorTree>\n</root>");
     FAIL();
   } catch (const BuildError& e) {
     EXPECT_GT(e.line(), 0);
@@ -137,24 +141,36 @@ TEST_F(BtTest, WrongChildCountsAreBuildErrors) {
 }
 
 TEST_F(BtTest, DocumentLevelMistakesAreBuildErrors) {
-  EXPECT_THROW(factory.createTreeFromText(R"(<root BTCPP_format="3"><BehaviorTree ID="M"><Probe/></BehaviorTree></root>)"), BuildError);
-  EXPECT_THROW(factory.createTreeFromText(R"(<root main_tree_to_execute="Nope"><BehaviorTree ID="M"><Probe/></BehaviorTree></root>)"), BuildError);
-  EXPECT_THROW(factory.createTreeFromText(R"(<root><BehaviorTree ID="M"><Probe/><Probe/></BehaviorTree></root>)"), BuildError);
-  EXPECT_THROW(factory.createTreeFromText(R"(<root><BehaviorTree ID="M"><Probe/></BehaviorTree><BehaviorTree ID="M"><Probe/></BehaviorTree></root>)"), BuildError);
+  EXPECT_THROW(
+      factory.createTreeFromText(R"(<root BTCPP_format="3"><BehaviorTree ID="M"><Probe/></BehaviorTree></root>)"),
+      BuildError);
+  EXPECT_THROW(factory.createTreeFromText(
+                   R"(<root main_tree_to_execute="Nope"><BehaviorTree ID="M"><Probe/></BehaviorTree></root>)"),
+               BuildError);
+  EXPECT_THROW(factory.createTreeFromText(R"(<root><BehaviorTree ID="M"><Probe/><Probe/></BehaviorTree></root>)"),
+               BuildError);
+  EXPECT_THROW(
+      factory.createTreeFromText(
+          R"(<root><BehaviorTree ID="M"><Probe/></BehaviorTree><BehaviorTree ID="M"><Probe/></BehaviorTree></root>)"),
+      BuildError);
   EXPECT_THROW(factory.createTreeFromText(R"(<notroot/>)"), BuildError);
   EXPECT_THROW(factory.createTreeFromText(R"(<root><include path="/does/not/exist.xml"/></root>)"), BuildError);
 }
 
 TEST_F(BtTest, DeclaredButUnimplementedNodesNeedAMockOrValidationMode) {
-  const std::string xml = wrap(R"(<Hover altitude="1.0"/>)",
-                               R"(<TreeNodesModel><Action ID="Hover"><input_port name="altitude" type="double"/></Action></TreeNodesModel>)");
+  const std::string xml = wrap(
+      R"(<Hover altitude="1.0"/>)",
+      R"(<TreeNodesModel><Action ID="Hover"><input_port name="altitude" type="double"/></Action></TreeNodesModel>)");
   EXPECT_THROW(factory.createTreeFromText(xml), BuildError);
   factory.allowUnimplementedNodes(true);
   auto tree = factory.createTreeFromText(xml);
   EXPECT_THROW(tree.tickOnce(), NodeError);  // a placeholder never pretends to fly
   // Its declared ports are still checked.
-  EXPECT_THROW(factory.createTreeFromText(wrap(R"(<Hover altitude="high"/>)",
-      R"(<TreeNodesModel><Action ID="Hover"><input_port name="altitude" type="double"/></Action></TreeNodesModel>)")), BuildError);
+  EXPECT_THROW(
+      factory.createTreeFromText(wrap(
+          R"(<Hover altitude="high"/>)",
+          R"(<TreeNodesModel><Action ID="Hover"><input_port name="altitude" type="double"/></Action></TreeNodesModel>)")),
+      BuildError);
 }
 
 }  // namespace

@@ -112,10 +112,10 @@ TEST_F(Conditions, LocalizationHealthyNeedsOkAndASmallSigma) {
 TEST_F(Conditions, LocalizationHealthyRidesOutAShortLossWithinItsGrace) {
   EXPECT_CALL(localization, estimate())
       .WillOnce(Return(estimateAt({0, 0, 1})))
-      .WillOnce(Return(estimateAt({0, 0, 1}, 0.0, LocalizationHealth::kStale)))   // t = 0.5: loss begins
-      .WillOnce(Return(estimateAt({0, 0, 1}, 0.0, LocalizationHealth::kStale)))   // 0.4 s into it
-      .WillOnce(Return(estimateAt({0, 0, 1})))                                    // recovered
-      .WillOnce(Return(estimateAt({0, 0, 1}, 0.0, LocalizationHealth::kStale)))   // a new loss
+      .WillOnce(Return(estimateAt({0, 0, 1}, 0.0, LocalizationHealth::kStale)))      // t = 0.5: loss begins
+      .WillOnce(Return(estimateAt({0, 0, 1}, 0.0, LocalizationHealth::kStale)))      // 0.4 s into it
+      .WillOnce(Return(estimateAt({0, 0, 1})))                                       // recovered
+      .WillOnce(Return(estimateAt({0, 0, 1}, 0.0, LocalizationHealth::kStale)))      // a new loss
       .WillOnce(Return(estimateAt({0, 0, 1}, 0.0, LocalizationHealth::kDiverged)));  // 1.0 s in
   EXPECT_EQ(once("<LocalizationHealthy grace=\"1.0\"/>"), NodeStatus::SUCCESS);
   EXPECT_EQ(tickAfter(0.5), NodeStatus::SUCCESS);

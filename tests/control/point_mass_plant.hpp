@@ -11,10 +11,10 @@
 namespace dronebee::control::testing {
 
 struct PointMassPlant {
-  double mass = 3.4;                 // kg
-  double newtons_per_percent = 0.7;  // N/%
-  double attitude_tau = 0.05;        // s
-  double thrust_tau = 0.03;          // s
+  double mass = 3.4;                                         // kg
+  double newtons_per_percent = 0.7;                          // N/%
+  double attitude_tau = 0.05;                                // s
+  double thrust_tau = 0.03;                                  // s
   Eigen::Vector3d external_force = Eigen::Vector3d::Zero();  // N, world
   double ground_z = 0.0;
 
@@ -26,8 +26,7 @@ struct PointMassPlant {
   bt::Nanoseconds stamp = 0;
 
   Eigen::Quaterniond orientation() const {
-    return Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-           Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+    return Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
            Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX());
   }
 
@@ -37,8 +36,7 @@ struct PointMassPlant {
     rpy += ka * (Eigen::Vector3d(cmd.roll, cmd.pitch, cmd.yaw) - rpy);
     thrust += kt * (cmd.thrust_percent * newtons_per_percent - thrust);
     const Eigen::Vector3d gravity(0.0, 0.0, -9.81);
-    acceleration = orientation() * Eigen::Vector3d(0, 0, thrust / mass) + gravity +
-                   external_force / mass;
+    acceleration = orientation() * Eigen::Vector3d(0, 0, thrust / mass) + gravity + external_force / mass;
     bool on_ground = position.z() <= ground_z + 1e-9 && acceleration.z() <= 0.0;
     if (on_ground) {
       acceleration.setZero();

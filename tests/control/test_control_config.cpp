@@ -36,10 +36,8 @@ TEST(ControlConfig, ErrorsNameFileKeyAndLine) {
     EXPECT_NE(what.find(":2:"), std::string::npos) << what;
     EXPECT_NE(what.find("tmaf.alpha"), std::string::npos) << what;
   }
-  EXPECT_THROW(loadFlightControllerConfig(writeTemp("r.yaml", "limits:\n  max_tilt_deg: 80\n")),
-               std::runtime_error);
-  EXPECT_THROW(loadFlightControllerConfig(writeTemp("l.yaml", "thrust_law: pid\n")),
-               std::runtime_error);
+  EXPECT_THROW(loadFlightControllerConfig(writeTemp("r.yaml", "limits:\n  max_tilt_deg: 80\n")), std::runtime_error);
+  EXPECT_THROW(loadFlightControllerConfig(writeTemp("l.yaml", "thrust_law: pid\n")), std::runtime_error);
   EXPECT_THROW(loadFlightControllerConfig("/nonexistent.yaml"), std::runtime_error);
 }
 

@@ -27,8 +27,8 @@ ExperimentOptions shortOptions(std::vector<std::string> which) {
   return o;
 }
 
-const CaseResult* find(const std::vector<CaseResult>& results, const std::string& experiment,
-                       const std::string& law, const std::string& condition) {
+const CaseResult* find(const std::vector<CaseResult>& results, const std::string& experiment, const std::string& law,
+                       const std::string& condition) {
   for (const CaseResult& r : results) {
     if (r.experiment == experiment && r.law == law && r.condition == condition) return &r;
   }
@@ -85,8 +85,9 @@ TEST(ControlExperiments, PulseCaseNamesItsShapeAndImpulse) {
   // And the vehicle took it: along the first push (+x at 15 s) its velocity gains less than
   // impulse / mass (the controller only pushes back) but a good part of it (the autopilot needs
   // ~0.2 s to tilt against it; TMAF keeps about half, DA-style two thirds).
-  const double mass =
-      sim::Simulator(sim::SimulatorConfig::fromFiles(o.vehicle_yaml, o.world_yaml, o.sensors_yaml), 1).massProperties().mass;
+  const double mass = sim::Simulator(sim::SimulatorConfig::fromFiles(o.vehicle_yaml, o.world_yaml, o.sensors_yaml), 1)
+                          .massProperties()
+                          .mass;
   for (const CaseResult* r : {tmaf, da}) {
     double before = 0, peak = -1e9;
     for (const LoopSample& s : r->trace) {
@@ -120,8 +121,7 @@ TEST(ControlExperiments, OracleBoundGrowsWithReactionTimeAndNeverReachesZero) {
     EXPECT_GT(results[i].metric("peak_moved"), 0.02) << results[i].condition;
     EXPECT_LT(results[i].metric("peak_moved"), 0.15) << results[i].condition;
     if (i % 4 != 0) {
-      EXPECT_GT(results[i].metric("peak_moved"), results[i - 1].metric("peak_moved"))
-          << results[i].condition;
+      EXPECT_GT(results[i].metric("peak_moved"), results[i - 1].metric("peak_moved")) << results[i].condition;
     }
   }
 }

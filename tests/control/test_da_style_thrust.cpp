@@ -14,8 +14,7 @@ TEST(DaStyleThrust, ExactModelGivesHoverThrustAtZeroError) {
   params.newtons_per_percent = 0.7;
   DaStyleThrust da(params);
   da.reset(Eigen::Vector3d(0.0, 0.0, 3.4 * 9.81 / 0.7));
-  const Eigen::Vector3d f = da.update({Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.01,
-                                       false}).force;
+  const Eigen::Vector3d f = da.update({Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.01, false}).force;
   EXPECT_NEAR(f.z(), 3.4 * 9.81 / 0.7, 1e-9);
   EXPECT_NEAR(da.integral().norm(), 0.0, 1e-12);
   EXPECT_STREQ(da.name(), "DA-style");

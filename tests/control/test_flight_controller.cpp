@@ -22,7 +22,9 @@ void controlPeriod(FlightController& controller, PointMassPlant& plant, bt::SimC
   clock.set(plant.stamp);
 }
 
-int periods(double seconds) { return static_cast<int>(std::lround(seconds * 100.0)); }
+int periods(double seconds) {
+  return static_cast<int>(std::lround(seconds * 100.0));
+}
 
 class FlightControllerLoop : public ::testing::Test {
  protected:
@@ -133,9 +135,9 @@ TEST_F(FlightControllerLoop, GoToFliesAStraightLine) {
     if (controller_.setpointReached(tol)) arrived = 0.01 * (k + 1);
   }
   ASSERT_GT(arrived, 0.0);
-  EXPECT_LT(off_line, 0.03);          // no dog-leg: the axes move together
-  EXPECT_LE(speed, 1.5 * 1.05);       // the line's speed limit, tracked
-  EXPECT_LT(arrived, line + 1.0);     // arrives within a second of the line's end
+  EXPECT_LT(off_line, 0.03);       // no dog-leg: the axes move together
+  EXPECT_LE(speed, 1.5 * 1.05);    // the line's speed limit, tracked
+  EXPECT_LT(arrived, line + 1.0);  // arrives within a second of the line's end
 
   // The same move as a step of the position setpoint (trajectory off): each axis saturates on
   // its own and the path bends (x has further to go than y).

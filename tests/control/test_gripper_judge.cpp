@@ -14,7 +14,9 @@ namespace {
 
 using services::GripState;
 
-constexpr bt::Nanoseconds ms(long long t) { return t * 1'000'000; }
+constexpr bt::Nanoseconds ms(long long t) {
+  return t * 1'000'000;
+}
 
 /// Feeds one sample every 20 ms for t in [from, to] ms, stroke(t) in m.
 void feed(GripperJudge& judge, long long from, long long to, const std::function<double(long long)>& stroke) {
@@ -31,7 +33,7 @@ std::function<double(long long)> at(double stroke) {
 }
 
 TEST(GripperJudge, StillFeedbackIsSettledOnlyOnceItSpansTheWindow) {
-  GripperJudge judge;  // settle window 0.15 s: settled needs >= 0.135 s of samples in it
+  GripperJudge judge;            // settle window 0.15 s: settled needs >= 0.135 s of samples in it
   feed(judge, 0, 120, at(0.0));  // 7 samples, 0.12 s
   EXPECT_EQ(judge.status().state, GripState::kMoving);
   feed(judge, 140, 140, at(0.0));  // 0.14 s spanned
@@ -56,9 +58,9 @@ TEST(GripperJudge, MotionAboveTheThresholdOverTheWindowIsMoving) {
 }
 
 TEST(GripperJudge, ToldToOpenItIsOpenNearZeroAndPartlyOpenElsewhere) {
-  for (const auto& [stroke, expected] : {std::pair{0.0, GripState::kOpen}, std::pair{0.0029, GripState::kOpen},
-                                         std::pair{0.0031, GripState::kPartlyOpen},
-                                         std::pair{0.05, GripState::kPartlyOpen}}) {
+  for (const auto& [stroke, expected] :
+       {std::pair{0.0, GripState::kOpen}, std::pair{0.0029, GripState::kOpen},
+        std::pair{0.0031, GripState::kPartlyOpen}, std::pair{0.05, GripState::kPartlyOpen}}) {
     GripperJudge judge;
     judge.onCommand(0.0, ms(0));
     feed(judge, 0, 200, at(stroke));

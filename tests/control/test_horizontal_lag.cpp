@@ -25,8 +25,8 @@ struct ReleaseOutcome {
 ReleaseOutcome releaseAgainstLag(FlightControllerConfig config, double attitude_tau) {
   bt::SimClock clock;
   testing::PointMassPlant plant;
-  plant.mass = 3.7;                 // vehicle + apple
-  plant.newtons_per_percent = 1.15; // hover near 32 %, as in the simulator
+  plant.mass = 3.7;                  // vehicle + apple
+  plant.newtons_per_percent = 1.15;  // hover near 32 %, as in the simulator
   plant.attitude_tau = attitude_tau;
   plant.position = Eigen::Vector3d(0.0, 0.0, 1.0);
   plant.thrust = plant.mass * 9.81;
@@ -57,8 +57,7 @@ ReleaseOutcome releaseAgainstLag(FlightControllerConfig config, double attitude_
 }
 
 FlightControllerConfig shipped() {
-  return loadFlightControllerConfig(std::string(DRONEBEE_SOURCE_DIR) +
-                                    "/configs/control/flight_controller.yaml");
+  return loadFlightControllerConfig(std::string(DRONEBEE_SOURCE_DIR) + "/configs/control/flight_controller.yaml");
 }
 
 TEST(HorizontalLag, ShippedGainsHaveLeadAboveTheAttitudeBandwidth) {

@@ -37,23 +37,18 @@ TEST(LeeAttitude, HoverGivesTheHeadingRotation) {
 TEST(LeeAttitude, PureTiltForwardIsPositivePitchAndLeftIsNegativeRoll) {
   const double tilt = degToRad(20.0);
   // FLU: a positive pitch (about body y, left) turns the thrust axis toward +x (forward).
-  const DesiredRotation fwd =
-      desiredRotation(Eigen::Vector3d(std::sin(tilt), 0.0, std::cos(tilt)), 0.0);
+  const DesiredRotation fwd = desiredRotation(Eigen::Vector3d(std::sin(tilt), 0.0, std::cos(tilt)), 0.0);
   expectRotation(fwd.rotation);
-  EXPECT_NEAR((fwd.rotation - Eigen::Matrix3d(Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY())))
-                  .norm(),
-              0.0, 1e-12);
+  EXPECT_NEAR((fwd.rotation - Eigen::Matrix3d(Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()))).norm(), 0.0, 1e-12);
   const Eigen::Vector3d rpy_fwd = rollPitchYaw(fwd.rotation);
   EXPECT_NEAR(rpy_fwd.x(), 0.0, 1e-12);
   EXPECT_NEAR(rpy_fwd.y(), tilt, 1e-12);
   // Thrust toward +y (left) needs a negative roll about body x.
-  const DesiredRotation left =
-      desiredRotation(Eigen::Vector3d(0.0, std::sin(tilt), std::cos(tilt)), 0.0);
+  const DesiredRotation left = desiredRotation(Eigen::Vector3d(0.0, std::sin(tilt), std::cos(tilt)), 0.0);
   const Eigen::Vector3d rpy_left = rollPitchYaw(left.rotation);
   EXPECT_NEAR(rpy_left.x(), -tilt, 1e-12);
   EXPECT_NEAR(rpy_left.y(), 0.0, 1e-12);
-  EXPECT_NEAR((left.rotation.col(2) - Eigen::Vector3d(0, std::sin(tilt), std::cos(tilt))).norm(),
-              0.0, 1e-12);
+  EXPECT_NEAR((left.rotation.col(2) - Eigen::Vector3d(0, std::sin(tilt), std::cos(tilt))).norm(), 0.0, 1e-12);
 }
 
 TEST(LeeAttitude, HundredEightyDegreeCases) {

@@ -159,7 +159,8 @@ TEST(StraightLineTrajectory, RetargetedNearItsEndTakesTheTimeTheShiftNeeds) {
   const Scan s = scan(t);
   EXPECT_LE(s.accel_h, 2.5 + 1e-9);
   double shift_accel = 0.0;
-  for (double x = end + 1.0; x <= t.duration(); x += 0.005) shift_accel = std::max(shift_accel, t.at(x).acceleration.norm());
+  for (double x = end + 1.0; x <= t.duration(); x += 0.005)
+    shift_accel = std::max(shift_accel, t.at(x).acceleration.norm());
   EXPECT_NEAR(shift_accel, 0.25 * 2.5, 0.01);
 }
 

@@ -15,12 +15,12 @@ const Eigen::Vector3d kGravity(0.0, 0.0, -9.81);
 struct AlgebraicPlant {
   double mass;
   double eta;  // N per thrust percent
-  Eigen::Vector3d accel(const Eigen::Vector3d& force_percent) const {
-    return eta * force_percent / mass + kGravity;
-  }
+  Eigen::Vector3d accel(const Eigen::Vector3d& force_percent) const { return eta * force_percent / mass + kGravity; }
 };
 
-ForceLimits unbounded() { return {-1e9, 1e9, 1.55}; }
+ForceLimits unbounded() {
+  return {-1e9, 1e9, 1.55};
+}
 
 TEST(Tmaf, SteadyStateThrustIsMassTimesAccelOverEfficiencyWithTheSameGains) {
   TmafParams params;
@@ -187,4 +187,3 @@ TEST(Tmaf, BetaIsAProportionalTermThatTelescopesAwayPerAxis) {
 
 }  // namespace
 }  // namespace dronebee::control
-

@@ -17,8 +17,7 @@ namespace {
 const Eigen::Vector3d kGravity(0.0, 0.0, -9.81);
 
 TmafParams shippedGains() {
-  return loadFlightControllerConfig(DRONEBEE_SOURCE_DIR "/configs/control/flight_controller.yaml")
-      .tmaf;
+  return loadFlightControllerConfig(DRONEBEE_SOURCE_DIR "/configs/control/flight_controller.yaml").tmaf;
 }
 
 TEST(TmafShippedGains, SteadyStateOnEveryAxisForSeveralMassesAndEfficiencies) {
@@ -42,8 +41,7 @@ TEST(TmafShippedGains, SteadyStateOnEveryAxisForSeveralMassesAndEfficiencies) {
         thrust = f + (thrust - f) * std::exp(-dt / tau);
       }
       const Eigen::Vector3d expected = mass * (a_des - kGravity) / eta;
-      EXPECT_NEAR((tmaf.force() - expected).norm(), 0.0, 1e-6 * expected.norm())
-          << "m=" << mass << " eta=" << eta;
+      EXPECT_NEAR((tmaf.force() - expected).norm(), 0.0, 1e-6 * expected.norm()) << "m=" << mass << " eta=" << eta;
     }
   }
 }

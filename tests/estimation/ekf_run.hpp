@@ -10,10 +10,10 @@
 namespace dronebee::estimation::testing {
 
 struct RunErrors {
-  double position_rmse = 0.0;    // m
-  double velocity_rmse = 0.0;    // m/s
-  double attitude_rmse = 0.0;    // rad
-  double position_nees = 0.0;    // mean of dp^T P_pp^-1 dp (3 for a consistent filter)
+  double position_rmse = 0.0;  // m
+  double velocity_rmse = 0.0;  // m/s
+  double attitude_rmse = 0.0;  // rad
+  double position_nees = 0.0;  // mean of dp^T P_pp^-1 dp (3 for a consistent filter)
   int samples = 0;
 };
 
@@ -28,8 +28,8 @@ inline EkfConfig configFor(const NoiseModel& noise) {
 }
 
 template <typename Motion>
-RunErrors runEkf(ErrorStateEkf& ekf, Motion motion, MeasurementSource& source, double duration,
-                 double warmup, double latency = 0.0) {
+RunErrors runEkf(ErrorStateEkf& ekf, Motion motion, MeasurementSource& source, double duration, double warmup,
+                 double latency = 0.0) {
   const bt::Nanoseconds imu_period = bt::fromSeconds(1.0 / source.noise().imu_rate);
   const bt::Nanoseconds pose_period = bt::fromSeconds(1.0 / source.noise().pose_rate);
   const bt::Nanoseconds delay = bt::fromSeconds(latency);

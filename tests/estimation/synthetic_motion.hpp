@@ -27,8 +27,7 @@ inline MotionSample constantVelocity(double t) {
   m.velocity = Eigen::Vector3d(0.6, -0.3, 0.1);
   m.position = Eigen::Vector3d(1.0, 2.0, 1.0) + m.velocity * t;
   m.acceleration.setZero();
-  m.orientation = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) *
-                  Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX());
+  m.orientation = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX());
   m.angular_velocity.setZero();
   return m;
 }
@@ -41,8 +40,7 @@ inline MotionSample constantTurn(double t) {
   m.position = Eigen::Vector3d(r * c, r * s, 1.5);
   m.velocity = Eigen::Vector3d(-r * w * s, r * w * c, 0.0);
   m.acceleration = Eigen::Vector3d(-r * w * w * c, -r * w * w * s, 0.0);
-  m.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(w * t + 0.5 * services::kPi,
-                                                       Eigen::Vector3d::UnitZ()));
+  m.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(w * t + 0.5 * services::kPi, Eigen::Vector3d::UnitZ()));
   m.angular_velocity = Eigen::Vector3d(0.0, 0.0, w);
   return m;
 }
@@ -52,8 +50,8 @@ struct NoiseModel {
   double gyro_density = 1.7e-4;   // rad/s/sqrt(Hz)
   double imu_rate = 400.0;
   double pose_rate = 30.0;
-  double pose_position_sigma = 0.01;   // m
-  double pose_attitude_sigma = 0.0087; // rad
+  double pose_position_sigma = 0.01;    // m
+  double pose_attitude_sigma = 0.0087;  // rad
   Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();
   Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();
 };

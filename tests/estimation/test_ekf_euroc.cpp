@@ -41,8 +41,7 @@ std::vector<services::ImuSample> loadImu(const fs::path& csv) {
     if (line.empty() || line[0] == '#') continue;
     long long ns = 0;
     double w[3], a[3];
-    if (std::sscanf(line.c_str(), "%lld,%lf,%lf,%lf,%lf,%lf,%lf", &ns, &w[0], &w[1], &w[2], &a[0],
-                    &a[1], &a[2]) != 7) {
+    if (std::sscanf(line.c_str(), "%lld,%lf,%lf,%lf,%lf,%lf,%lf", &ns, &w[0], &w[1], &w[2], &a[0], &a[1], &a[2]) != 7) {
       continue;
     }
     services::ImuSample s;
@@ -79,8 +78,7 @@ std::vector<GroundTruth> loadTum(const fs::path& file) {
     out.push_back({parseSeconds(t), {x, y, z}, Eigen::Quaterniond(qw, qx, qy, qz).normalized()});
   }
   for (std::size_t i = 1; i + 1 < out.size(); ++i) {
-    out[i].velocity = (out[i + 1].position - out[i - 1].position) /
-                      bt::toSeconds(out[i + 1].stamp - out[i - 1].stamp);
+    out[i].velocity = (out[i + 1].position - out[i - 1].position) / bt::toSeconds(out[i + 1].stamp - out[i - 1].stamp);
   }
   return out;
 }
@@ -130,8 +128,9 @@ TEST(EkfEuroc, V101ImuPlusNoisyDecimatedGroundTruthPoses) {
   // ground truth is T_W_B of that frame. Use T_BS anyway, so a different rig would be handled.
   const fs::path imu_yaml = kData / "mav0/imu0/sensor.yaml";
   const Eigen::Matrix4d t_bs = sensorToBody(imu_yaml);
-  ASSERT_NEAR((t_bs.topLeftCorner<3, 3>().transpose() * t_bs.topLeftCorner<3, 3>() -
-               Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-6);
+  ASSERT_NEAR(
+      (t_bs.topLeftCorner<3, 3>().transpose() * t_bs.topLeftCorner<3, 3>() - Eigen::Matrix3d::Identity()).norm(), 0.0,
+      1e-6);
   EXPECT_NEAR((t_bs.topRightCorner<3, 1>().norm()), 0.0, 1e-9) << "lever arm is not modelled";
 
   EkfConfig config;
@@ -222,10 +221,10 @@ TEST(EkfEuroc, V101ImuPlusNoisyDecimatedGroundTruthPoses) {
       "[euroc]   drift after 1 s without poses: mean %.4f m, max %.4f m (%zu outages)\n"
       "[euroc]   gyro bias (%.4f %.4f %.4f) rad/s, accel bias (%.3f %.3f %.3f) m/s^2\n"
       "[euroc]   poses accepted %llu rejected %llu late %llu\n",
-      sigma_p * 1e3, services::radToDeg(sigma_r), rmse_p, worst_p, rmse_v, n, drift_mean,
-      drift_max, drifts.size(), ekf.nominal().gyro_bias.x(), ekf.nominal().gyro_bias.y(),
-      ekf.nominal().gyro_bias.z(), ekf.nominal().accel_bias.x(), ekf.nominal().accel_bias.y(),
-      ekf.nominal().accel_bias.z(), static_cast<unsigned long long>(ekf.stats().poses_accepted),
+      sigma_p * 1e3, services::radToDeg(sigma_r), rmse_p, worst_p, rmse_v, n, drift_mean, drift_max, drifts.size(),
+      ekf.nominal().gyro_bias.x(), ekf.nominal().gyro_bias.y(), ekf.nominal().gyro_bias.z(),
+      ekf.nominal().accel_bias.x(), ekf.nominal().accel_bias.y(), ekf.nominal().accel_bias.z(),
+      static_cast<unsigned long long>(ekf.stats().poses_accepted),
       static_cast<unsigned long long>(ekf.stats().poses_rejected),
       static_cast<unsigned long long>(ekf.stats().poses_late));
   RecordProperty("position_rmse_m", std::to_string(rmse_p));

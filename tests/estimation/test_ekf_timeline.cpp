@@ -58,8 +58,7 @@ TEST(EkfTimeline, PosesNewerThanTheImuWaitAndOlderThanTheHistoryAreRefused) {
   NoiseModel noise;
   MeasurementSource source(noise, 12);
   ErrorStateEkf ekf(configFor(noise));
-  ASSERT_EQ(ekf.addPose(source.pose(testing::constantVelocity, 0)).status,
-            PoseStatus::kInitialized);
+  ASSERT_EQ(ekf.addPose(source.pose(testing::constantVelocity, 0)).status, PoseStatus::kInitialized);
   for (bt::Nanoseconds t = 0; t <= bt::fromSeconds(1.0); t += bt::fromMillis(2.5)) {
     ekf.addImu(source.imu(testing::constantVelocity, t));
   }
@@ -67,8 +66,7 @@ TEST(EkfTimeline, PosesNewerThanTheImuWaitAndOlderThanTheHistoryAreRefused) {
   EXPECT_EQ(future.status, PoseStatus::kQueued);
   const auto old = ekf.addPose(source.pose(testing::constantVelocity, bt::fromSeconds(0.2)));
   EXPECT_EQ(old.status, PoseStatus::kTooOld);  // history is 0.5 s
-  for (bt::Nanoseconds t = bt::fromSeconds(1.0025); t <= bt::fromSeconds(1.2);
-       t += bt::fromMillis(2.5)) {
+  for (bt::Nanoseconds t = bt::fromSeconds(1.0025); t <= bt::fromSeconds(1.2); t += bt::fromMillis(2.5)) {
     ekf.addImu(source.imu(testing::constantVelocity, t));
   }
   EXPECT_EQ(ekf.stats().poses_accepted, 1u);  // the queued one, once the IMU passed it
@@ -79,8 +77,7 @@ class EkfGating : public ::testing::Test {
  protected:
   EkfGating() : source_(noise_, 13), ekf_(configFor(noise_)) {}
 
-  void fly(double until, const Eigen::Vector3d& pose_offset = Eigen::Vector3d::Zero(),
-           bool poses = true) {
+  void fly(double until, const Eigen::Vector3d& pose_offset = Eigen::Vector3d::Zero(), bool poses = true) {
     for (; t_ <= bt::fromSeconds(until); t_ += bt::fromMillis(2.5)) {
       ekf_.addImu(source_.imu(testing::constantVelocity, t_));
       if (poses && t_ % bt::fromMillis(35) == 0) {

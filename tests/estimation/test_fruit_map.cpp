@@ -21,8 +21,8 @@ using services::FruitState;
 
 constexpr services::Nanoseconds kFrame = 33'333'333;  // 30 Hz
 
-FruitObservation observe(const Eigen::Vector3d& truth, double sigma, std::mt19937& rng,
-                         services::Nanoseconds stamp, double radius = 0.04) {
+FruitObservation observe(const Eigen::Vector3d& truth, double sigma, std::mt19937& rng, services::Nanoseconds stamp,
+                         double radius = 0.04) {
   std::normal_distribution<double> n(0.0, sigma);
   FruitObservation o;
   o.stamp = stamp;

@@ -47,9 +47,9 @@ TEST(TargetSelection, PoliciesRankByName) {
 
 TEST(TargetSelection, SkipsHarvestedUnconfirmedAndUnreachable) {
   std::vector<FruitInstance> row = kRow;
-  row[1].state = FruitState::kGrasped;    // 2 taken
-  row[2].confirmed = false;               // 3 not trusted yet
-  row[3].state = FruitState::kFailed;     // 4 failed before
+  row[1].state = FruitState::kGrasped;  // 2 taken
+  row[2].confirmed = false;             // 3 not trusted yet
+  row[3].state = FruitState::kFailed;   // 4 failed before
   EXPECT_EQ(selectTarget(row, queryAt("nearest"), nullptr), 1);
   TargetQuery q = queryAt("nearest");
   q.max_height = 1.1;  // 1 too high now

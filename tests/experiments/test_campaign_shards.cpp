@@ -51,8 +51,8 @@ std::string errorOf(const std::function<void()>& f) {
 // ---- parseShard ---------------------------------------------------------------------------------
 
 TEST(CampaignShards, ParseShardTakesOneBasedPartsOfN) {
-  const std::pair<const char*, Shard> cases[] = {{"1/1", {0, 1}}, {"1/3", {0, 3}}, {"3/8", {2, 8}}, {"8/8", {7, 8}},
-                                                 {"10/12", {9, 12}}, {"007/10", {6, 10}}};
+  const std::pair<const char*, Shard> cases[] = {{"1/1", {0, 1}}, {"1/3", {0, 3}},    {"3/8", {2, 8}},
+                                                 {"8/8", {7, 8}}, {"10/12", {9, 12}}, {"007/10", {6, 10}}};
   for (const auto& [text, expected] : cases) {
     const Shard s = parseShard(text);
     EXPECT_EQ(s.index, expected.index) << text;
@@ -61,8 +61,9 @@ TEST(CampaignShards, ParseShardTakesOneBasedPartsOfN) {
 }
 
 TEST(CampaignShards, ParseShardRejectsWhatIsNotIOfN) {
-  for (const char* text : {"", "3", "/", "0/3", "4/3", "1/0", "0/0", "-1/3", "1/-3", "+1/3", "a/3", "1/b", "1/3x",
-                           " 1/3", "1/3 ", "1.5/3", "1//3", "/3", "1/", "1/3/5", "99999999999/99999999999"}) {
+  for (const char* text : {"",     "3",     "/",    "0/3", "4/3", "1/0",   "0/0",
+                           "-1/3", "1/-3",  "+1/3", "a/3", "1/b", "1/3x",  " 1/3",
+                           "1/3 ", "1.5/3", "1//3", "/3",  "1/",  "1/3/5", "99999999999/99999999999"}) {
     EXPECT_THROW(parseShard(text), std::invalid_argument) << "'" << text << "'";
   }
   const std::string message = errorOf([] { parseShard("0/4"); });

@@ -81,18 +81,37 @@ void fuzzCorpus(const std::string& kind, const std::vector<std::string>& tokens,
 
 TEST(FuzzCorpus, TreeXmlLoaderNeverCrashesOrHangs) {
   const std::vector<std::string> tokens = {
-      "<Sequence>", "</Sequence>", "<SubTree ID=\"A\"/>", "<BehaviorTree ID=\"A\">", "</BehaviorTree>",
-      "<Inverter>", "</Inverter>", "{key}", "{=}", "{@root}", "_skipIf=\"x\"", " n=\"", "\"", "<",
-      ">", "/>", "<include path=\"x.xml\"/>", "_autoremap=\"true\"", "&amp;", "<!--", "-->",
-      "<Act n=\"{k}\" out=\"{k}\"/>", "<Switch2 variable=\"a\" case_1=\"b\" case_2=\"c\">",
+      "<Sequence>",
+      "</Sequence>",
+      "<SubTree ID=\"A\"/>",
+      "<BehaviorTree ID=\"A\">",
+      "</BehaviorTree>",
+      "<Inverter>",
+      "</Inverter>",
+      "{key}",
+      "{=}",
+      "{@root}",
+      "_skipIf=\"x\"",
+      " n=\"",
+      "\"",
+      "<",
+      ">",
+      "/>",
+      "<include path=\"x.xml\"/>",
+      "_autoremap=\"true\"",
+      "&amp;",
+      "<!--",
+      "-->",
+      "<Act n=\"{k}\" out=\"{k}\"/>",
+      "<Switch2 variable=\"a\" case_1=\"b\" case_2=\"c\">",
       "<TreeNodesModel><SubTree ID=\"A\"><input_port name=\"p\"/></SubTree></TreeNodesModel>"};
   fuzzCorpus("xml", tokens, 5000, &fuzzTreeXml);
 }
 
 TEST(FuzzCorpus, ScriptParserNeverCrashesOrHangs) {
-  const std::vector<std::string> tokens = {":=", "=", "+=", "(", ")", "?", ":", "&&", "||", "!", "..",
-                                           "'", "x", "@x", "RED", "0x", "1e9", ".5", ";", "==",
-                                           "((((((((((", "-", "~", "/ 0", "s", "b"};
+  const std::vector<std::string> tokens = {":=", "=",  "+=",         "(", ")",  "?",   ":",  "&&",  "||",
+                                           "!",  "..", "'",          "x", "@x", "RED", "0x", "1e9", ".5",
+                                           ";",  "==", "((((((((((", "-", "~",  "/ 0", "s",  "b"};
   fuzzCorpus("script", tokens, 4000, &fuzzScript);
 }
 

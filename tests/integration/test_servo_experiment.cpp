@@ -7,19 +7,20 @@
 
 #include <sstream>
 
-#include "runtime/mission_config.hpp"
 #include "experiments/harvest/servo_experiment.hpp"
+#include "runtime/mission_config.hpp"
 
 namespace dronebee::experiments {
 namespace {
 
 TEST(ServoExperiment, TheJawFollowsTheAppleMovedSideways) {
-  const runtime::MissionConfig base = runtime::loadMissionConfig(std::string(DRONEBEE_SOURCE_DIR) + "/configs/missions/harvest_sim.yaml");
+  const runtime::MissionConfig base =
+      runtime::loadMissionConfig(std::string(DRONEBEE_SOURCE_DIR) + "/configs/missions/harvest_sim.yaml");
   ServoExperimentParams p;
   p.cycles = 1;
   const ServoTrial t = runServoTrial(base, p, 'y', 12);
   ASSERT_TRUE(t.error.empty()) << t.error;
-  ASSERT_GT(t.stats.n, 900);  // 10 s at 100 Hz
+  ASSERT_GT(t.stats.n, 900);             // 10 s at 100 Hz
   EXPECT_LT(t.stats.mean().y(), 0.055);  // m, moved axis
   EXPECT_LT(t.stats.max.y(), 0.12);
   EXPECT_LT(t.stats.mean().x(), 0.02);

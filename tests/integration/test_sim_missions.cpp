@@ -20,7 +20,9 @@ MissionConfig baseConfig() {
 }
 
 // Landed, the airframe origin sits 0.33 m above the floor on the landing gear.
-bool onTheGround(SimMission& m) { return m.simulator().groundTruth().pose.position.z() < 0.45; }
+bool onTheGround(SimMission& m) {
+  return m.simulator().groundTruth().pose.position.z() < 0.45;
+}
 
 // When leaf `id` first runs in the mission of `c` (same seed, same mission: a failure can then be
 // injected at a moment of that leaf instead of at a hand-picked time that drifts with tuning).

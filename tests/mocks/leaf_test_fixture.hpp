@@ -10,9 +10,9 @@
 #include <memory>
 #include <string>
 
-#include "runtime/harvest_leaves.hpp"
 #include "actions/timed_action.hpp"
 #include "bt_core/factory.hpp"
+#include "runtime/harvest_leaves.hpp"
 #include "tests/mocks/mock_battery_monitor.hpp"
 #include "tests/mocks/mock_flight_control.hpp"
 #include "tests/mocks/mock_fruit_map.hpp"
@@ -24,13 +24,14 @@
 
 namespace dronebee::testing {
 
+using bt::NodeStatus;
 using ::testing::_;
 using ::testing::NiceMock;
 using ::testing::Return;
-using bt::NodeStatus;
 
-inline services::LocalizationEstimate estimateAt(const Eigen::Vector3d& p, double yaw = 0.0,
-                                                 services::LocalizationHealth health = services::LocalizationHealth::kOk) {
+inline services::LocalizationEstimate estimateAt(
+    const Eigen::Vector3d& p, double yaw = 0.0,
+    services::LocalizationHealth health = services::LocalizationHealth::kOk) {
   services::LocalizationEstimate e;
   e.state.pose.position = p;
   e.state.pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));

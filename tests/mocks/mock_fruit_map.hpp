@@ -8,8 +8,7 @@ namespace dronebee::mocks {
 class MockFruitMap : public services::FruitMap {
  public:
   MOCK_METHOD(std::vector<int>, update,
-              (const std::vector<services::FruitObservation>& observations, services::Nanoseconds stamp),
-              (override));
+              (const std::vector<services::FruitObservation>& observations, services::Nanoseconds stamp), (override));
   MOCK_METHOD(void, integrateDepth,
               (const services::DepthImage& depth, const services::CameraIntrinsics& intrinsics,
                const services::Pose& camera),

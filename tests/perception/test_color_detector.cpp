@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "perception/color_apple_detector.hpp"
 #include "experiments/perception/detection_metrics.hpp"
+#include "perception/color_apple_detector.hpp"
 #include "perception_test_util.hpp"
 
 namespace dronebee::perception {
@@ -98,7 +98,7 @@ TEST(ColorDetector, PartlyOccludedApplesAreFound) {
   ColorAppleDetector det;
   const auto d = confident(det.detect(f.color), 0.2);
   EXPECT_EQ(d.size(), 2u);
-  EXPECT_GT(bestIou(d, band), 0.7);   // the two halves were joined again
+  EXPECT_GT(bestIou(d, band), 0.7);  // the two halves were joined again
   EXPECT_GT(bestIou(d, cover), 0.7);
 }
 
@@ -334,7 +334,6 @@ TEST(DetectionMetrics, PerfectAndEmptyDetectorsScoreOneAndZero) {
   EXPECT_NEAR(shifted.score(all).ap50, 1.0, 1e-9);
   EXPECT_NEAR(shifted.score(all).ap50_95, 0.3, 1e-9);  // hits at 0.50, 0.55, 0.60
 }
-
 
 // Hand-built frames for the ranking cases: 20 x 20 px boxes, apart unless placed on each other.
 // The expected APs are worked by hand from COCO's rule (precision made non-increasing from the

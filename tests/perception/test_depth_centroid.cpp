@@ -14,9 +14,8 @@ namespace {
 
 // A synthetic RGB-D frame of one sphere (centre c, camera frame) in front of a wall at `wall` m:
 // exact ray-sphere depth, red skin, grey wall.
-sim::LabelledRgbdFrame sphereFrame(const services::CameraIntrinsics& k, const Eigen::Vector3d& c,
-                                double r, double wall, double noise_coeff, std::mt19937* rng,
-                                services::FruitDetection* det) {
+sim::LabelledRgbdFrame sphereFrame(const services::CameraIntrinsics& k, const Eigen::Vector3d& c, double r, double wall,
+                                   double noise_coeff, std::mt19937* rng, services::FruitDetection* det) {
   sim::LabelledRgbdFrame f;
   f.color.width = f.depth.width = k.width;
   f.color.height = f.depth.height = k.height;
@@ -118,7 +117,8 @@ TEST(DepthCentroid, PieceOfAHiddenAppleWidensItsCovariance) {
   ASSERT_TRUE(whole);
   // A patch 4 px across at the apple's upper left, as the detector would box it.
   services::FruitDetection piece;
-  piece.x_min = det.x_min + 6, piece.y_min = det.y_min + 6, piece.x_max = piece.x_min + 3, piece.y_max = piece.y_min + 3;
+  piece.x_min = det.x_min + 6, piece.y_min = det.y_min + 6, piece.x_max = piece.x_min + 3,
+  piece.y_max = piece.y_min + 3;
   piece.center_x = piece.x_min + 1.5, piece.center_y = piece.y_min + 1.5, piece.radius_px = 2.0;
   piece.confidence = 0.5;
   const auto part = dc.compute(f, piece, services::Pose{});
@@ -126,7 +126,7 @@ TEST(DepthCentroid, PieceOfAHiddenAppleWidensItsCovariance) {
   EXPECT_LT(part->observation.radius, 0.02);
   const double err = (part->center_camera - c).norm();
   const double sigma = std::sqrt(part->covariance_camera.trace());
-  EXPECT_GT(err, 0.02);       // the patch really is a poor view of the apple ...
+  EXPECT_GT(err, 0.02);         // the patch really is a poor view of the apple ...
   EXPECT_GT(sigma, 0.5 * err);  // ... and the covariance admits it
   EXPECT_GT(sigma, 3.0 * std::sqrt(whole->covariance_camera.trace()));
   EXPECT_GT(part->observation.radius_sigma, 0.015);
@@ -157,8 +157,10 @@ TEST(DepthCentroid, HolesFlyingPixelsAndBackgroundDoNotPullTheCentre) {
     for (int x = det.x_min; x <= det.x_max; ++x) {
       float& d = f.depth.data[static_cast<std::size_t>(y * 320 + x)];
       const double p = u(rng);
-      if (p < 0.2) d = 0.0f;                                  // holes
-      else if (p < 0.3) d = static_cast<float>(0.86 + 0.3 * u(rng));  // flying pixels
+      if (p < 0.2)
+        d = 0.0f;  // holes
+      else if (p < 0.3)
+        d = static_cast<float>(0.86 + 0.3 * u(rng));  // flying pixels
     }
   }
   // A green leaf in front of a third of the apple, 4 cm before its surface.

@@ -22,11 +22,20 @@ TEST(LiveMaster, TopicsCarryEveryTransitionInOrder) {
   std::vector<std::string> trees;
   std::size_t ticks = 0;
   auto on_change = nh.subscribe<dronebee_msgs::StatusChange>("/dronebee/status_change", 100000,
-      [&](const dronebee_msgs::StatusChange::ConstPtr& m) { std::lock_guard<std::mutex> l(mutex); changes.push_back(*m); });
+                                                             [&](const dronebee_msgs::StatusChange::ConstPtr& m) {
+                                                               std::lock_guard<std::mutex> l(mutex);
+                                                               changes.push_back(*m);
+                                                             });
   auto on_tree = nh.subscribe<dronebee_msgs::BehaviorTree>("/dronebee/tree", 10,
-      [&](const dronebee_msgs::BehaviorTree::ConstPtr& m) { std::lock_guard<std::mutex> l(mutex); trees.push_back(m->main_tree_id); });
+                                                           [&](const dronebee_msgs::BehaviorTree::ConstPtr& m) {
+                                                             std::lock_guard<std::mutex> l(mutex);
+                                                             trees.push_back(m->main_tree_id);
+                                                           });
   auto on_tick = nh.subscribe<dronebee_msgs::TickSummary>("/dronebee/tick", 100000,
-      [&](const dronebee_msgs::TickSummary::ConstPtr&) { std::lock_guard<std::mutex> l(mutex); ++ticks; });
+                                                          [&](const dronebee_msgs::TickSummary::ConstPtr&) {
+                                                            std::lock_guard<std::mutex> l(mutex);
+                                                            ++ticks;
+                                                          });
   ::ros::AsyncSpinner spinner(1);
   spinner.start();
 

@@ -78,19 +78,33 @@ TEST(NodePair, OneAppleMissionOverLoopback) {
   std::optional<std::string> truth;
   std::atomic<int> imu{0}, estimated{0}, odometry{0}, maps{0}, clocks{0};
   auto s1 = nh.subscribe<dronebee_msgs::MissionReport>("/dronebee/mission_report", 10,
-      [&](const dronebee_msgs::MissionReport::ConstPtr& m) { std::lock_guard<std::mutex> l(mutex); report = *m; });
-  auto s2 = nh.subscribe<std_msgs::String>("/dronebee/sim/truth", 10,
-      [&](const std_msgs::String::ConstPtr& m) { std::lock_guard<std::mutex> l(mutex); truth = m->data; });
+                                                       [&](const dronebee_msgs::MissionReport::ConstPtr& m) {
+                                                         std::lock_guard<std::mutex> l(mutex);
+                                                         report = *m;
+                                                       });
+  auto s2 = nh.subscribe<std_msgs::String>("/dronebee/sim/truth", 10, [&](const std_msgs::String::ConstPtr& m) {
+    std::lock_guard<std::mutex> l(mutex);
+    truth = m->data;
+  });
   auto s3 = nh.subscribe<sensor_msgs::Imu>("/dronebee/imu", 10000, [&](const sensor_msgs::Imu::ConstPtr&) { ++imu; });
   geometry_msgs::PoseStamped last_estimate, last_truth;
   auto s4 = nh.subscribe<geometry_msgs::PoseStamped>("/dronebee/vehicle/estimated_pose", 10000,
-      [&](const geometry_msgs::PoseStamped::ConstPtr& m) { ++estimated; std::lock_guard<std::mutex> l(mutex); last_estimate = *m; });
+                                                     [&](const geometry_msgs::PoseStamped::ConstPtr& m) {
+                                                       ++estimated;
+                                                       std::lock_guard<std::mutex> l(mutex);
+                                                       last_estimate = *m;
+                                                     });
   auto s8 = nh.subscribe<geometry_msgs::PoseStamped>("/dronebee/vehicle/true_pose", 10000,
-      [&](const geometry_msgs::PoseStamped::ConstPtr& m) { std::lock_guard<std::mutex> l(mutex); last_truth = *m; });
-  auto s5 = nh.subscribe<nav_msgs::Odometry>("/dronebee/odometry", 10000, [&](const nav_msgs::Odometry::ConstPtr&) { ++odometry; });
-  auto s6 = nh.subscribe<visualization_msgs::MarkerArray>("/dronebee/fruit_map", 100,
-      [&](const visualization_msgs::MarkerArray::ConstPtr&) { ++maps; });
-  auto s7 = nh.subscribe<rosgraph_msgs::Clock>("/clock", 10000, [&](const rosgraph_msgs::Clock::ConstPtr&) { ++clocks; });
+                                                     [&](const geometry_msgs::PoseStamped::ConstPtr& m) {
+                                                       std::lock_guard<std::mutex> l(mutex);
+                                                       last_truth = *m;
+                                                     });
+  auto s5 = nh.subscribe<nav_msgs::Odometry>("/dronebee/odometry", 10000,
+                                             [&](const nav_msgs::Odometry::ConstPtr&) { ++odometry; });
+  auto s6 = nh.subscribe<visualization_msgs::MarkerArray>(
+      "/dronebee/fruit_map", 100, [&](const visualization_msgs::MarkerArray::ConstPtr&) { ++maps; });
+  auto s7 =
+      nh.subscribe<rosgraph_msgs::Clock>("/clock", 10000, [&](const rosgraph_msgs::Clock::ConstPtr&) { ++clocks; });
   ::ros::AsyncSpinner spinner(1);
   spinner.start();
 
@@ -156,9 +170,15 @@ TEST(NodePair, KillSwitchTopicLandsAndDisarms) {
   geometry_msgs::PoseStamped last_truth;
   std::atomic<bool> pressed{false};
   auto s1 = nh.subscribe<dronebee_msgs::MissionReport>("/dronebee/mission_report", 10,
-      [&](const dronebee_msgs::MissionReport::ConstPtr& m) { std::lock_guard<std::mutex> l(mutex); report = *m; });
+                                                       [&](const dronebee_msgs::MissionReport::ConstPtr& m) {
+                                                         std::lock_guard<std::mutex> l(mutex);
+                                                         report = *m;
+                                                       });
   auto s2 = nh.subscribe<geometry_msgs::PoseStamped>("/dronebee/vehicle/true_pose", 10000,
-      [&](const geometry_msgs::PoseStamped::ConstPtr& m) { std::lock_guard<std::mutex> l(mutex); last_truth = *m; });
+                                                     [&](const geometry_msgs::PoseStamped::ConstPtr& m) {
+                                                       std::lock_guard<std::mutex> l(mutex);
+                                                       last_truth = *m;
+                                                     });
   auto s3 = nh.subscribe<rosgraph_msgs::Clock>("/clock", 10000, [&](const rosgraph_msgs::Clock::ConstPtr& m) {
     if (m->clock.toSec() >= 8.0 && !pressed.exchange(true)) {
       std_msgs::Bool b;
@@ -195,15 +215,20 @@ TEST(NodePair, FreeRunningPairFliesTheMissionToItsEnd) {
   geometry_msgs::PoseStamped last_truth;
   double max_z = 0;
   auto s1 = nh.subscribe<dronebee_msgs::MissionReport>("/dronebee/mission_report", 10,
-      [&](const dronebee_msgs::MissionReport::ConstPtr& m) { std::lock_guard<std::mutex> l(mutex); report = *m; });
-  auto s2 = nh.subscribe<std_msgs::String>("/dronebee/sim/truth", 10,
-      [&](const std_msgs::String::ConstPtr& m) { std::lock_guard<std::mutex> l(mutex); truth = m->data; });
+                                                       [&](const dronebee_msgs::MissionReport::ConstPtr& m) {
+                                                         std::lock_guard<std::mutex> l(mutex);
+                                                         report = *m;
+                                                       });
+  auto s2 = nh.subscribe<std_msgs::String>("/dronebee/sim/truth", 10, [&](const std_msgs::String::ConstPtr& m) {
+    std::lock_guard<std::mutex> l(mutex);
+    truth = m->data;
+  });
   auto s3 = nh.subscribe<geometry_msgs::PoseStamped>("/dronebee/vehicle/true_pose", 10000,
-      [&](const geometry_msgs::PoseStamped::ConstPtr& m) {
-        std::lock_guard<std::mutex> l(mutex);
-        last_truth = *m;
-        max_z = std::max(max_z, m->pose.position.z);
-      });
+                                                     [&](const geometry_msgs::PoseStamped::ConstPtr& m) {
+                                                       std::lock_guard<std::mutex> l(mutex);
+                                                       last_truth = *m;
+                                                       max_z = std::max(max_z, m->pose.position.z);
+                                                     });
   ::ros::AsyncSpinner spinner(1);
   spinner.start();
   const auto [status, out] = launchPair("apples:=1 lockstep:=false", "node_pair_free.txt", [&] {

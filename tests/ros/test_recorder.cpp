@@ -69,7 +69,8 @@ TEST(MissionRecorder, BagRoundTripHasEveryTransitionInOrder) {
   EXPECT_EQ(log.tree.nodes.front().path, r.trace.front().path.substr(0, log.tree.nodes.front().path.size()));
   ASSERT_EQ(log.ticks.size(), r.ticks);
   EXPECT_EQ(log.ticks.back().root, NodeStatus::SUCCESS);
-  for (std::size_t i = 1; i < log.ticks.size(); ++i) EXPECT_EQ(log.ticks[i].stamp - log.ticks[i - 1].stamp, test::kTickPeriod);
+  for (std::size_t i = 1; i < log.ticks.size(); ++i)
+    EXPECT_EQ(log.ticks[i].stamp - log.ticks[i - 1].stamp, test::kTickPeriod);
   EXPECT_EQ(log.end, r.end);
   ASSERT_TRUE(log.logger.has_value());
   EXPECT_EQ(log.logger->dropped, 0u);
@@ -151,7 +152,8 @@ TEST(MissionRecorder, AStalledSinkDropsWithACountAndNeverSlowsATick) {
   EXPECT_EQ(m.tree.tickCount(), reference.tree.tickCount());
   EXPECT_EQ(m.clock->now(), reference.clock->now());
   EXPECT_EQ(m.trace.compact(), reference.trace.compact());
-  for (std::size_t i = 1; i < tick_stamps.size(); ++i) EXPECT_EQ(tick_stamps[i] - tick_stamps[i - 1], test::kTickPeriod);
+  for (std::size_t i = 1; i < tick_stamps.size(); ++i)
+    EXPECT_EQ(tick_stamps[i] - tick_stamps[i - 1], test::kTickPeriod);
   // The writer took at most one full queue before it stalled; the queue then filled once more
   // and everything after that was dropped, and counted.
   EXPECT_LE(under_pressure.enqueued, 2 * o.queue_capacity + 1);

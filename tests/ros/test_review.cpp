@@ -56,7 +56,9 @@ std::vector<std::string> timelineIds(const MissionLog& log, const MissionReview&
   return ids;
 }
 
-const TreeNodeInfo& node(const MissionLog& log, int i) { return log.tree.nodes[static_cast<std::size_t>(i)]; }
+const TreeNodeInfo& node(const MissionLog& log, int i) {
+  return log.tree.nodes[static_cast<std::size_t>(i)];
+}
 
 TEST(Review, GraspFailureTimelineAndCause) {
   const MissionLog log = record("grasp_fails.json", "review_grasp.bag");
@@ -68,13 +70,15 @@ TEST(Review, GraspFailureTimelineAndCause) {
 
   const std::vector<std::string> ids = timelineIds(log, r);
   // PickFruit tries twice (the second time short of the wood) before it marks the target.
-  const std::vector<std::string> first_fruit{"DetectFruit", "SelectTarget", "OpenGripper", "PreshapeJaw", "VisualServo", "Grasp",
-                                             "IsGrasped:FAILURE", "Release", "PreshapeJaw", "VisualServo", "Grasp",
-                                             "IsGrasped:FAILURE", "Release", "MarkTarget", "ReturnToHover"};
+  const std::vector<std::string> first_fruit{
+      "DetectFruit", "SelectTarget",      "OpenGripper", "PreshapeJaw", "VisualServo",
+      "Grasp",       "IsGrasped:FAILURE", "Release",     "PreshapeJaw", "VisualServo",
+      "Grasp",       "IsGrasped:FAILURE", "Release",     "MarkTarget",  "ReturnToHover"};
   const std::vector<std::string> start{"ArmMotors", "TakeOff", "Hover"};
   ASSERT_GE(ids.size(), 3 + first_fruit.size());
   EXPECT_EQ(std::vector<std::string>(ids.begin(), ids.begin() + 3), start);
-  EXPECT_EQ(std::vector<std::string>(ids.begin() + 3, ids.begin() + 3 + static_cast<long>(first_fruit.size())), first_fruit);
+  EXPECT_EQ(std::vector<std::string>(ids.begin() + 3, ids.begin() + 3 + static_cast<long>(first_fruit.size())),
+            first_fruit);
   EXPECT_EQ(std::vector<std::string>(ids.end() - 4, ids.end()),
             (std::vector<std::string>{"DetectFruit", "SelectTarget:FAILURE", "Land", "Disarm"}));
 
@@ -121,7 +125,8 @@ TEST(Review, KillSwitchHaltsTheRetreatAndLandsSafely) {
   EXPECT_EQ(std::vector<std::string>(halted + 1, ids.end()),
             (std::vector<std::string>{"KillSwitchReleased:FAILURE", "Land", "Disarm"}));
   bool safe_landing = false;
-  for (const NodeRun& run : r.timeline) safe_landing |= node(log, run.node).name == "SafeLanding" || node(log, run.node).id == "SafeLanding";
+  for (const NodeRun& run : r.timeline)
+    safe_landing |= node(log, run.node).name == "SafeLanding" || node(log, run.node).id == "SafeLanding";
   for (const NodeRun& run : r.timeline)
     for (const auto& [k, v] : node(log, run.node).ports) safe_landing |= k == "ID" && v == "SafeLanding";
   EXPECT_TRUE(safe_landing);
@@ -153,7 +158,8 @@ TEST(Review, AtShowsTreeAndBlackboardOfThatMoment) {
 
 TEST(Review, HtmlPageRendersInHeadlessChromium) {
   const std::string chromium = "/usr/bin/chromium";
-  if (!std::filesystem::exists(chromium)) GTEST_SKIP() << "Debian package chromium not installed (scripts/install_deps.sh)";
+  if (!std::filesystem::exists(chromium))
+    GTEST_SKIP() << "Debian package chromium not installed (scripts/install_deps.sh)";
   const MissionLog log = record("grasp_fails.json", "review_html.bag");
   const MissionReview r = reviewMission(log);
   const std::string page = test::scratchPath("grasp_fails.html");

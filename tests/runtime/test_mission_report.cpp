@@ -242,9 +242,11 @@ OnboardReport onboard() {
   o.battery_end = 0.85;
   o.ticks = 3000;
   o.notes = {"localization stale at 12.0 s"};
-  o.attempts = {attempt(1, 10, 16, 12, true),  attempt(2, 16, 31, 19, true),
+  o.attempts = {attempt(1, 10, 16, 12, true),
+                attempt(2, 16, 31, 19, true),
                 attempt(3, 31, 35, 33, false, "Grasp failed: jaw closed empty"),
-                attempt(4, 35, 47, 38, true),  attempt(5, 47, 52, 49, false, "Retreat failed: held fast"),
+                attempt(4, 35, 47, 38, true),
+                attempt(5, 47, 52, 49, false, "Retreat failed: held fast"),
                 attempt(6, 52, 0, 55, false)};
   // Map instances: two on apple 0 (one apple explains one instance), apple 3 at 9 cm (inside
   // the 10 cm gate), apple 5 at 11 cm (outside), and one nowhere near an apple.
@@ -259,8 +261,9 @@ TruthReport truth() {
               {38, "full", 2, ""},       {49, "trellis", -1, ""},      {55, "full", 4, ""}};
   t.apples_start = {apple(AppleStatus::kOnStem, 0), apple(AppleStatus::kOnStem, 1), apple(AppleStatus::kOnStem, 2),
                     apple(AppleStatus::kOnStem, 3), apple(AppleStatus::kOnStem, 4), apple(AppleStatus::kOnStem, 5)};
-  t.apples_end = {apple(AppleStatus::kDelivered, 9), apple(AppleStatus::kDropped, 8), apple(AppleStatus::kDelivered, 9),
-                  apple(AppleStatus::kOnStem, 3),    apple(AppleStatus::kHarvested, 7), apple(AppleStatus::kOnStem, 5)};
+  t.apples_end = {apple(AppleStatus::kDelivered, 9), apple(AppleStatus::kDropped, 8),
+                  apple(AppleStatus::kDelivered, 9), apple(AppleStatus::kOnStem, 3),
+                  apple(AppleStatus::kHarvested, 7), apple(AppleStatus::kOnStem, 5)};
   t.delivered_at_s = {15, -1, 41, -1, -1, -1};
   t.energy_wh = 2.5;
   t.battery_start = 1.0;

@@ -90,8 +90,7 @@ TEST_F(SimGripper, AppleOutsideTheCavityIsHeldPartially) {
 TEST_F(SimGripper, ClosingOnTrellisWoodTethersTheVehicle) {
   const WorldParams& w = sim_.config().world;
   // Low on the trellis, below the harvesting region: the bottom frame lath at z = trellis_bottom.
-  services::VehicleState jig =
-      jigAt(sim_, Eigen::Vector3d(w.rig.front_x - 0.01, -0.5, w.rig.trellis_bottom));
+  services::VehicleState jig = jigAt(sim_, Eigen::Vector3d(w.rig.front_x - 0.01, -0.5, w.rig.trellis_bottom));
   sim_.closeGripper();
   run(sim_, 3.0, &jig);
   EXPECT_EQ(sim_.gripper().grasp, GraspKind::kTrellis);
@@ -102,7 +101,8 @@ TEST_F(SimGripper, ClosingOnTrellisWoodTethersTheVehicle) {
   cmd.pitch = -0.3;  // nose up: accelerate backwards
   sim_.setCommand(cmd);
   run(sim_, 2.0);
-  EXPECT_LT((sim_.gripper().jaw_center - Eigen::Vector3d(w.rig.front_x - 0.01, -0.5, w.rig.trellis_bottom)).norm(), 0.1);
+  EXPECT_LT((sim_.gripper().jaw_center - Eigen::Vector3d(w.rig.front_x - 0.01, -0.5, w.rig.trellis_bottom)).norm(),
+            0.1);
   // Opening lets go.
   sim_.openGripper();
   run(sim_, 0.5);

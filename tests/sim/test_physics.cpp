@@ -97,8 +97,7 @@ TEST(SimPhysics, AttachPayloadUpdatesTheCompositeLikeAGraspAndPitchesWithTwoPoin
   EXPECT_TRUE(sim.hasPayload());
   const MassTruth loaded = sim.massProperties();
   // Exactly what the grasp path computes for an apple held at that offset.
-  const MassProperties grasp =
-      combine({c.vehicle.airframe, c.vehicle.gripper, solidSphere(0.300, 0.04, tip)});
+  const MassProperties grasp = combine({c.vehicle.airframe, c.vehicle.gripper, solidSphere(0.300, 0.04, tip)});
   EXPECT_NEAR(loaded.mass, grasp.mass, 1e-12);
   EXPECT_NEAR(loaded.mass, empty.mass + 0.3, 1e-12);
   EXPECT_NEAR((loaded.com - grasp.com).norm(), 0.0, 1e-12);
@@ -246,10 +245,12 @@ TEST(SimPhysics, ForcePulseOfFifteenNewtonsPushesTheVehicle) {
   run(sim, 0.2);
   // Impulse 15 N x 0.2 s on 3.4 kg (the level attitude loop does not resist translation).
   EXPECT_NEAR(sim.groundTruth().velocity.y(), 3.0 / 3.4, 0.03);
-  EXPECT_NEAR(pulseForce(ForcePulse{0, 1.0, 15.0, Eigen::Vector3d::UnitX(), PulseShape::kHalfSine},
-                         bt::fromSeconds(0.5)).x(), 15.0, 1e-9);
-  EXPECT_NEAR(pulseForce(ForcePulse{0, 1.0, 15.0, Eigen::Vector3d::UnitX(), PulseShape::kTriangle},
-                         bt::fromSeconds(0.25)).x(), 7.5, 1e-9);
+  EXPECT_NEAR(
+      pulseForce(ForcePulse{0, 1.0, 15.0, Eigen::Vector3d::UnitX(), PulseShape::kHalfSine}, bt::fromSeconds(0.5)).x(),
+      15.0, 1e-9);
+  EXPECT_NEAR(
+      pulseForce(ForcePulse{0, 1.0, 15.0, Eigen::Vector3d::UnitX(), PulseShape::kTriangle}, bt::fromSeconds(0.25)).x(),
+      7.5, 1e-9);
 }
 
 }  // namespace

@@ -82,9 +82,9 @@ TEST(SimCamera, RenderedAppleLandsOnItsProjectionAndDisparityIsFocalTimesBaselin
     renderer.render(p0, view, b0);
     renderer.render(p1, view, b1);
     const Eigen::Vector2d m0 = labelCentroid(b0), m1 = labelCentroid(b1);
-    const Eigen::Vector2d expect = projectPoint(
-        services::CameraIntrinsics{k.width, k.height, k.fx, k.fy, k.cx, k.cy, 0, 0, 0, 0, 0},
-        p0.toCamera(world.apples()[0].center));
+    const Eigen::Vector2d expect =
+        projectPoint(services::CameraIntrinsics{k.width, k.height, k.fx, k.fy, k.cx, k.cy, 0, 0, 0, 0, 0},
+                     p0.toCamera(world.apples()[0].center));
     EXPECT_NEAR(m0.x(), expect.x(), 0.3) << "z " << z;
     EXPECT_NEAR(m0.y(), expect.y(), 0.3) << "z " << z;
     EXPECT_NEAR(m0.x() - m1.x(), k.fx * baseline / z, 0.3) << "z " << z;
@@ -120,8 +120,7 @@ TEST(SimCamera, DepthNoiseGrowsWithTheSquareOfDepthAsModelled) {
     }
     const double mean = sum / n, sd = std::sqrt(sq / n - mean * mean);
     EXPECT_NEAR(mean, z, 3 * depthSigma(cfg.sensors.rgbd.depth, z) / std::sqrt(n) + 1e-3);
-    EXPECT_NEAR(sd, depthSigma(cfg.sensors.rgbd.depth, z), 0.10 * depthSigma(cfg.sensors.rgbd.depth, z))
-        << "z " << z;
+    EXPECT_NEAR(sd, depthSigma(cfg.sensors.rgbd.depth, z), 0.10 * depthSigma(cfg.sensors.rgbd.depth, z)) << "z " << z;
   }
   EXPECT_NEAR(depthSigma(cfg.sensors.rgbd.depth, 1.0), 0.03, 1e-12);  // 3 cm at 1 m
 }

@@ -128,7 +128,7 @@ TEST(SimPoseSensor, DriftGrowsAsTheConfiguredRandomWalk) {
   const DriftSamples s = driftOverSeeds(p, 30.0, 300);
   ASSERT_EQ(s.at_25s.size(), 300u);
   const double sd25 = perAxisSd(s.at_25s), sd100 = perAxisSd(s.at_100s);
-  EXPECT_NEAR(sd25, 0.004 * std::sqrt(25.0), 0.1 * 0.004 * std::sqrt(25.0));   // 2 cm
+  EXPECT_NEAR(sd25, 0.004 * std::sqrt(25.0), 0.1 * 0.004 * std::sqrt(25.0));     // 2 cm
   EXPECT_NEAR(sd100, 0.004 * std::sqrt(100.0), 0.1 * 0.004 * std::sqrt(100.0));  // 4 cm
   // sqrt(T): four times the time, twice the spread (a drift linear in time would give 4, a
   // bounded one about 1).
