@@ -52,7 +52,10 @@ void BehaviorTreeFactory::registerBuilder(NodeManifest manifest, NodeBuilder bui
 }
 
 void BehaviorTreeFactory::registerSimpleAction(const std::string& id, SimpleActionNode::Function fn, PortsList ports) {
-  NodeManifest m{id, NodeKind::Action, std::move(ports)};
+  NodeManifest m;
+  m.id = id;
+  m.kind = NodeKind::Action;
+  m.ports = std::move(ports);
   registerBuilder(std::move(m), [fn](const std::string& name, NodeConfig config) {
     return std::make_unique<SimpleActionNode>(name, std::move(config), fn);
   });
@@ -60,7 +63,10 @@ void BehaviorTreeFactory::registerSimpleAction(const std::string& id, SimpleActi
 
 void BehaviorTreeFactory::registerSimpleCondition(const std::string& id, SimpleConditionNode::Function fn,
                                                   PortsList ports) {
-  NodeManifest m{id, NodeKind::Condition, std::move(ports)};
+  NodeManifest m;
+  m.id = id;
+  m.kind = NodeKind::Condition;
+  m.ports = std::move(ports);
   registerBuilder(std::move(m), [fn](const std::string& name, NodeConfig config) {
     return std::make_unique<SimpleConditionNode>(name, std::move(config), fn);
   });

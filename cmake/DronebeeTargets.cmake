@@ -4,7 +4,9 @@ add_library(dronebee_warnings INTERFACE)
 target_compile_options(dronebee_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual)
 if(DRONEBEE_WERROR)
-  target_compile_options(dronebee_warnings INTERFACE -Werror)
+  # maybe-uninitialized stays a warning: GCC 12 reports it inside Eigen's fixed-size expressions at
+  # -O2 (Eigen/src/Core/functors/BinaryFunctors.h) where every coefficient is written first.
+  target_compile_options(dronebee_warnings INTERFACE -Werror -Wno-error=maybe-uninitialized)
 endif()
 
 # dronebee_library(NAME SOURCES ... [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
