@@ -35,7 +35,7 @@ LimitedForce TmafThrust::update(const ThrustLawInput& input) {
   }
   // Keeping the state itself feasible is the anti-windup of an incremental law: at a limit the
   // state stops at the limit and leaves it as soon as the error changes sign.
-  const LimitedForce limited = limitForce(next, params_.limits);
+  LimitedForce limited = limitForce(next, params_.limits);  // not const: returned by move
   force_ = limited.force;
   return limited;
 }
