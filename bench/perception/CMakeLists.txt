@@ -1,4 +1,4 @@
-# Speed of the perception chain (issue 5): detector, depth-to-3-D, both; run from the repo root.
+# Speed of the perception chain: detector, depth-to-3-D, both; run from the repo root.
 if(TARGET dronebee_sim)
   add_executable(bench_perception bench_perception.cpp)
   target_link_libraries(bench_perception PRIVATE dronebee_perception dronebee_sim benchmark::benchmark

@@ -1,5 +1,5 @@
 #pragma once
-// The control experiments of issue 4, all in the simulator with the EKF in the loop and the same
+// The control experiments, all in the simulator with the EKF in the loop and the same
 // seed for both thrust laws:
 //  hover      - 20 s at 1 m, full and 50 % battery: position RMSE
 //  pulses     - 120 s hover with six 15 N horizontal force pulses (0.25 s and 1 s half-sines):

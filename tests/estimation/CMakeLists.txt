@@ -7,7 +7,7 @@ dronebee_gtest(test_estimation
   LIBS dronebee_estimation
   LABELS unit)
 
-# The fruit instance map, its occupancy and target selection (issue 5).
+# The fruit instance map, its occupancy and target selection.
 dronebee_gtest(test_fruit_map
   SOURCES
     test_fruit_map.cpp

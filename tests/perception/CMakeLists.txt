@@ -1,4 +1,4 @@
-# Tests of perception/ (issue 5): rendered frames from the simulator where apples must be known.
+# Tests of perception/: rendered frames from the simulator where apples must be known.
 dronebee_gtest(test_perception
   SOURCES
     test_color_detector.cpp
