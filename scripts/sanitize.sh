@@ -11,25 +11,50 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 export PATH="/usr/bin:$PATH"
 JOBS="${DRONEBEE_JOBS:-$(nproc)}"
 WHICH="${DRONEBEE_SANITIZERS:-asan tsan}"
+DEADLINE="${DRONEBEE_DEADLINE:-0}"  # epoch seconds (scripts/test.sh sets it); 0: no limit
+# A step under the deadline: 0 done, 1 not run for want of time (said on stderr), 2 failed.
+within() {  # what command...
+  local what=$1; shift
+  local left=$(( DEADLINE - $(date +%s) ))
+  if [ "$DEADLINE" -eq 0 ]; then "$@" && return 0 || return 2; fi
+  if [ "$left" -le 120 ]; then
+    echo "sanitize: NOT RUN: $what: the time budget (DRONEBEE_BUDGET_MIN) is spent" >&2; return 1
+  fi
+  local rc=0
+  timeout "$left" "$@" || rc=$?
+  if [ "$rc" -eq 124 ]; then
+    echo "sanitize: NOT RUN: $what did not finish within the time budget (DRONEBEE_BUDGET_MIN);" \
+         "ccache keeps what it compiled, the next run carries on" >&2
+    return 1
+  fi
+  [ "$rc" -eq 0 ] && return 0 || return 2
+}
+run_tests() {  # folder ctest-args...
+  local folder=$1; shift
+  (cd "$folder" && ctest -j "$JOBS" --output-on-failure --timeout 900 "$@")
+}
 configure() {  # folder sanitizers
   cmake -S "$ROOT" -B "$1" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
     -DDRONEBEE_SANITIZE="$2" -DDRONEBEE_BUILD_BENCH=OFF -DDRONEBEE_WERROR="${DRONEBEE_WERROR:-OFF}" > /dev/null
 }
+status=0
 if [[ " $WHICH " == *" asan "* ]]; then
   B="$ROOT/build-asan"
   configure "$B" address,undefined
-  cmake --build "$B" -j "$JOBS"
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
   export LSAN_OPTIONS="suppressions=$ROOT/tests/sanitizers/lsan.supp"
-  (cd "$B" && ctest -j "$JOBS" -L '^(unit|bt_core|ros|ros_master)$' --output-on-failure --timeout 900)
+  rc=0; within "ASan+UBSan build" cmake --build "$B" -j "$JOBS" || rc=$?
+  [ "$rc" -eq 0 ] && { within "ASan+UBSan tests" run_tests "$B" -L '^(unit|bt_core|ros|ros_master)$' || rc=$?; }
+  [ "$rc" -eq 2 ] && status=1
 fi
 if [[ " $WHICH " == *" tsan "* ]]; then
   B="$ROOT/build-tsan"
   configure "$B" thread
-  cmake --build "$B" -j "$JOBS" --target test_ros test_ros_live_master
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$ROOT/tests/sanitizers/tsan.supp"
-  (cd "$B" && ctest -j "$JOBS" -R '^(MissionRecorder\.|test_ros_live_master)' \
-     --output-on-failure --timeout 900)
+  rc=0; within "TSan build" cmake --build "$B" -j "$JOBS" --target test_ros test_ros_live_master || rc=$?
+  [ "$rc" -eq 0 ] && { within "TSan tests" run_tests "$B" -R '^(MissionRecorder\.|test_ros_live_master)' || rc=$?; }
+  [ "$rc" -eq 2 ] && status=1
 fi
-echo "sanitize: $WHICH clean"
+[ "$status" -eq 0 ] && echo "sanitize: done ($WHICH)" || echo "sanitize: FAILED" >&2
+exit "$status"

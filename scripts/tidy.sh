@@ -48,7 +48,7 @@ PY
   local key
   key=$( { echo "$stamp $flags"; (cd "$dir" && eval "$flags -E -P -o -" 2>/dev/null); } | sha1sum | cut -c1-40)
   [ -f "$CACHE/$key" ] && return 0
-  if "$CLANG_TIDY" --quiet -p "$BUILD" "$f" > "$CACHE/$key.out" 2>&1; then
+  if "$CLANG_TIDY" --quiet --extra-arg-before=-Wno-unknown-warning-option -p "$BUILD" "$f" > "$CACHE/$key.out" 2>&1; then
     mv "$CACHE/$key.out" "$CACHE/$key"
   else
     grep -E "(warning|error):" "$CACHE/$key.out" | sed "s|^$ROOT/||" || cat "$CACHE/$key.out"
