@@ -92,6 +92,7 @@ std::string describeUnknown(const CLI::App& app, const std::string& arg) {
     }
     std::string bare = key.substr(key.find_first_not_of('-'));
     std::vector<std::string> bare_names;
+    bare_names.reserve(names.size());
     for (const std::string& n : names) bare_names.push_back(n.substr(n.find_first_not_of('-')));
     std::string msg = name + ": unknown option " + key;
     if (auto near = nearestName(bare, bare_names)) {
@@ -137,7 +138,7 @@ int runCli(std::vector<std::string> args) {
   }
   if (args.front() == "help") {  // `dronebee help [COMMAND...]`, as `dronebee [COMMAND...] --help`
     args.erase(args.begin());
-    args.push_back("--help");
+    args.emplace_back("--help");
   }
   std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last first
   try {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <utility>
 
 namespace dronebee::apps::checks {
 namespace {
@@ -91,7 +92,7 @@ CLI::Validator oneOf(std::vector<std::string> names) {
   std::string list;
   for (const std::string& n : names) list += (list.empty() ? "" : "|") + n;
   return CLI::Validator(
-      [names, list](std::string& s) -> std::string {
+      [names = std::move(names), list](std::string& s) -> std::string {
         for (const std::string& n : names)
           if (s == n) return {};
         return "must be one of " + list + ", got '" + s + "'";

@@ -56,7 +56,7 @@ void BehaviorTreeFactory::registerSimpleAction(const std::string& id, SimpleActi
   m.id = id;
   m.kind = NodeKind::Action;
   m.ports = std::move(ports);
-  registerBuilder(std::move(m), [fn](const std::string& name, NodeConfig config) {
+  registerBuilder(std::move(m), [fn = std::move(fn)](const std::string& name, NodeConfig config) {
     return std::make_unique<SimpleActionNode>(name, std::move(config), fn);
   });
 }
@@ -67,7 +67,7 @@ void BehaviorTreeFactory::registerSimpleCondition(const std::string& id, SimpleC
   m.id = id;
   m.kind = NodeKind::Condition;
   m.ports = std::move(ports);
-  registerBuilder(std::move(m), [fn](const std::string& name, NodeConfig config) {
+  registerBuilder(std::move(m), [fn = std::move(fn)](const std::string& name, NodeConfig config) {
     return std::make_unique<SimpleConditionNode>(name, std::move(config), fn);
   });
 }
@@ -106,7 +106,7 @@ void BehaviorTreeFactory::clearRegisteredBehaviorTrees() {
 
 Tree BehaviorTreeFactory::createTree(const std::string& tree_id, Blackboard::Ptr root_blackboard) const {
   Tree tree;
-  TreeBuilder(*impl_, tree).build(tree_id, root_blackboard ? root_blackboard : Blackboard::create());
+  TreeBuilder(*impl_, tree).build(tree_id, root_blackboard ? std::move(root_blackboard) : Blackboard::create());
   return tree;
 }
 

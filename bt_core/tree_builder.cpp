@@ -65,6 +65,7 @@ void TreeBuilder::build(const std::string& tree_id, const Blackboard::Ptr& root_
   auto it = trees.find(tree_id);
   if (it == trees.end()) {
     std::vector<std::string> ids;
+    ids.reserve(trees.size());
     for (const auto& [id, src] : trees) ids.push_back(id);
     throw BuildError("", 0, "no BehaviorTree with ID '" + tree_id + "'" + suggestion(closestNames(tree_id, ids)));
   }
@@ -146,7 +147,7 @@ std::vector<PortBinding> TreeBuilder::bindPorts(const XMLElement* element, const
   for (const XMLAttribute* a = element->FirstAttribute(); a; a = a->Next()) {
     const std::string name = a->Name();
     if (name == "name" || name == "ID" || name == "_description" || isConditionAttribute(name)) continue;
-    if (name.rfind("_", 0) == 0)
+    if (name.rfind('_', 0) == 0)
       throw BuildError(where.file, where.line, "unknown attribute '" + name + "' on " + m.id);
     if (!m.findPort(name)) {
       std::vector<std::string> names;
@@ -294,6 +295,7 @@ TreeNode* TreeBuilder::buildSubTree(const XMLElement* element, const std::string
   auto it = trees.find(id);
   if (it == trees.end()) {
     std::vector<std::string> ids;
+    ids.reserve(trees.size());
     for (const auto& [k, src] : trees) ids.push_back(k);
     throw BuildError(file, where.line, "SubTree '" + id + "' is not defined" + suggestion(closestNames(id, ids)));
   }
@@ -319,7 +321,7 @@ TreeNode* TreeBuilder::buildSubTree(const XMLElement* element, const std::string
   for (const XMLAttribute* a = element->FirstAttribute(); a; a = a->Next()) {
     const std::string n = a->Name();
     if (n == "ID" || n == "name" || n == "_autoremap" || n == "_description" || isConditionAttribute(n)) continue;
-    if (n.rfind("_", 0) == 0) throw BuildError(file, where.line, "unknown attribute '" + n + "' on SubTree");
+    if (n.rfind('_', 0) == 0) throw BuildError(file, where.line, "unknown attribute '" + n + "' on SubTree");
     if (model && !model->findPort(n) && !child_bb->autoRemap())
       throw BuildError(file, where.line,
                        "SubTree '" + id + "' has no port '" + n + "'; its ports: " + joinNames(model->ports));

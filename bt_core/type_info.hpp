@@ -57,14 +57,12 @@ namespace detail {
 template <class T>
 bool toScriptImpl(const ValueHolder& h, ScriptValue& out) {
   const T& v = static_cast<const TypedHolder<T>&>(h).value;
-  if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string>)
+  if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string> || std::is_same_v<T, ScriptValue>)
     out = v;
   else if constexpr (std::is_enum_v<T> || std::is_integral_v<T>)
     out = static_cast<std::int64_t>(v);
   else if constexpr (std::is_floating_point_v<T>)
     out = static_cast<double>(v);
-  else if constexpr (std::is_same_v<T, ScriptValue>)
-    out = v;
   else
     return false;
   return true;

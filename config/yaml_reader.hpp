@@ -23,8 +23,8 @@ class YamlReader {
   /// A view of one mapping inside the file; `where` is the dotted key path for messages.
   class Section {
    public:
-    Section(const YamlReader* file, YAML::Node node, std::string where)
-        : file_(file), node_(std::move(node)), where_(std::move(where)) {}
+    Section(const YamlReader* file, const YAML::Node& node, std::string where)
+        : file_(file), node_(node), where_(std::move(where)) {}
     bool has(const std::string& key) const;
     Section section(const std::string& key) const;            // required mapping
     std::vector<Section> list(const std::string& key) const;  // optional sequence of mappings

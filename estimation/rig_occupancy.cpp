@@ -48,10 +48,11 @@ void RigOccupancy::insertDepth(const services::DepthImage& depth, const services
   points.reserve(depth.data.size() / static_cast<std::size_t>(params_.pixel_stride * params_.pixel_stride));
   for (int y = 0; y < depth.height; y += params_.pixel_stride) {
     for (int x = 0; x < depth.width; x += params_.pixel_stride) {
-      const double z = depth.data[static_cast<std::size_t>(y * depth.width + x)];
+      const double z =
+          depth.data[static_cast<std::size_t>(y) * static_cast<std::size_t>(depth.width) + static_cast<std::size_t>(x)];
       if (!(z > 0) || z > params_.max_range) continue;
       const Eigen::Vector3d pc((x - k.cx) / k.fx * z, (y - k.cy) / k.fy * z, z);
-      points.push_back(camera.position + r * pc);
+      points.emplace_back(camera.position + r * pc);
     }
   }
   insertPoints(points, camera.position);

@@ -256,7 +256,7 @@ void LoggedServices::stopTracking() {
 }
 
 services::TargetEstimate LoggedServices::target() const {
-  const services::TargetEstimate t = s_.perception->target();
+  services::TargetEstimate t = s_.perception->target();  // returned: not const, so it moves
   log("perception/target", t.source != services::TargetSource::kNone, [&] {
     return std::pair{std::string(), std::string(toString(t.source)) + " at " + formatVector(t.position) + " lost " +
                                         std::to_string(t.frames_lost)};

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace dronebee::perception {
@@ -53,7 +54,8 @@ services::Pose CameraMount::cameraPose(const services::Pose& body) const {
   return c;
 }
 
-DepthCentroid::DepthCentroid(CameraMount mount, DepthCentroidParams params) : mount_(mount), params_(params) {}
+DepthCentroid::DepthCentroid(CameraMount mount, DepthCentroidParams params)
+    : mount_(std::move(mount)), params_(params) {}
 
 std::optional<CentroidResult> DepthCentroid::compute(const services::RgbdFrame& frame,
                                                      const services::FruitDetection& det, const services::Pose& body,

@@ -2,13 +2,14 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace dronebee::perception {
 
 PerceptionPipeline::PerceptionPipeline(services::FruitDetector& detector, services::FruitTracker& tracker,
                                        perception::DepthCentroid centroid, services::FruitMap& map,
                                        PerceptionPipelineParams params)
-    : detector_(detector), tracker_(tracker), centroid_(std::move(centroid)), map_(map), params_(params) {}
+    : detector_(detector), tracker_(tracker), centroid_(std::move(centroid)), map_(map), params_(std::move(params)) {}
 
 void PerceptionPipeline::setMapping(bool on) {
   if (on && !mapping_) status_.frames = 0;

@@ -269,7 +269,7 @@ void MissionRecorder::onTickEnd(std::uint64_t tick, bt::Nanoseconds stamp, bt::N
     m.status_changes = impl_->changes_this_tick;
     m.blackboard_writes = impl_->writes_this_tick;
     m.dropped = impl_->queue.dropped();
-    impl_->push("/tick", stamp, std::move(m));
+    impl_->push("/tick", stamp, m);
   }
   if (stamp - impl_->last_status_stamp >= bt::kNanosPerSecond) {
     impl_->last_status_stamp = stamp;
@@ -293,7 +293,7 @@ void MissionRecorder::logServiceCall(services::ServiceCallRecord r) {
 void MissionRecorder::logSample(const std::string& name, bt::Nanoseconds stamp, double value) {
   std_msgs::Float64 m;
   m.data = value;
-  impl_->push("/series/" + name, stamp, std::move(m));
+  impl_->push("/series/" + name, stamp, m);
 }
 
 void MissionRecorder::logPose(const std::string& name, bt::Nanoseconds stamp, const services::Pose& pose) {

@@ -256,7 +256,7 @@ ControlOutput MissionCore::control() {
                   static_cast<unsigned long long>(st.poses_accepted),
                   static_cast<unsigned long long>(st.poses_rejected),
                   static_cast<unsigned long long>(st.reinitializations));
-    m.notes.push_back(note);
+    m.notes.emplace_back(note);
     m.last_health = estimate.health;
   }
   if (estimate.health != services::LocalizationHealth::kUninitialized) {

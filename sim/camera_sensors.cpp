@@ -37,8 +37,9 @@ const std::vector<float>& gammaTable() {
 inline std::uint8_t toByte(const float* gamma, float linear, float noise) {
   // min/max (not branches): NaN-free inputs, rounds half up like the table index.
   const float l = std::min(std::max(linear, 0.0f), 1.0f);
+  // NOLINTNEXTLINE(bugprone-incorrect-roundings): l >= 0, where +0.5 and truncation round half up
   const float g = std::min(std::max(gamma[static_cast<int>(l * 4096.0f + 0.5f)] + noise, 0.0f), 255.0f);
-  return static_cast<std::uint8_t>(static_cast<int>(g + 0.5f));
+  return static_cast<std::uint8_t>(static_cast<int>(g + 0.5f));  // NOLINT(bugprone-incorrect-roundings): g >= 0
 }
 
 }  // namespace

@@ -404,7 +404,7 @@ int Simulator::addAppleOnStick(const StickApple& spec) {
   a.color = spec.color;
   a.stick_length = spec.stick_length;
   const int id = impl_->world.addAppleOnStick(a);
-  impl_->wash_noise.push_back(Eigen::Vector3d::Zero());
+  impl_->wash_noise.emplace_back(Eigen::Vector3d::Zero());
   impl_->sticks.push_back({id, StickMotion{}});
   return id;
 }

@@ -327,7 +327,7 @@ CaseResult grasp(const Setup& setup, ThrustLawKind law) {
     r.note = "world has no apple the jaw can reach clear of the trellis";
     return r;
   }
-  const services::AppleTruth apple = apples[static_cast<std::size_t>(index)];
+  const services::AppleTruth& apple = apples[static_cast<std::size_t>(index)];
   const Eigen::Vector3d jaw = sc.vehicle.jaw.jaw_center;
   const Eigen::Vector3d at = apple.center - jaw;  // yaw 0: body axes are world axes
   auto& fc = loop.controller();

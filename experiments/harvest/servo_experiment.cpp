@@ -189,7 +189,8 @@ std::vector<ServoTrial> runServoExperiment(
   std::vector<std::pair<char, std::uint64_t>> specs;
   const char axes[] = {'x', 'y', 'z'};
   for (int a = 0; a < 3; ++a)
-    for (int k = 0; k < p.trials_per_axis; ++k) specs.emplace_back(axes[a], p.seed + 10 * a + k);
+    for (int k = 0; k < p.trials_per_axis; ++k)
+      specs.emplace_back(axes[a], p.seed + static_cast<std::uint64_t>(10 * a + k));
   std::vector<ServoTrial> results(specs.size());
   std::atomic<std::size_t> next{0};
   std::size_t done = 0;

@@ -25,7 +25,8 @@ double msSince(Clock::time_point t0) {
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
-  const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(p * (v.size() - 1) + 0.5));
+  const std::size_t i =
+      std::min(v.size() - 1, static_cast<std::size_t>(std::lround(p * static_cast<double>(v.size() - 1))));
   return v[i];
 }
 
@@ -260,7 +261,7 @@ PerceptionExperimentResult runPerceptionExperiment(const PerceptionExperimentOpt
     truth_used.insert(id);
     inst_used.insert(k);
     map_err.push_back(dist);
-    map_err_vec.push_back(inst[k].position - truth[id]);
+    map_err_vec.emplace_back(inst[k].position - truth[id]);
     // sum |c|^2 - n |mean|^2 = sum |c - mean|^2
     motion_sq += std::max(0.0, truth_sq[id] - truth_frames[id] * truth[id].squaredNorm());
     motion_frames += truth_frames[id];
@@ -268,6 +269,7 @@ PerceptionExperimentResult runPerceptionExperiment(const PerceptionExperimentOpt
   res.apple_motion_rms = motion_frames > 0 ? std::sqrt(motion_sq / motion_frames) : 0.0;
   for (const Eigen::Vector3d& e : map_err_vec) res.map_common_offset += e / static_cast<double>(map_err_vec.size());
   std::vector<double> less_offset;
+  less_offset.reserve(map_err_vec.size());
   for (const Eigen::Vector3d& e : map_err_vec) less_offset.push_back((e - res.map_common_offset).norm());
   res.map_error_less_offset_mean = mean(less_offset);
   res.map_error_less_offset_p95 = percentile(less_offset, 0.95);

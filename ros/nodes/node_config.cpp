@@ -1,20 +1,18 @@
 #include "ros/nodes/node_config.hpp"
 
-#include <cstdlib>
-#include <filesystem>
 #include <stdexcept>
+
+#include "runtime/data_files.hpp"
 
 namespace dronebee::ros {
 namespace {
 
+// The CLI's search ($DRONEBEE_CONFIG_DIR, then the source tree), so a node finds its configs from
+// wherever roslaunch starts it, as `dronebee run` does.
 std::string locate(const std::string& path) {
-  namespace fs = std::filesystem;
-  if (path.empty() || fs::path(path).is_absolute() || fs::exists(path)) return path;
-  for (const char* root : {static_cast<const char*>(std::getenv("DRONEBEE_ROOT")), DRONEBEE_SOURCE_DIR}) {
-    if (root && *root && fs::exists(fs::path(root) / path)) return (fs::path(root) / path).string();
-  }
-  throw std::runtime_error("no such file: " + path + " (looked in the working directory, $DRONEBEE_ROOT and " +
-                           DRONEBEE_SOURCE_DIR + ")");
+  if (path.empty()) return path;
+  runtime::setSourceTreeDir(DRONEBEE_SOURCE_DIR);
+  return runtime::findDataFile(path);
 }
 
 }  // namespace
