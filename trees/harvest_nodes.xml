@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- Models of the harvesting leaves (ports, types, units), so that Groot2 and
      `dronebee tree validate` know them. The implementations live in actions/ and conditions/
-     (registered by actions::registerHarvestNodes); tests/actions/test_registration.cpp checks
+     (registered by runtime::registerHarvestNodes, runtime/harvest_leaves.hpp); tests/actions/test_registration.cpp checks
      that these models and the registered ones agree, and prints the registered ones when they
      do not. Every asynchronous action has a `timeout` [s] after which it fails, leaving the
      vehicle safe. -->
