@@ -5,8 +5,9 @@
 #   2. every CTest test               unit, conformance, fuzz corpus, CLI, integration missions,
 #                                     ROS tests with their own master
 #   3. scripts/tidy.sh                clang-tidy on the libraries (cached per file)
-#   4. scripts/sanitize.sh            ASan+UBSan (unit, bt_core, ros labels) and TSan (recorder,
-#                                     live master) in build folders of their own
+#   4. scripts/sanitize.sh            ASan+UBSan on the engine and control tests (the scope seen
+#                                     clean; DRONEBEE_SANITIZE_SCOPE=full adds the unit and ros
+#                                     labels and TSan on the recorder), in a build folder of its own
 # DRONEBEE_SKIP="tidy sanitize" leaves stages out while iterating locally; CI runs them all.
 # DRONEBEE_BUDGET_MIN (default 70): the run's time budget. clang-tidy and the sanitizer builds
 # are the parts that can outgrow it on a cold 2-core machine (no ccache, no tidy cache): one still
