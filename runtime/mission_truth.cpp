@@ -22,8 +22,7 @@ TruthReport MissionTruthLog::report() const {
   r.grasps = grasps_;
   r.apples_start = apples_start_;
   r.apples_end = latest_.apples;
-  r.delivered_at_s = delivered_at_s_;
-  r.delivered_at_s.resize(r.apples_end.size(), -1.0);
+  r.delivered_at_s = delivered_at_s_;  // observe() sized it to the apples
   r.energy_wh = latest_.energy_wh;
   r.battery_start = latest_.battery_start;
   r.battery_end = latest_.battery_end;

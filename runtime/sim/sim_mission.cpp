@@ -26,7 +26,9 @@ struct SimMission::Impl {
 };
 
 SimMission::SimMission(const MissionConfig& config, const RunOptions& options)
-    : config_(config), options_(options), impl_(std::make_unique<Impl>(config, options)) {}
+    : config_(config), options_(options), impl_(std::make_unique<Impl>(config, options)) {
+  impl_->truth.observe(impl_->side.truth());  // the start: where the apples hang, the charge
+}
 
 SimMission::~SimMission() = default;
 
@@ -54,7 +56,6 @@ bt::NodeStatus SimMission::step() {
   m.side.apply(out);
   // The composition, which owns both halves, notes what the jaw really holds when the tree's
   // Grasp finishes; the core never sees it.
-  if (m.truth.empty()) m.truth.observe(m.side.truth());
   if (core.events().graspJustFinished()) m.truth.graspFinished(bt::toSeconds(m.clock->now()));
 
   m.side.step(core.controlPeriod());

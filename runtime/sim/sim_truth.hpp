@@ -1,7 +1,7 @@
 #pragma once
 // The simulator's ground truth as the mission report words it: the grasp kind, where the jaw was
-// against the nearest apple when a grasp missed, and why a flight counts as crashed. One wording
-// for SimMission and the dronebee_sim ROS node, so their reports can be compared line by line.
+// against the nearest apple when a grasp missed, and why a flight counts as crashed. SimSide words
+// every PeriodTruth with them, so SimMission and the dronebee_sim node report alike.
 #include <string>
 
 #include "services/geometry.hpp"
