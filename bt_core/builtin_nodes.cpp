@@ -27,6 +27,11 @@
 namespace dronebee::bt {
 
 namespace {
+template <class T, class = void>
+struct HasCheck : std::false_type {};
+template <class T>
+struct HasCheck<T, std::void_t<decltype(&T::checkLiterals)>> : std::true_type {};
+
 template <class T>
 void add(BehaviorTreeFactory& f, const std::string& id, const std::string& description, int min_children = -1,
          int max_children = -1) {
@@ -38,6 +43,7 @@ void add(BehaviorTreeFactory& f, const std::string& id, const std::string& descr
   m.builtin = true;
   m.min_children = min_children;
   m.max_children = max_children;
+  if constexpr (HasCheck<T>::value) m.check = &T::checkLiterals;
   f.registerBuilder(std::move(m), [](const std::string& name, NodeConfig config) {
     return std::make_unique<T>(name, std::move(config));
   });

@@ -1,5 +1,6 @@
 #include "bt_core/convert.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 namespace dronebee::bt::detail {
@@ -55,6 +56,7 @@ std::int64_t parseEnum(std::string_view text, const EnumTable* enums, const char
 }
 
 std::string formatDouble(double d) {
+  if (std::isnan(d)) return "nan";  // whatever its sign bit ("-nan" from 0.0 / 0.0 on x86)
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.15g", d);
   return buf;

@@ -1,6 +1,7 @@
 #include "bt_core/factory.hpp"
 
 #include <algorithm>
+#include <set>
 
 #include "bt_core/factory_impl.hpp"
 #include "bt_core/tree_builder.hpp"
@@ -108,6 +109,31 @@ Tree BehaviorTreeFactory::createTree(const std::string& tree_id, Blackboard::Ptr
   Tree tree;
   TreeBuilder(*impl_, tree).build(tree_id, root_blackboard ? std::move(root_blackboard) : Blackboard::create());
   return tree;
+}
+
+BehaviorTreeFactory::Validation BehaviorTreeFactory::validateTrees() const {
+  std::set<std::string> named_by_subtree;
+  impl_->library.forEachElement([&](const tinyxml2::XMLElement& e, const std::string&) {
+    if (std::string_view(e.Name()) == "SubTree")
+      if (const char* id = e.Attribute("ID")) named_by_subtree.insert(id);
+  });
+  Validation out;
+  std::set<std::string> built;
+  auto build = [&](const std::string& id) {
+    Tree tree;
+    TreeBuilder builder(*impl_, tree);
+    builder.build(id, Blackboard::create());
+    built.insert(builder.instantiatedTrees().begin(), builder.instantiatedTrees().end());
+    out.nodes += tree.nodes().size();
+    for (const auto& w : tree.warnings()) out.warnings.push_back(id + ": " + w);
+  };
+  const auto& trees = impl_->library.trees();
+  for (const auto& [id, src] : trees)
+    if (!named_by_subtree.count(id)) build(id);
+  for (const auto& [id, src] : trees)
+    if (!built.count(id)) build(id);
+  out.trees = trees.size();
+  return out;
 }
 
 Tree BehaviorTreeFactory::createTreeFromText(const std::string& xml, Blackboard::Ptr root_blackboard) {

@@ -2,8 +2,11 @@
 // Registers node types and tree files, and builds trees. Everything a tree can get wrong is
 // checked here, when it is built, and reported as a BuildError naming the file and line:
 // malformed XML, unknown node IDs (with the nearest names), unknown ports, missing required
-// inputs, literals that do not convert, conflicting port types on one key, child counts,
-// subtrees missing a required remap, recursive subtrees, script syntax.
+// inputs, literals that do not convert or that a port's limits refuse (ports.hpp), thresholds
+// that do not fit the children (Parallel), conflicting port types on one key, child counts,
+// subtrees missing a required remap, recursive subtrees, script syntax, mock rules naming no
+// node, and trees past the engine's sizes (bt_core/limits.hpp: 256 SubTree levels, 1024 nodes
+// deep, 65535 nodes, 512 levels of one script expression).
 #include <cstdint>
 #include <functional>
 #include <initializer_list>
@@ -71,6 +74,18 @@ class BehaviorTreeFactory {
   void clearRegisteredBehaviorTrees();
 
   Tree createTree(const std::string& tree_id, Blackboard::Ptr root_blackboard = nullptr) const;
+
+  /// What validateTrees() found.
+  struct Validation {
+    std::size_t trees = 0;              // loaded trees, each built at least once
+    std::size_t nodes = 0;              // nodes of the trees built, as instantiated
+    std::vector<std::string> warnings;  // "TreeID: warning text"
+  };
+  /// Builds every loaded tree, each as few times as it can: every tree no <SubTree> names (with
+  /// its subtrees, so their inputs are checked where they are remapped), then every tree not
+  /// reached that way (one only reached through a cycle, say). Not once per reference: a chain
+  /// T0 -> T1 -> ... -> Tn is built once, not n times. Throws BuildError at the first error.
+  Validation validateTrees() const;
   Tree createMainTree(Blackboard::Ptr root_blackboard = nullptr) const {
     return createTree(mainTreeId(), std::move(root_blackboard));
   }

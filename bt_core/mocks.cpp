@@ -38,6 +38,27 @@ const MockRule* MockSet::match(const std::string& registration_id, const std::st
 }
 
 namespace {
+// Clock times a mock waits, in ms: up to 1e10 ms (about 116 days) they convert to nanoseconds
+// exactly enough and far from the int64 limit.
+constexpr double kMaxMockMillis = 1e10;
+
+Nanoseconds parseMillis(const std::string& key, const nlohmann::json& j, const std::string& where) {
+  if (!j.is_number()) throw BuildError(where, 0, "\"" + key + "\" must be a number of milliseconds, got " + j.dump());
+  const double ms = j.get<double>();
+  if (!(ms >= 0 && ms <= kMaxMockMillis))
+    throw BuildError(where, 0,
+                     "\"" + key + "\": " + j.dump() + " is out of range: give 0 to " +
+                         nlohmann::json(kMaxMockMillis).dump() + " ms");
+  return fromMillis(ms);
+}
+
+int parseTicks(const nlohmann::json& j, const std::string& where) {
+  if (!j.is_number_integer() || j.get<std::int64_t>() < 0 || j.get<std::int64_t>() > 1'000'000'000)
+    throw BuildError(where, 0,
+                     "\"running_ticks\": " + j.dump() + " is out of range: give a whole number 0 to 1000000000");
+  return static_cast<int>(j.get<std::int64_t>());
+}
+
 NodeStatus parseStatus(const nlohmann::json& j, const std::string& where) {
   if (!j.is_string()) throw BuildError(where, 0, "a status must be a string such as \"SUCCESS\"");
   auto s = statusFromString(j.get<std::string>());
@@ -57,6 +78,7 @@ MockSet MockSet::fromJson(const std::string& text, const std::string& origin) {
   if (!doc.is_object() || !doc.contains("mocks") || !doc["mocks"].is_array())
     throw BuildError(origin, 0, "a mock file is an object with a \"mocks\" array");
   MockSet set;
+  std::map<std::string, std::size_t> first_with;  // "id X" / "path X" -> index of its first rule
   const auto& rules = doc["mocks"];
   for (std::size_t i = 0; i < rules.size(); ++i) {
     const auto& r = rules[i];
@@ -74,17 +96,17 @@ MockSet MockSet::fromJson(const std::string& text, const std::string& origin) {
       else if (key == "sequence" && value.is_array()) {
         for (const auto& s : value) rule.behaviour.sequence.push_back(parseStatus(s, where));
         if (rule.behaviour.sequence.empty()) throw BuildError(where, 0, "\"sequence\" is empty");
-      } else if (key == "running_ticks" && value.is_number_integer() && value.get<int>() >= 0) {
-        rule.behaviour.running_ticks = value.get<int>();
-      } else if (key == "running_ms" && value.is_number() && value.get<double>() >= 0) {
-        rule.behaviour.running_time = fromMillis(value.get<double>());
+      } else if (key == "running_ticks") {
+        rule.behaviour.running_ticks = parseTicks(value, where);
+      } else if (key == "running_ms") {
+        rule.behaviour.running_time = parseMillis(key, value, where);
       } else if (key == "outputs" && value.is_object()) {
         for (const auto& [port, v] : value.items())
           rule.behaviour.outputs[port] = v.is_string() ? v.get<std::string>() : v.dump();
       } else if (key == "script" && value.is_string()) {
         rule.behaviour.script = value.get<std::string>();
-      } else if (key == "after_ms" && value.is_number() && value.get<double>() >= 0) {
-        rule.behaviour.switch_after = fromMillis(value.get<double>());
+      } else if (key == "after_ms") {
+        rule.behaviour.switch_after = parseMillis(key, value, where);
       } else if (key == "then") {
         rule.behaviour.then = parseStatus(value, where);
       } else if (key == "comment") {
@@ -96,6 +118,12 @@ MockSet MockSet::fromJson(const std::string& text, const std::string& origin) {
       throw BuildError(where, 0, "give exactly one of \"id\" or \"path\"");
     if (rule.behaviour.status == NodeStatus::RUNNING && rule.behaviour.sequence.empty())
       throw BuildError(where, 0, "\"status\" is the final result: SUCCESS, FAILURE or SKIPPED");
+    // the first rule that matches wins, so a second one for the same id or path never plays
+    const std::string selector = rule.id_glob.empty() ? "path '" + rule.path_glob + "'" : "id '" + rule.id_glob + "'";
+    if (auto [it, fresh] = first_with.emplace(selector, i); !fresh)
+      throw BuildError(where, 0,
+                       "a second mock for " + selector + " (the first is mocks[" + std::to_string(it->second) +
+                           "], which wins): merge them");
     set.add(std::move(rule));
   }
   return set;

@@ -1,8 +1,10 @@
 #include "bt_core/tree_builder.hpp"
 
+#include <optional>
 #include <set>
 
 #include "bt_core/decorators/subtree_node.hpp"
+#include "bt_core/limits.hpp"
 #include "bt_core/mock_node.hpp"
 #include "bt_core/script/script.hpp"
 #include "bt_core/script/syntax_error.hpp"
@@ -42,6 +44,33 @@ std::string suggestion(const std::vector<std::string>& names) {
   return out + "?)";
 }
 
+// "A -> B -> C", the middle left out when long (a chain of thousands of subtrees stays readable).
+std::string chainText(const std::vector<std::string>& ids, const std::string& last) {
+  std::string out;
+  const std::size_t n = ids.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (n > 8 && i == 3) {
+      out += "... (" + std::to_string(n - 6) + " more) -> ";
+      i = n - 3;
+    }
+    out += ids[i] + " -> ";
+  }
+  return out + last;
+}
+
+// A literal against its port's PortLimits (NaN is refused by every floating-point port).
+bool literalAccepted(const PortInfo& p, const ValueHolder& value) {
+  if (p.type == &typeInfoOf<std::vector<double>>()) {
+    for (double x : static_cast<const TypedHolder<std::vector<double>>&>(value).value)
+      if (!p.limits.accepts(x)) return false;
+    return true;
+  }
+  ScriptValue number;
+  if (!p.type->toScript(value, number) || !number.isNumber()) return true;
+  if (!number.isReal() && !p.limits.declared()) return true;
+  return p.limits.accepts(number.toDouble());
+}
+
 int childCount(const XMLElement* e) {
   int n = 0;
   for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) ++n;
@@ -50,9 +79,22 @@ int childCount(const XMLElement* e) {
 
 }  // namespace
 
-std::uint16_t TreeBuilder::nextUid() {
-  if (tree_.nodes_.size() >= 0xFFFF) throw BuildError("", 0, "tree has more than 65535 nodes");
+std::uint16_t TreeBuilder::nextUid(const Location& where) {
+  if (tree_.nodes_.size() >= limits::kMaxTreeNodes)
+    throw BuildError(where.file, where.line,
+                     "tree '" + tree_.main_tree_id_ + "' has more than " + std::to_string(limits::kMaxTreeNodes) +
+                         " nodes as instantiated (each SubTree instance is a copy of its tree); split the mission");
   return static_cast<std::uint16_t>(tree_.nodes_.size() + 1);
+}
+
+std::string TreeBuilder::nodePath(const std::string& parent_path, const std::string& name, const Location& where) {
+  std::string path = parent_path + "/" + name;
+  path_bytes_ += path.size();
+  if (path_bytes_ > limits::kMaxPathBytes)
+    throw BuildError(where.file, where.line,
+                     "tree '" + tree_.main_tree_id_ + "': the node paths take more than " +
+                         std::to_string(limits::kMaxPathBytes >> 20) + " MiB (names too long or nested too deep)");
+  return path;
 }
 
 TreeNode* TreeBuilder::adopt(std::unique_ptr<TreeNode> node) {
@@ -80,8 +122,13 @@ void TreeBuilder::build(const std::string& tree_id, const Blackboard::Ptr& root_
 
   if (const auto& model = it->second.model)
     for (const auto& p : model->ports) tree_inputs_.insert(p.name);  // provided by the instance
+  if (factory_.mocks) checkMockIds();
+  root_file_ = it->second.file;
+  instantiated_.insert(tree_id);
   subtree_stack_.push_back(tree_id);
-  tree_.root_ = buildElement(it->second.element->FirstChildElement(), tree_id, root_blackboard, it->second.file);
+  open_subtrees_.insert(tree_id);
+  tree_.root_ = buildElement(it->second.element->FirstChildElement(), tree_id, root_blackboard, it->second.file, 0);
+  open_subtrees_.erase(tree_id);
   subtree_stack_.pop_back();
   collectWarnings();
 }
@@ -193,6 +240,10 @@ std::vector<PortBinding> TreeBuilder::bindPorts(const XMLElement* element, const
       try {
         auto holder = p.type->make();
         p.type->parse(b.text, *holder, &tree_.context_->enums);
+        if (!literalAccepted(p, *holder))
+          throw BuildError(where.file, where.line,
+                           m.id + " '" + path + "': port '" + p.name + "' = '" + b.text + "' is not valid: it takes " +
+                               p.limits.describe());
         b.literal = std::shared_ptr<const ValueHolder>(std::move(holder));
         b.literal_type = p.type;
       } catch (const RuntimeError& e) {
@@ -206,10 +257,14 @@ std::vector<PortBinding> TreeBuilder::bindPorts(const XMLElement* element, const
 }
 
 TreeNode* TreeBuilder::buildElement(const XMLElement* element, const std::string& parent_path,
-                                    const Blackboard::Ptr& bb, const std::string& file) {
+                                    const Blackboard::Ptr& bb, const std::string& file, int depth) {
   const Location where{file, element->GetLineNum()};
+  if (depth >= limits::kMaxTreeDepth)
+    throw BuildError(file, where.line,
+                     "tree '" + tree_.main_tree_id_ + "' is deeper than " + std::to_string(limits::kMaxTreeDepth) +
+                         " nodes (SubTree levels included) here, in " + chainText(subtree_stack_, "..."));
   const std::string_view tag = element->Name();
-  if (tag == "SubTree") return buildSubTree(element, parent_path, bb, file);
+  if (tag == "SubTree") return buildSubTree(element, parent_path, bb, file, depth);
   std::string id(tag);
   if (isExplicitTag(tag)) {
     const char* explicit_id = element->Attribute("ID");
@@ -219,7 +274,7 @@ TreeNode* TreeBuilder::buildElement(const XMLElement* element, const std::string
   }
   const char* name_attr = element->Attribute("name");
   const std::string name = name_attr && *name_attr ? name_attr : id;
-  const std::string path = parent_path + "/" + name;
+  const std::string path = nodePath(parent_path, name, where);
 
   // Which implementation: a mock, the registered node, or a placeholder for validation.
   std::shared_ptr<const NodeManifest> manifest;
@@ -252,11 +307,15 @@ TreeNode* TreeBuilder::buildElement(const XMLElement* element, const std::string
   config.context = tree_.context_.get();
   config.manifest = manifest;
   config.path = path;
-  config.uid = nextUid();
+  config.uid = nextUid(where);
   config.file = file;
   config.line = where.line;
   if (const char* d = element->Attribute("_description")) config.description = d;
   config.ports = bindPorts(element, *manifest, path, bb, where);
+  if (!mock && manifest->check) {
+    const std::string why = manifest->check(config.ports, childCount(element));
+    if (!why.empty()) throw BuildError(file, where.line, id + " '" + path + "': " + why);
+  }
   compileConditions(element, config, where);
 
   TreeNode* node = nullptr;
@@ -272,13 +331,26 @@ TreeNode* TreeBuilder::buildElement(const XMLElement* element, const std::string
   } catch (const std::exception& e) {
     throw BuildError(file, where.line, id + " '" + path + "': " + e.what());
   }
+  if (id == "Script") {
+    // a Script writes the variables it names (as the _post scripts, see compileConditions)
+    if (const PortBinding* code = node->binding("code"); code && !code->entry) {
+      auto scratch = Blackboard::create();
+      try {
+        const auto script = Script::compile(code->text, *scratch, nullptr);
+        for (const auto& v : script->variables())
+          if (const Entry* e = bb->getEntry(v)) key_uses_[e].written = true;
+      } catch (const std::exception&) {
+        // the node compiled it on its own blackboard; nothing more to learn here
+      }
+    }
+  }
   if (mock) return node;  // a mock replaces the whole subtree below it
 
   if (auto* control = node->asControl()) {
     for (const XMLElement* c = element->FirstChildElement(); c; c = c->NextSiblingElement())
-      control->addChild(buildElement(c, path, bb, file));
+      control->addChild(buildElement(c, path, bb, file, depth + 1));
   } else if (auto* decorator = node->asDecorator()) {
-    decorator->setChild(buildElement(element->FirstChildElement(), path, bb, file));
+    decorator->setChild(buildElement(element->FirstChildElement(), path, bb, file, depth + 1));
   } else if (childCount(element) > 0) {
     throw BuildError(file, where.line, id + " is a leaf and cannot have children");
   }
@@ -286,7 +358,7 @@ TreeNode* TreeBuilder::buildElement(const XMLElement* element, const std::string
 }
 
 TreeNode* TreeBuilder::buildSubTree(const XMLElement* element, const std::string& parent_path,
-                                    const Blackboard::Ptr& bb, const std::string& file) {
+                                    const Blackboard::Ptr& bb, const std::string& file, int depth) {
   const Location where{file, element->GetLineNum()};
   const char* id_attr = element->Attribute("ID");
   if (!id_attr || !*id_attr) throw BuildError(file, where.line, "<SubTree> needs an ID attribute");
@@ -299,17 +371,17 @@ TreeNode* TreeBuilder::buildSubTree(const XMLElement* element, const std::string
     for (const auto& [k, src] : trees) ids.push_back(k);
     throw BuildError(file, where.line, "SubTree '" + id + "' is not defined" + suggestion(closestNames(id, ids)));
   }
-  for (const auto& open : subtree_stack_) {
-    if (open == id) {
-      std::string cycle;
-      for (const auto& s : subtree_stack_) cycle += s + " -> ";
-      throw BuildError(file, where.line, "recursive subtree: " + cycle + id);
-    }
-  }
+  if (open_subtrees_.count(id))
+    throw BuildError(file, where.line, "recursive subtree: " + chainText(subtree_stack_, id));
+  // subtree_stack_ holds the tree being built and the subtrees open around this one
+  if (static_cast<int>(subtree_stack_.size()) > limits::kMaxSubTreeDepth)
+    throw BuildError(file, where.line,
+                     "SubTree nesting deeper than " + std::to_string(limits::kMaxSubTreeDepth) +
+                         " levels: " + chainText(subtree_stack_, id));
   if (childCount(element) > 0) throw BuildError(file, where.line, "<SubTree> cannot have children");
   const char* name_attr = element->Attribute("name");
   const std::string name = name_attr && *name_attr ? name_attr : id;
-  const std::string path = parent_path + "/" + name;
+  const std::string path = nodePath(parent_path, name, where);
   const auto& model = it->second.model;
 
   auto child_bb = Blackboard::create(bb);
@@ -361,15 +433,18 @@ TreeNode* TreeBuilder::buildSubTree(const XMLElement* element, const std::string
   }
   config.manifest = manifest;
   config.path = path;
-  config.uid = nextUid();
+  config.uid = nextUid(where);
   config.file = file;
   config.line = where.line;
   compileConditions(element, config, where);
   auto* node = static_cast<SubTreeNode*>(adopt(std::make_unique<SubTreeNode>(name, std::move(config), id)));
   node->setSubtreeBlackboard(child_bb);
 
+  instantiated_.insert(id);
   subtree_stack_.push_back(id);
-  node->setChild(buildElement(it->second.element->FirstChildElement(), path, child_bb, it->second.file));
+  open_subtrees_.insert(id);
+  node->setChild(buildElement(it->second.element->FirstChildElement(), path, child_bb, it->second.file, depth + 1));
+  open_subtrees_.erase(id);
   subtree_stack_.pop_back();
 
   for (auto& [entry, text] : literals) {
@@ -383,10 +458,89 @@ TreeNode* TreeBuilder::buildSubTree(const XMLElement* element, const std::string
   return node;
 }
 
+void TreeBuilder::checkMockIds() const {
+  std::set<std::string> known;
+  for (const auto& [id, r] : factory_.registered) known.insert(id);
+  for (const auto& [id, m] : factory_.library.declaredModels()) known.insert(id);
+  factory_.library.forEachElement([&](const XMLElement& e, const std::string&) {
+    const std::string_view tag = e.Name();
+    if (tag == "SubTree") return;
+    const char* explicit_id = isExplicitTag(tag) ? e.Attribute("ID") : nullptr;
+    known.insert(explicit_id ? std::string(explicit_id) : std::string(tag));
+  });
+  for (const MockRule& rule : factory_.mocks->rules()) {
+    if (rule.id_glob.empty()) continue;
+    bool matches = false;
+    for (const auto& id : known)
+      if ((matches = globMatch(rule.id_glob, id))) break;
+    if (matches) continue;
+    const std::vector<std::string> names(known.begin(), known.end());
+    throw BuildError(rule.origin, 0,
+                     "mock \"id\": \"" + rule.id_glob +
+                         "\" names no node: none is registered, declared or used in the tree under that ID" +
+                         suggestion(closestNames(rule.id_glob, names)));
+  }
+}
+
+std::set<std::string> TreeBuilder::keysWrittenAnywhere(std::set<std::string>& used_as_subtree) const {
+  std::set<std::string> keys;
+  auto scratch = Blackboard::create();
+  auto scriptVariables = [&](const char* code) {
+    if (!code) return;
+    try {
+      const auto script = Script::compile(code, *scratch, nullptr);
+      keys.insert(script->variables().begin(), script->variables().end());
+    } catch (const std::exception&) {
+      // a syntax error is reported where the script is built
+    }
+  };
+  factory_.library.forEachElement([&](const XMLElement& e, const std::string&) {
+    const std::string_view tag = e.Name();
+    for (const char* a : kPostAttributes) scriptVariables(e.Attribute(a));
+    if (tag == "SubTree") {
+      if (const char* id = e.Attribute("ID")) used_as_subtree.insert(id);
+      // a remapped or literal port is given to the subtree; the parent's key is what it may write
+      for (const XMLAttribute* a = e.FirstAttribute(); a; a = a->Next()) {
+        const std::string n = a->Name();
+        if (n == "ID" || n == "name" || n[0] == '_') continue;
+        keys.insert(n);
+        if (auto key = keyReference(a->Value())) keys.insert(*key == "=" ? n : *key);
+      }
+      return;
+    }
+    const char* explicit_id = isExplicitTag(tag) ? e.Attribute("ID") : nullptr;
+    const std::string id = explicit_id ? std::string(explicit_id) : std::string(tag);
+    if (id == "Script") scriptVariables(e.Attribute("code"));
+    const NodeManifest* m = nullptr;
+    if (auto r = factory_.registered.find(id); r != factory_.registered.end())
+      m = r->second.manifest.get();
+    else if (auto d = factory_.library.declaredModels().find(id); d != factory_.library.declaredModels().end())
+      m = &d->second;
+    if (!m) return;
+    for (const PortInfo& p : m->ports) {
+      if (p.direction == PortDirection::Input) continue;
+      const char* given = e.Attribute(p.name.c_str());
+      const std::string text = given ? given : p.default_text.value_or("");
+      if (auto key = keyReference(text)) keys.insert(*key == "=" ? p.name : *key);
+    }
+  });
+  return keys;
+}
+
 void TreeBuilder::collectWarnings() {
+  // A tree built on its own that is also some tree's SubTree gets its inputs from the instance:
+  // a key of its own blackboard counts as written when any node of the loaded trees writes a key
+  // of that name (an output port, its default key included, or a script) or a SubTree instance
+  // remaps or sets it.
+  std::optional<std::set<std::string>> written_anywhere;
+  std::set<std::string> used_as_subtree;
   for (const auto& [entry, use] : key_uses_) {
     if (use.written || use.first_reader.empty() || entry->hasValue()) continue;
-    if (&entry->owner() == tree_.blackboard_.get() && tree_inputs_.count(entry->key())) continue;
+    if (&entry->owner() == tree_.blackboard_.get()) {
+      if (tree_inputs_.count(entry->key())) continue;
+      if (!written_anywhere) written_anywhere = keysWrittenAnywhere(used_as_subtree);
+      if (used_as_subtree.count(tree_.main_tree_id_) && written_anywhere->count(entry->key())) continue;
+    }
     tree_.warnings_.push_back(use.first_reader + " reads {" + entry->key() +
                               "}, which nothing in the tree writes: set it before ticking");
   }

@@ -25,6 +25,12 @@ const PortBinding* TreeNode::binding(std::string_view port) const {
   return nullptr;
 }
 
+std::string TreeNode::refusal(const PortBinding& b, const std::string& value_text) const {
+  const std::string source = b.entry ? " reads {" + b.entry->key() + "} = " : " = ";
+  return path() + ": port '" + b.name + "'" + source + value_text + ", which is not valid: it takes " +
+         b.info->limits.describe();
+}
+
 void TreeNode::runScript(const Script& script) {
   script.evaluate();
 }

@@ -55,9 +55,22 @@ struct NodeManifest {
   /// controls at least 1).
   int min_children = -1;
   int max_children = -1;
+  /// What a node checks of its literal ports and its number of children when the tree is built
+  /// (Parallel's thresholds, say): the reason the node cannot work, or "" when it can.
+  std::string (*check)(const std::vector<PortBinding>& ports, int children) = nullptr;
 
   const PortInfo* findPort(std::string_view name) const;
 };
+
+/// The literal value of a port as parsed when the tree was built, or null (a "{key}", unset, or
+/// of another type): for NodeManifest::check.
+template <class T>
+const T* literalValue(const std::vector<PortBinding>& ports, std::string_view name) {
+  for (const auto& b : ports)
+    if (b.name == name && b.literal && b.literal_type == &typeInfoOf<T>())
+      return &static_cast<const TypedHolder<T>&>(*b.literal).value;
+  return nullptr;
+}
 
 enum class PreCondition { FailureIf = 0, SuccessIf, SkipIf, While, Count };
 enum class PostCondition { OnHalted = 0, OnFailure, OnSuccess, Post, Count };
@@ -151,6 +164,11 @@ class TreeNode {
   void runScript(const Script& script);
   void notify(NodeStatus previous, NodeStatus current);
   [[noreturn]] void rethrowWithPath();
+  /// A value read from the blackboard (or converted at tick time) against the port's PortLimits:
+  /// no allocation unless it is refused.
+  template <class T>
+  Expected<T> checked(const PortBinding& b, const T& value) const;
+  std::string refusal(const PortBinding& b, const std::string& value_text) const;
 
   std::string name_;
   NodeConfig config_;
@@ -167,19 +185,33 @@ Expected<T> TreeNode::getInput(std::string_view port) const {
   if (!b) return Expected<T>::failure(path() + ": no port named '" + std::string(port) + "'");
   try {
     if (b->entry) {
-      if (const T* v = b->entry->exact<T>()) return *v;
+      if (const T* v = b->entry->exact<T>()) return checked(*b, *v);
       if (!b->entry->hasValue())
         return Expected<T>::failure(path() + ": port '" + b->name + "' reads {" + b->entry->key() +
                                     "}, which has no value yet");
-      return b->entry->get<T>();
+      return checked(*b, b->entry->get<T>());
     }
+    // a literal of the port's type was checked when the tree was built
     if (b->literal && b->literal_type == &typeInfoOf<T>()) return static_cast<const TypedHolder<T>&>(*b->literal).value;
     if (!b->literal && b->text.empty() && !b->info->default_text)
       return Expected<T>::failure(path() + ": port '" + b->name + "' is not set");
-    return convertFromString<T>(b->text, &config_.context->enums);
+    return checked(*b, convertFromString<T>(b->text, &config_.context->enums));
   } catch (const std::exception& e) {
     return Expected<T>::failure(path() + ": port '" + b->name + "': " + e.what());
   }
+}
+
+template <class T>
+Expected<T> TreeNode::checked(const PortBinding& b, const T& value) const {
+  if constexpr (std::is_floating_point_v<T> || (std::is_integral_v<T> && !std::is_same_v<T, bool>)) {
+    if ((std::is_floating_point_v<T> || b.info->limits.declared()) &&
+        !b.info->limits.accepts(static_cast<double>(value)))
+      return Expected<T>::failure(refusal(b, valueToText(value)));
+  } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+    for (double x : value)
+      if (!b.info->limits.accepts(x)) return Expected<T>::failure(refusal(b, valueToText(value)));
+  }
+  return value;
 }
 
 template <class T>

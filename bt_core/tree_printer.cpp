@@ -1,5 +1,8 @@
 #include "bt_core/tree_printer.hpp"
 
+#include <utility>
+#include <vector>
+
 #include "bt_core/decorators/subtree_node.hpp"
 
 namespace dronebee::bt {
@@ -19,13 +22,21 @@ void printNode(const TreeNode& node, int depth, std::ostream& out, bool with_sta
   out << "  (" << toString(node.kind()) << ", uid " << node.uid() << ")";
   if (with_status) out << " [" << toString(node.status()) << "]";
   out << "\n";
-  for (const TreeNode* c : node.children()) printNode(*c, depth + 1, out, with_status);
 }
 }  // namespace
 
 void printTree(const Tree& tree, std::ostream& out, bool with_status) {
   out << "BehaviorTree " << tree.mainTreeId() << "\n";
-  if (tree.rootNode()) printNode(*tree.rootNode(), 1, out, with_status);
+  if (!tree.rootNode()) return;
+  // depth first with a stack of our own: the depth of the tree is not the depth of this call
+  std::vector<std::pair<const TreeNode*, int>> stack{{tree.rootNode(), 1}};
+  while (!stack.empty()) {
+    const auto [node, depth] = stack.back();
+    stack.pop_back();
+    printNode(*node, depth, out, with_status);
+    const auto children = node->children();
+    for (auto c = children.rbegin(); c != children.rend(); ++c) stack.emplace_back(*c, depth + 1);
+  }
 }
 
 }  // namespace dronebee::bt

@@ -42,7 +42,8 @@ std::string btcppTypeName(std::type_index type) {
 namespace detail {
 void throwScriptType(const ScriptValue& v, const std::string& target) {
   throw RuntimeError(std::string("cannot assign a value of type ") + v.typeName() + " (" + v.toText() +
-                     ") to an entry of type " + target);
+                     ") to an entry of type " + target +
+                     (v.isNumber() ? " (not of that type, or out of its range)" : ""));
 }
 }  // namespace detail
 

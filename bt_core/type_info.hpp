@@ -70,6 +70,21 @@ bool toScriptImpl(const ValueHolder& h, ScriptValue& out) {
 
 void throwScriptType(const ScriptValue& v, const std::string& target);
 
+/// A real that is a whole number within int64 (a cast of anything else is undefined behaviour).
+inline bool isWholeInt64(double d) {
+  return d >= -9223372036854775808.0 && d < 9223372036854775808.0 &&
+         d == static_cast<double>(static_cast<std::int64_t>(d));
+}
+template <class T>
+bool fitsIn(std::int64_t v) {
+  if constexpr (std::is_enum_v<T> || std::is_same_v<T, std::int64_t>) {
+    return true;
+  } else {
+    return v >= static_cast<std::int64_t>(std::numeric_limits<T>::min()) &&
+           (v <= 0 || static_cast<std::uint64_t>(v) <= static_cast<std::uint64_t>(std::numeric_limits<T>::max()));
+  }
+}
+
 template <class T>
 void fromScriptImpl(const ScriptValue& s, ValueHolder& h, const EnumTable* enums) {
   T& v = static_cast<TypedHolder<T>&>(h).value;
@@ -86,9 +101,10 @@ void fromScriptImpl(const ScriptValue& s, ValueHolder& h, const EnumTable* enums
     if (!s.isString()) throwScriptType(s, "std::string");
     v = s.asString();
   } else if constexpr (std::is_enum_v<T> || std::is_integral_v<T>) {
-    if (s.isInt())
+    // a value out of T's range is refused, not wrapped (nor, for a real, an undefined cast)
+    if (s.isInt() && fitsIn<T>(s.asInt()))
       v = static_cast<T>(s.asInt());
-    else if (s.isReal() && s.asReal() == static_cast<double>(static_cast<std::int64_t>(s.asReal())))
+    else if (s.isReal() && isWholeInt64(s.asReal()) && fitsIn<T>(static_cast<std::int64_t>(s.asReal())))
       v = static_cast<T>(static_cast<std::int64_t>(s.asReal()));
     else if (s.isString())
       v = convertFromString<T>(s.asString(), enums);

@@ -6,6 +6,10 @@
 
 namespace dronebee::bt {
 
+std::string ParallelAllNode::checkLiterals(const std::vector<PortBinding>& ports, int children) {
+  return checkThreshold(ports, "max_failures", children);
+}
+
 NodeStatus ParallelAllNode::tick() {
   const std::size_t n = children_.size();
   const std::size_t threshold = resolveThreshold(getInput<int>("max_failures").value(), n);

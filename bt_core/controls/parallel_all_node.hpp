@@ -13,6 +13,7 @@ class ParallelAllNode : public ControlNode {
   static PortsList providedPorts() {
     return {InputPort<int>("max_failures", 1, "failures that make the node fail (negative: N+1+count)")};
   }
+  static std::string checkLiterals(const std::vector<PortBinding>& ports, int children);
 
  protected:
   NodeStatus tick() override;

@@ -10,6 +10,21 @@ std::size_t resolveThreshold(int count, std::size_t children) {
   return v < 0 ? 0 : static_cast<std::size_t>(v);
 }
 
+std::string checkThreshold(const std::vector<PortBinding>& ports, const char* port, int children) {
+  const int* count = literalValue<int>(ports, port);
+  if (!count) return "";
+  if (*count > children || *count < -(children + 1))
+    return std::string(port) + "=\"" + std::to_string(*count) + "\" does not fit its " + std::to_string(children) +
+           " children: give 0 to " + std::to_string(children) + ", or -1 to -" + std::to_string(children + 1) +
+           " to count from the number of children";
+  return "";
+}
+
+std::string ParallelNode::checkLiterals(const std::vector<PortBinding>& ports, int children) {
+  std::string why = checkThreshold(ports, "success_count", children);
+  return why.empty() ? checkThreshold(ports, "failure_count", children) : why;
+}
+
 void ParallelNode::clear() {
   completed_.assign(children_.size(), false);
   successes_ = 0;

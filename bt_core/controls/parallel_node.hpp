@@ -15,6 +15,9 @@ class ParallelNode : public ControlNode {
     return {InputPort<int>("success_count", -1, "children that must succeed (negative: N+1+count)"),
             InputPort<int>("failure_count", 1, "children whose failure fails the node (negative: N+1+count)")};
   }
+  /// A literal threshold above the number of children, or below -(N+1), is a build error (BT.CPP
+  /// throws for the first when ticked and clamps the second to 0).
+  static std::string checkLiterals(const std::vector<PortBinding>& ports, int children);
 
  protected:
   NodeStatus tick() override;
@@ -29,5 +32,7 @@ class ParallelNode : public ControlNode {
 
 /// Resolves a BT.CPP-style threshold: negative values count from the number of children.
 std::size_t resolveThreshold(int count, std::size_t children);
+/// "" when a threshold port's literal resolves to 0..children, else why not (for checkLiterals).
+std::string checkThreshold(const std::vector<PortBinding>& ports, const char* port, int children);
 
 }  // namespace dronebee::bt

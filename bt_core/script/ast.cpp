@@ -1,6 +1,8 @@
 #include "bt_core/script/ast.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 namespace dronebee::bt::script {
 
@@ -56,6 +58,33 @@ const char* spelling(BinaryOp op) {
       return "^";
   }
   return "?";
+}
+
+// Integer arithmetic is checked: a result that does not fit in 64 bits is a script error (the
+// node's path is added by TreeNode::executeTick), never undefined behaviour. BT.CPP computes
+// + - * / and unary - in double (scripting/operators.hpp casts both operands to double), so there
+// INT64_MAX + 1 gives a rounded 9.2233720368547758e18 and 1 / 0 gives inf; here integers stay
+// integers (exact where BT.CPP's doubles are, below 2^53), so a result out of range is refused
+// rather than rounded, and an integer division by zero is an error. The script language has no
+// % and no shifts (neither has BT.CPP's).
+[[noreturn]] void overflow(const char* op, std::int64_t x, std::int64_t y) {
+  throw RuntimeError("script: integer overflow: " + std::to_string(x) + " " + op + " " + std::to_string(y) +
+                     " does not fit in 64 bits");
+}
+
+std::int64_t checkedArithmetic(BinaryOp op, std::int64_t x, std::int64_t y) {
+  std::int64_t r = 0;
+  switch (op) {
+    case BinaryOp::Add:
+      if (__builtin_add_overflow(x, y, &r)) overflow("+", x, y);
+      return r;
+    case BinaryOp::Sub:
+      if (__builtin_sub_overflow(x, y, &r)) overflow("-", x, y);
+      return r;
+    default:
+      if (__builtin_mul_overflow(x, y, &r)) overflow("*", x, y);
+      return r;
+  }
 }
 
 // A string compared with a number is read as a number when it is one (BT.CPP does the same).
@@ -124,7 +153,11 @@ ScriptValue Unary::eval() const {
   const ScriptValue v = operand->eval();
   switch (op) {
     case UnaryOp::Negate:
-      if (v.isInt()) return -v.asInt();
+      if (v.isInt()) {
+        if (v.asInt() == std::numeric_limits<std::int64_t>::min())
+          throw RuntimeError("script: integer overflow: -(" + v.toText() + ") does not fit in 64 bits");
+        return -v.asInt();
+      }
       if (v.isReal()) return -v.asReal();
       break;
     case UnaryOp::Not:
@@ -145,10 +178,10 @@ ScriptValue applyBinary(BinaryOp op, const ScriptValue& a, const ScriptValue& b)
       if (!a.isNumber() || !b.isNumber()) typeError(spelling(op), a, b);
       if (a.isInt() && b.isInt()) {
         const std::int64_t x = a.asInt(), y = b.asInt();
-        if (op == BinaryOp::Add) return x + y;
-        if (op == BinaryOp::Sub) return x - y;
-        if (op == BinaryOp::Mul) return x * y;
-        if (y == 0) throw RuntimeError("script: integer division by zero");
+        if (op != BinaryOp::Div) return checkedArithmetic(op, x, y);
+        if (y == 0) throw RuntimeError("script: integer division by zero: " + std::to_string(x) + " / 0");
+        // the one quotient out of range (and x % -1 traps on x86 for this x)
+        if (x == std::numeric_limits<std::int64_t>::min() && y == -1) overflow("/", x, y);
         if (x % y == 0) return x / y;
         return static_cast<double>(x) / static_cast<double>(y);
       }

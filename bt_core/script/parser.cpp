@@ -3,6 +3,7 @@
 //   < <= > >= < .. (concat) < + - < * / < unary - ! ~ < literals, variables, ( ... )
 #include <functional>
 
+#include "bt_core/limits.hpp"
 #include "bt_core/script/ast.hpp"
 #include "bt_core/script/lexer.hpp"
 #include "bt_core/script/script.hpp"
@@ -14,7 +15,11 @@ using namespace script;
 
 namespace {
 
-constexpr int kMaxDepth = 128;  // deeper nesting is refused, never a stack overflow
+// Both refuse, never overflow the stack: kMaxDepth the parser's own recursion (parentheses,
+// unary operators, right-associative ?: and assignments), limits::kMaxExpressionDepth the height
+// of the tree it builds (a left-associative chain "1+1+...+1" is parsed in a loop, but evaluated
+// and destroyed recursively).
+constexpr int kMaxDepth = 128;
 
 class Parser {
  public:
@@ -49,6 +54,14 @@ class Parser {
   }
   [[noreturn]] void fail(const std::string& msg) const { throw ScriptSyntaxError(peek().column, msg); }
 
+  /// Refuses an expression taller than limits::kMaxExpressionDepth (at the current token).
+  ExprPtr bounded(ExprPtr e) const {
+    if (e->height > limits::kMaxExpressionDepth)
+      fail("expression nested deeper than " + std::to_string(limits::kMaxExpressionDepth) +
+           " operations (a chain of operators counts one level per operator): split it into statements");
+    return e;
+  }
+
   struct DepthGuard {
     explicit DepthGuard(Parser& p) : parser(p) {
       if (++parser.depth_ > kMaxDepth) parser.fail("expression nested too deeply");
@@ -74,7 +87,7 @@ class Parser {
           if (enums_ && enums_->count(name)) fail("cannot assign to the enum value '" + name + "'");
           pos_ += 2;
           auto target = variable(name);
-          return std::make_unique<Assignment>(op, std::move(target), expression());
+          return bounded(std::make_unique<Assignment>(op, std::move(target), expression()));
         }
       }
     }
@@ -83,7 +96,7 @@ class Parser {
       ExprPtr a = expression();
       if (!accept(":")) fail("expected ':' in a ?: expression");
       ExprPtr b = expression();
-      return std::make_unique<Ternary>(std::move(cond), std::move(a), std::move(b));
+      return bounded(std::make_unique<Ternary>(std::move(cond), std::move(a), std::move(b)));
     }
     if (peek().kind == TokenKind::Operator && (peek().text == "=" || peek().text == ":="))
       fail("only a variable can be assigned to");
@@ -112,7 +125,7 @@ class Parser {
       for (const auto& [spelling, op] : kLevels[level]) {
         if (isOp(spelling)) {
           ++pos_;
-          lhs = std::make_unique<Binary>(op, std::move(lhs), binary(level + 1));
+          lhs = bounded(std::make_unique<Binary>(op, std::move(lhs), binary(level + 1)));
           matched = true;
           break;
         }
@@ -123,9 +136,9 @@ class Parser {
 
   ExprPtr unary() {
     DepthGuard guard(*this);
-    if (accept("-")) return std::make_unique<Unary>(UnaryOp::Negate, unary());
-    if (accept("!")) return std::make_unique<Unary>(UnaryOp::Not, unary());
-    if (accept("~")) return std::make_unique<Unary>(UnaryOp::BitNot, unary());
+    if (accept("-")) return bounded(std::make_unique<Unary>(UnaryOp::Negate, unary()));
+    if (accept("!")) return bounded(std::make_unique<Unary>(UnaryOp::Not, unary()));
+    if (accept("~")) return bounded(std::make_unique<Unary>(UnaryOp::BitNot, unary()));
     return primary();
   }
 

@@ -31,6 +31,23 @@ class TreeLibrary {
   const std::map<std::string, TreeSource>& trees() const { return trees_; }
   const std::map<std::string, NodeManifest>& declaredModels() const { return declared_; }
   const std::string& mainTree() const { return main_tree_; }
+  /// Calls visit(element, file) for every element under every <BehaviorTree>, depth first with a
+  /// stack of its own (the nesting of a file is not the depth of this call).
+  template <class F>
+  void forEachElement(F&& visit) const {
+    std::vector<std::pair<const tinyxml2::XMLElement*, const std::string*>> stack;
+    for (const auto& [id, src] : trees_) {
+      for (const tinyxml2::XMLElement* c = src.element->FirstChildElement(); c; c = c->NextSiblingElement())
+        stack.emplace_back(c, &src.file);
+      while (!stack.empty()) {
+        const auto [e, file] = stack.back();
+        stack.pop_back();
+        visit(*e, *file);
+        for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
+          stack.emplace_back(c, file);
+      }
+    }
+  }
 
  private:
   void loadDocument(std::unique_ptr<tinyxml2::XMLDocument> doc, const std::string& file, bool top_level);

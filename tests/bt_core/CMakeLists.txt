@@ -8,5 +8,6 @@ dronebee_gtest(test_bt_core
     test_subtrees_and_xml.cpp
     test_observers_and_mocks.cpp
     test_harvest_tree.cpp
+    test_hardening.cpp
   LIBS dronebee_bt
   LABELS bt_core conformance)

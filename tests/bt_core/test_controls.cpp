@@ -131,14 +131,38 @@ TEST_F(BtTest, ParallelFailsWhenSuccessBecomesImpossible) {
 }
 
 TEST_F(BtTest, ParallelThresholdAboveChildCountIsAnErrorWithThePath) {
-  auto tree = build(R"(<Parallel success_count="3"><Probe name="a"/><Probe name="b"/></Parallel>)");
+  // from the blackboard: known only when ticked, a NodeError with the path (BT.CPP throws too)
+  auto tree = build(R"(<Sequence><Script code="n := 3"/>
+                       <Parallel success_count="{n}"><Probe name="a"/><Probe name="b"/></Parallel></Sequence>)");
   try {
     tick(tree);
     FAIL() << "expected NodeError";
   } catch (const NodeError& e) {
-    EXPECT_EQ(e.path(), "Main/Parallel");
+    EXPECT_EQ(e.path(), "Main/Sequence/Parallel");
     EXPECT_NE(std::string(e.what()).find("can never succeed"), std::string::npos);
   }
+}
+
+TEST_F(BtTest, ParallelLiteralThresholdsThatDoNotFitTheChildrenAreBuildErrors) {
+  const std::string two = R"(><Probe name="a"/><Probe name="b"/></Parallel>)";
+  for (const std::string attrs :
+       {R"(success_count="3")", R"(failure_count="3")", R"(success_count="-4")", R"(failure_count="-100")"}) {
+    try {
+      build("<Parallel " + attrs + two);
+      ADD_FAILURE() << attrs << " built";
+    } catch (const BuildError& e) {
+      EXPECT_EQ(e.line(), 3) << e.what();
+      EXPECT_NE(e.message().find("Parallel 'Main/Parallel': " + attrs.substr(0, attrs.find('=') + 1)),
+                std::string::npos)
+          << e.what();
+      EXPECT_NE(e.message().find("its 2 children"), std::string::npos) << e.what();
+    }
+  }
+  // the limits themselves build: all of them, and -(N+1), which BT.CPP resolves to 0
+  EXPECT_NO_THROW(build(R"(<Parallel success_count="2" failure_count="-3")" + two));
+  const std::string two_all = R"(><Probe name="a"/><Probe name="b"/></ParallelAll>)";
+  EXPECT_NO_THROW(build(R"(<ParallelAll max_failures="-3")" + two_all));
+  EXPECT_THROW(build(R"(<ParallelAll max_failures="3")" + two_all), BuildError);
 }
 
 TEST_F(BtTest, ParallelAllWaitsForEveryChildAndCountsFailures) {
