@@ -42,4 +42,41 @@ void fuzzScript(const std::uint8_t* data, std::size_t size) {
   }
 }
 
+void fuzzScriptEvaluation(const std::uint8_t* data, std::size_t size) {
+  const std::string code(reinterpret_cast<const char*>(data), size);
+  auto bb = bt::Blackboard::create();
+  bb->set<int>("i", 7);
+  bb->set<unsigned>("u", 3u);
+  bb->set<std::int64_t>("l", INT64_MAX - 1);
+  bb->set<float>("f", 1.5f);
+  bb->set<double>("d", -2.25);
+  bb->set<bool>("b", false);
+  bb->set<std::string>("s", "pear");
+  bb->set<bt::NodeStatus>("st", bt::NodeStatus::SUCCESS);
+  bb->set("x", 3);
+  bt::EnumTable enums{{"RED", 1}, {"BIG", INT64_MAX}};
+  std::shared_ptr<const bt::Script> script;
+  try {
+    script = bt::Script::compile(code, *bb, &enums);
+  } catch (const bt::script::ScriptSyntaxError&) {
+    return;
+  }
+  for (int round = 0; round < 8; ++round) {
+    try {
+      script->evaluateBool();
+    } catch (const bt::RuntimeError&) {
+    }
+  }
+  for (const char* key : {"i", "u", "l", "f", "d", "b", "s", "st", "x"}) {
+    try {
+      (void)bb->get<int>(key);
+    } catch (const bt::RuntimeError&) {
+    }
+    try {
+      (void)bb->get<double>(key);
+    } catch (const bt::RuntimeError&) {
+    }
+  }
+}
+
 }  // namespace dronebee::fuzz

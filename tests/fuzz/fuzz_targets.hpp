@@ -12,5 +12,9 @@ namespace dronebee::fuzz {
 void fuzzTreeXml(const std::uint8_t* data, std::size_t size);
 /// Parses the bytes as a script, and evaluates it against a small blackboard.
 void fuzzScript(const std::uint8_t* data, std::size_t size);
+/// Evaluation: parses the bytes as a script bound to typed entries (int, unsigned, int64, float,
+/// double, bool, string, NodeStatus, untyped), evaluates it eight times over (so "x += x" grows
+/// toward the limits), and reads every entry back as a port would.
+void fuzzScriptEvaluation(const std::uint8_t* data, std::size_t size);
 
 }  // namespace dronebee::fuzz

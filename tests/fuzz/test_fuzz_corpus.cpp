@@ -1,6 +1,7 @@
 // Corpus-driven fuzzing for compilers without libFuzzer (and for CI): every seed in corpus/, then
 // thousands of seeded mutations of each (bit flips, byte insertions and deletions, splices of
-// grammar tokens). Deterministic: the same seeds and mutations on every run. ctest's timeout is
+// grammar tokens); a seed named regress_* (a large input that once crashed the engine) runs once as
+// it is. Deterministic: the same seeds and mutations on every run. ctest's timeout is
 // the hang detector.
 #include <gtest/gtest.h>
 
@@ -16,8 +17,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> readCorpus(const std::string& kind) {
-  std::vector<std::string> out;
+struct Seed {
+  std::string bytes;
+  bool mutate = true;  // regress_*: a large input that once crashed, run once as it is
+};
+
+std::vector<Seed> readCorpus(const std::string& kind) {
+  std::vector<Seed> out;
   const fs::path dir = fs::path(DRONEBEE_SOURCE_DIR) / "tests/fuzz/corpus" / kind;
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir)) files.push_back(e.path());
@@ -26,7 +32,7 @@ std::vector<std::string> readCorpus(const std::string& kind) {
     std::ifstream in(f, std::ios::binary);
     std::stringstream ss;
     ss << in.rdbuf();
-    out.push_back(ss.str());
+    out.push_back({ss.str(), f.filename().string().rfind("regress_", 0) != 0});
   }
   return out;
 }
@@ -66,10 +72,10 @@ void fuzzCorpus(const std::string& kind, const std::vector<std::string>& tokens,
   ASSERT_FALSE(corpus.empty()) << "no seeds in tests/fuzz/corpus/" << kind;
   std::mt19937 rng(20261212);
   std::size_t inputs = 0;
-  for (const auto& seed : corpus) {
+  for (const auto& [seed, mutable_seed] : corpus) {
     target(reinterpret_cast<const std::uint8_t*>(seed.data()), seed.size());
     std::string current = seed;
-    for (int i = 0; i < mutations; ++i) {
+    for (int i = 0; mutable_seed && i < mutations; ++i) {
       current = (rng() % 4 == 0) ? seed : mutate(current, rng, tokens);
       target(reinterpret_cast<const std::uint8_t*>(current.data()), current.size());
       ++inputs;
@@ -113,6 +119,16 @@ TEST(FuzzCorpus, ScriptParserNeverCrashesOrHangs) {
                                            "!",  "..", "'",          "x", "@x", "RED", "0x", "1e9", ".5",
                                            ";",  "==", "((((((((((", "-", "~",  "/ 0", "s",  "b"};
   fuzzCorpus("script", tokens, 4000, &fuzzScript);
+}
+
+TEST(FuzzCorpus, ScriptEvaluationNeverCrashesOrHangs) {
+  const std::vector<std::string> tokens = {"i",  "u",  "l",       "f",     "d",
+                                           "b",  "s",  "st",      "x",     "+=",
+                                           "-=", "*=", "/=",      ":=",    "BIG",
+                                           "-1", "*",  " / -1",   "+",     "-",
+                                           "~",  "..", "0.0/0.0", "1e308", "9223372036854775807",
+                                           ";"};
+  fuzzCorpus("script", tokens, 3000, &fuzzScriptEvaluation);
 }
 
 }  // namespace
