@@ -12,6 +12,7 @@ endif()
 # actionlib_msgs -> genmsg) would run catkin's whole top level inside this project, so it is not called.
 find_package(tinyxml2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(BZip2 REQUIRED)  # bag_salvage.cpp reads bz2 chunks itself (rosbag links it privately)
 
 add_library(dronebee_ros1 INTERFACE)  # the catkin variables of Debian's ROS configs, as one target
 target_include_directories(dronebee_ros1 SYSTEM INTERFACE
@@ -69,8 +70,10 @@ dronebee_library(dronebee_ros
     review.cpp
     review_html.cpp
     msg_conversions.cpp
+    progress_report.cpp
+    bag_salvage.cpp
   PUBLIC_LIBS dronebee_bt dronebee_services
-  PRIVATE_LIBS dronebee_msgs dronebee_runtime tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS dronebee_msgs dronebee_runtime tinyxml2::tinyxml2 nlohmann_json::nlohmann_json BZip2::BZip2)
 # What `dronebee run --bag` records of a SimMission (CLI and bench): apart, so that the onboard
 # node, which links dronebee_ros, never links the simulator.
 dronebee_library(dronebee_ros_sim_telemetry

@@ -3,6 +3,7 @@
 // wait for the consumer: a full (or closed) queue refuses the item and counts it as dropped. The
 // consumer takes everything queued in one swap, so the lock is held for a few pointer moves only.
 #include <algorithm>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -46,6 +47,24 @@ class BoundedQueue {
     if (items_.empty()) return false;
     out.swap(items_);
     return true;
+  }
+
+  enum class Pop { kItems, kTimeout, kClosed };
+  /// popAll() that gives up after `timeout` of wall time with nothing queued (kTimeout).
+  Pop popAllFor(std::deque<T>& out, std::chrono::milliseconds timeout) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (!closed_ && items_.empty()) {
+      consumer_waiting_ = true;
+      if (ready_.wait_until(lock, deadline) == std::cv_status::timeout && items_.empty() && !closed_) {
+        consumer_waiting_ = false;
+        return Pop::kTimeout;
+      }
+    }
+    consumer_waiting_ = false;
+    if (items_.empty()) return Pop::kClosed;
+    out.swap(items_);
+    return Pop::kItems;
   }
 
   void close() {

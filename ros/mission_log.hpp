@@ -10,6 +10,7 @@
 
 #include "bt_core/clock.hpp"
 #include "bt_core/status.hpp"
+#include "ros/bag_salvage.hpp"
 #include "ros/tree_xml.hpp"
 
 namespace dronebee::ros {
@@ -69,14 +70,19 @@ struct MissionLog {
   std::vector<LoggedBlackboardWrite> blackboard;
   std::vector<LoggedServiceCall> service_calls;
   std::vector<Series> series;
-  std::optional<LoggerHealth> logger;  // the last LoggerStatus
-  std::optional<LoggedReport> report;  // the last MissionReport
+  std::optional<LoggerHealth> logger;    // the last LoggerStatus
+  std::optional<LoggedReport> report;    // the last MissionReport on /mission_report (the run's end)
+  std::optional<LoggedReport> progress;  // the last one on /mission_progress (during the flight)
   std::map<std::string, std::uint64_t> topic_counts;
   bt::Nanoseconds start = 0, end = 0;
+  /// Set when the bag was damaged (not indexed, or cut short) and was read without its index:
+  /// what was read and what was lost (bag_salvage.hpp).
+  std::optional<BagDamage> damage;
 };
 
-/// Reads a bag; throws std::runtime_error (with the path) when it cannot be opened, is not
-/// indexed (hint: rosbag reindex) or holds no tree.
+/// Reads a bag. A damaged one (no index: its writer was killed; or cut short) is read without
+/// its index, chunk by chunk, and `damage` says so. Throws std::runtime_error (with the path) when
+/// the file cannot be read, is no bag, or holds no tree (a damaged one: with repairHint()).
 MissionLog readMissionBag(const std::string& path, const std::string& topic_prefix = "/dronebee");
 
 }  // namespace dronebee::ros

@@ -12,6 +12,7 @@
 #include <std_msgs/Float64.h>
 
 #include <atomic>
+#include <limits>
 #include <map>
 #include <thread>
 #include <variant>
@@ -74,6 +75,10 @@ struct MissionRecorder::Impl {
 
   // writer-thread state
   std::unique_ptr<rosbag::Bag> bag;
+  bool chunk_open = false;  // the bag's chunk being filled (rosbag never closes one itself here)
+  bt::Nanoseconds chunk_first = 0;
+  std::uint64_t chunk_bytes = 0;
+  std::atomic<std::uint64_t> chunks{0};
   std::unique_ptr<::ros::NodeHandle> nh;
   std::map<std::string, ::ros::Publisher> publishers;
 
@@ -103,7 +108,7 @@ struct MissionRecorder::Impl {
       try {
         bag = std::make_unique<rosbag::Bag>();
         bag->open(options.bag_path, rosbag::bagmode::Write);
-        bag->setChunkThreshold(options.bag_chunk_bytes);
+        bag->setChunkThreshold(kNeverCloses);
         using C = RecorderOptions::Compression;
         bag->setCompression(options.compression == C::LZ4   ? rosbag::compression::LZ4
                             : options.compression == C::BZ2 ? rosbag::compression::BZ2
@@ -143,25 +148,53 @@ struct MissionRecorder::Impl {
   ::ros::Publisher& publisher(const std::string& topic) {
     auto it = publishers.find(topic);
     if (it == publishers.end()) {
-      const bool latch = topic == "/tree" || topic == "/logger" || topic == "/mission_report";
+      const bool latch =
+          topic == "/tree" || topic == "/logger" || topic == "/mission_report" || topic == "/mission_progress";
       it = publishers.emplace(topic, nh->advertise<M>(options.topic_prefix + topic, options.publisher_queue, latch))
                .first;
     }
     return it->second;
   }
 
+  // rosbag closes the open chunk whenever its threshold is set: the threshold is `never`, and
+  // setting it again is how the recorder ends a chunk.
+  static constexpr std::uint32_t kNeverCloses = std::numeric_limits<std::uint32_t>::max();
+  static constexpr std::uint64_t kRecordOverhead = 46;  // a message record's header and lengths
+
+  void closeChunk() {
+    try {
+      bag->setChunkThreshold(kNeverCloses);
+      chunks.fetch_add(1);
+    } catch (const std::exception& e) {
+      fail(std::string("bag write failed: ") + e.what());
+      bag.reset();
+    }
+    chunk_open = false;
+    chunk_bytes = 0;
+  }
+
+  template <class M>
+  void writeToBag(const std::string& topic, bt::Nanoseconds stamp, const M& msg) {
+    chunk_bytes += ::ros::serialization::serializationLength(msg) + kRecordOverhead;
+    if (!chunk_open) {
+      chunk_open = true;
+      chunk_first = stamp;
+    }
+    try {
+      bag->write(options.topic_prefix + topic, bagTime(stamp), msg);
+    } catch (const std::exception& e) {
+      fail(std::string("bag write failed: ") + e.what());
+      bag.reset();
+      return;
+    }
+    if (chunk_bytes >= options.bag_chunk_bytes || stamp - chunk_first >= options.bag_chunk_period) closeChunk();
+  }
+
   void write(const Record& r) {
     std::visit(
         [&](const auto& msg) {
           using M = std::decay_t<decltype(msg)>;
-          if (bag) {
-            try {
-              bag->write(options.topic_prefix + r.topic, bagTime(r.stamp), msg);
-            } catch (const std::exception& e) {
-              fail(std::string("bag write failed: ") + e.what());
-              bag.reset();
-            }
-          }
+          if (bag) writeToBag(r.topic, r.stamp, msg);
           if (nh && !bagOnly(r.topic)) publisher<M>(r.topic).publish(msg);
         },
         r.msg);
@@ -172,7 +205,16 @@ struct MissionRecorder::Impl {
     openSinks();
     std::deque<Record> batch;
     bt::Nanoseconds last = 0;
-    while (queue.popAll(batch)) {
+    for (;;) {
+      using Pop = BoundedQueue<Record>::Pop;
+      const Pop got = bag && chunk_open && options.bag_chunk_idle.count() > 0
+                          ? queue.popAllFor(batch, options.bag_chunk_idle)
+                          : (queue.popAll(batch) ? Pop::kItems : Pop::kClosed);
+      if (got == Pop::kClosed) break;
+      if (got == Pop::kTimeout) {  // idle with records in memory: end the chunk
+        closeChunk();
+        continue;
+      }
       for (const Record& r : batch) {
         write(r);
         last = std::max(last, r.stamp);
@@ -186,6 +228,7 @@ struct MissionRecorder::Impl {
     if (bag) {
       try {
         bag->close();
+        if (chunk_open) chunks.fetch_add(1);
       } catch (const std::exception& e) {
         fail(std::string("bag close failed: ") + e.what());
       }
@@ -336,6 +379,16 @@ void MissionRecorder::logReport(bt::Nanoseconds stamp, const std::string& outcom
   impl_->push("/mission_report", stamp, std::move(m));
 }
 
+void MissionRecorder::logProgress(bt::Nanoseconds stamp, const std::string& outcome, const std::string& summary,
+                                  const std::string& json) {
+  dronebee_msgs::MissionReport m;
+  m.header.stamp = rosTime(stamp);
+  m.outcome = outcome;
+  m.summary = summary;
+  m.json = json;
+  impl_->push("/mission_progress", stamp, std::move(m));
+}
+
 RecorderStats MissionRecorder::stats() const {
   RecorderStats s;
   s.enqueued = impl_->queue.accepted();
@@ -343,6 +396,7 @@ RecorderStats MissionRecorder::stats() const {
   s.dropped = impl_->queue.dropped();
   s.capacity = impl_->queue.capacity();
   s.high_water = impl_->queue.highWater();
+  s.chunks = impl_->chunks.load();
   std::lock_guard<std::mutex> lock(impl_->mutex);
   s.error = impl_->error;
   return s;

@@ -28,9 +28,15 @@ struct RecorderOptions {
   /// Write a bag here (empty: no bag). Opened on the writer thread; failures show in stats().error.
   std::string bag_path;
   enum class Compression { None, LZ4, BZ2 } compression = Compression::LZ4;
-  /// Bag chunk size: what a crash can lose at most (the chunk being filled); `rosbag reindex`
-  /// recovers the rest.
+  /// What a crash (SIGKILL, power loss) can lose at most is the chunk being filled: every
+  /// complete chunk survives (`rosbag reindex`, `dronebee review`). A chunk is closed when it holds
+  /// bag_chunk_bytes (serialized, before compression), when its records span bag_chunk_period of
+  /// their clock (sim time in simulation: a killed run loses at most that much of the mission),
+  /// or when the writer has had nothing to write for bag_chunk_idle (wall time: a stalled or
+  /// paused mission does not keep its last records in memory).
   std::uint32_t bag_chunk_bytes = 128 * 1024;
+  bt::Nanoseconds bag_chunk_period = bt::kNanosPerSecond;
+  std::chrono::milliseconds bag_chunk_idle{1000};
   /// Publish on topics as well. The process must have called ros::init(); advertising and
   /// publishing happen on the writer thread only.
   bool publish = false;
@@ -56,7 +62,8 @@ struct RecorderStats {
   std::uint64_t dropped = 0;   // refused: queue full (or recorder closed)
   std::uint64_t capacity = 0;
   std::uint64_t high_water = 0;
-  std::string error;  // first bag/ROS error, empty when none
+  std::uint64_t chunks = 0;  // bag chunks closed so far
+  std::string error;         // first bag/ROS error, empty when none
 };
 
 class MissionRecorder final : public bt::TreeObserver, public services::ServiceCallLogger {
@@ -98,6 +105,11 @@ class MissionRecorder final : public bt::TreeObserver, public services::ServiceC
   /// and the JSON report.
   void logReport(bt::Nanoseconds stamp, const std::string& outcome, const std::string& summary,
                  const std::string& json);
+  /// dronebee_msgs/MissionReport on /mission_progress (latched): the report so far, recorded
+  /// during the flight (ProgressReport, ros/progress_report.hpp), so that a run that never got to
+  /// logReport() still has one in its bag.
+  void logProgress(bt::Nanoseconds stamp, const std::string& outcome, const std::string& summary,
+                   const std::string& json);
 
   RecorderStats stats() const;
   /// Waits at most `timeout` (wall time) until every accepted record is written. Never call it

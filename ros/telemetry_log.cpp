@@ -7,7 +7,7 @@
 namespace dronebee::ros {
 
 TelemetryLog::TelemetryLog(MissionRecorder& recorder, runtime::SimMission& mission)
-    : recorder_(recorder), mission_(mission) {
+    : recorder_(recorder), mission_(mission), progress_(recorder, mission.core()) {
   mission_.core().recordDetections(true);
 }
 
@@ -35,6 +35,7 @@ void TelemetryLog::onTelemetry(const runtime::MissionTelemetry& t) {
     recorder_.logFruitMap(stamp, mission_.core().fruitMap().instances(true));
     next_map_ = stamp + bt::fromSeconds(0.5);
   }
+  progress_.update(stamp);
 }
 
 void TelemetryLog::onReport(const runtime::MissionReport& report) {

@@ -35,6 +35,7 @@
 #include "ros/nodes/node_config.hpp"
 #include "ros/nodes/topics.hpp"
 #include "ros/nodes/truth_msg.hpp"
+#include "ros/progress_report.hpp"
 #include "runtime/mission_core.hpp"
 
 namespace dr = dronebee::ros;
@@ -100,6 +101,7 @@ int run() {
   pnh.getParam("bag", ro.bag_path);  // also write the recorder's bag (empty: topics only)
   dr::MissionRecorder recorder(core.tree(), ro);
   core.setServiceCallLogger(&recorder);
+  dr::ProgressReport progress(recorder, core);  // the report so far, once a second: a killed node keeps it
 
   auto pub_cmd = nh.advertise<dronebee_msgs::AttitudeCommand>(dr::topics::kAttitudeCommand, 1000);
   auto pub_grip = nh.advertise<std_msgs::Float64>(dr::topics::kGripperCommand, 1000);
@@ -189,6 +191,7 @@ int run() {
       recorder.logFruitMap(t, core.fruitMap().instances(true));
       next_map = t + dronebee::bt::fromSeconds(map_period_s);
     }
+    progress.update(t);
     if (!truth.empty() && !truth.latest().crash.empty())
       outcome = truth.latest().crash;
     else if (out.status == dronebee::bt::NodeStatus::SUCCESS || out.status == dronebee::bt::NodeStatus::FAILURE)

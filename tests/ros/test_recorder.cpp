@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <condition_variable>
+#include <fstream>
 #include <mutex>
 #include <sstream>
 
@@ -209,47 +210,156 @@ TEST(MissionRecorder, ServiceCallsAreLoggedThroughTheServicesInterface) {
   EXPECT_EQ(log.service_calls[1].tick, 100u);
 }
 
-// kill -9 of a process in the middle of writing a bag: `rosbag reindex` recovers a prefix of the
-// mission, in order.
-TEST(MissionRecorder, AKilledWriterLeavesABagThatRosbagReindexRecovers) {
-  test::prepareRosToolEnvironment();
-  const std::string bag = test::scratchPath("killed.bag");
-  std::filesystem::remove(test::scratchPath("killed.orig.bag"));
+// Runs bag_crash_writer (the nominal mission until `until_s` of its clock, see there), and
+// kills it with SIGKILL once everything it logged was handed to rosbag: the bag as a crash leaves it.
+std::string killedWriterBag(const std::string& name, double until_s, const char* mode) {
+  const std::string bag = test::scratchPath(name);
   int out[2];
-  ASSERT_EQ(pipe(out), 0);
+  EXPECT_EQ(pipe(out), 0);
   const pid_t child = fork();
-  ASSERT_GE(child, 0);
   if (child == 0) {
     dup2(out[1], STDOUT_FILENO);
     close(out[0]);
-    execl(DRONEBEE_BAG_CRASH_WRITER, DRONEBEE_BAG_CRASH_WRITER, bag.c_str(), static_cast<char*>(nullptr));
+    const std::string until = std::to_string(until_s);
+    execl(DRONEBEE_BAG_CRASH_WRITER, DRONEBEE_BAG_CRASH_WRITER, bag.c_str(), until.c_str(), mode,
+          static_cast<char*>(nullptr));
     _exit(127);
   }
   close(out[1]);
   std::string line;
   char c;
   while (read(out[0], &c, 1) == 1 && c != '\n') line += c;
-  ASSERT_EQ(line.rfind("ready", 0), 0u) << line;
+  EXPECT_EQ(line.rfind("ready", 0), 0u) << line;
   kill(child, SIGKILL);
   int status = 0;
   waitpid(child, &status, 0);
   close(out[0]);
   EXPECT_TRUE(WIFSIGNALED(status));
+  return bag;
+}
 
-  EXPECT_THROW(readMissionBag(bag), std::runtime_error);  // unindexed
+std::vector<bt::RecordedTransition> nominalTrace() {
+  MockedMission m("nominal.json");
+  m.fly();
+  return m.trace.transitions();
+}
+
+void expectPrefixOfNominal(const MissionLog& log) {
+  const auto full = nominalTrace();
+  ASSERT_LE(log.transitions.size(), full.size());
+  std::vector<bt::RecordedTransition> prefix(full.begin(), full.begin() + static_cast<long>(log.transitions.size()));
+  expectSameTrace(prefix, log.transitions);
+}
+
+// kill -9 of a process in the middle of writing a bag (small uncompressed chunks): `dronebee
+// review` reads the unindexed bag without its index, and `rosbag reindex` recovers the same.
+TEST(MissionRecorder, AKilledWriterLeavesABagThatRosbagReindexRecovers) {
+  test::prepareRosToolEnvironment();
+  const std::string bag = killedWriterBag("killed.bag", 0, "small-chunks");
+  std::filesystem::remove(test::scratchPath("killed.orig.bag"));
+
+  const MissionLog salvaged = readMissionBag(bag);  // unindexed: read chunk by chunk
+  ASSERT_TRUE(salvaged.damage.has_value());
+  EXPECT_NE(salvaged.damage->problem.find("not indexed"), std::string::npos) << salvaged.damage->problem;
+  EXPECT_GT(salvaged.damage->chunks, 10u);
   int rc = -1;
   const std::string reindex = test::capture("rosbag reindex " + bag + " 2>&1", &rc);
   ASSERT_EQ(rc, 0) << reindex;
   const MissionLog log = readMissionBag(bag);
+  EXPECT_FALSE(log.damage.has_value());
 
-  MockedMission m("nominal.json");
-  m.fly();
-  const auto& full = m.trace.transitions();
+  const auto full = nominalTrace();
   ASSERT_GT(log.transitions.size(), 100u);
-  ASSERT_LT(log.transitions.size(), full.size());  // the chunk being filled is lost
-  std::vector<bt::RecordedTransition> prefix(full.begin(), full.begin() + static_cast<long>(log.transitions.size()));
-  expectSameTrace(prefix, log.transitions);
-  std::cout << "[ reindex ] recovered " << log.transitions.size() << " of " << full.size() << " status changes\n";
+  ASSERT_LE(log.transitions.size(), full.size());
+  expectPrefixOfNominal(log);
+  // Reading without the index finds what rosbag's reindex finds (and maybe the unfinished chunk's
+  // whole records on top: uncompressed chunks are readable as far as they go).
+  EXPECT_GE(salvaged.transitions.size(), log.transitions.size());
+  expectPrefixOfNominal(salvaged);
+  std::cout << "[ reindex ] recovered " << log.transitions.size() << " of " << full.size()
+            << " status changes; without the index " << salvaged.transitions.size() << "\n";
+}
+
+// The loss bound, deterministic: chunks of any byte size (LZ4) are closed once they span 1 s of the
+// records' clock, so a writer killed at 10.0 s of mission clock loses at most the last second.
+TEST(MissionRecorder, SigkillLosesAtMostTheLastSecondOfTheMission) {
+  test::prepareRosToolEnvironment();
+  constexpr double kKilledAt = 10.0;
+  const std::string bag = killedWriterBag("killed_period.bag", kKilledAt, "period");
+  const MissionLog log = readMissionBag(bag);
+  ASSERT_TRUE(log.damage.has_value());
+  EXPECT_LE(log.damage->lost_chunks, 1u);  // the chunk being filled, nothing else
+  ASSERT_FALSE(log.transitions.empty());
+  ASSERT_FALSE(log.ticks.empty());
+  const double last_tick = bt::toSeconds(log.ticks.back().stamp);
+  EXPECT_GE(last_tick, kKilledAt - 1.0) << "ticks recovered up to " << last_tick << " s only";
+  EXPECT_LE(last_tick, kKilledAt);
+  EXPECT_EQ(log.ticks.size(), log.ticks.back().tick);  // every tick up to there, none missing
+  expectPrefixOfNominal(log);
+  std::cout << "[ sigkill ] killed at " << kKilledAt << " s of clock: recovered up to " << last_tick << " s ("
+            << log.ticks.size() << " ticks, " << log.damage->chunks << " chunks)\n";
+
+  // rosbag's own reindex agrees.
+  std::filesystem::remove(test::scratchPath("killed_period.orig.bag"));
+  int rc = -1;
+  const std::string reindex = test::capture("rosbag reindex " + bag + " 2>&1", &rc);
+  ASSERT_EQ(rc, 0) << reindex;
+  const MissionLog reindexed = readMissionBag(bag);
+  EXPECT_FALSE(reindexed.damage.has_value());
+  EXPECT_EQ(reindexed.transitions.size(), log.transitions.size());
+  EXPECT_EQ(reindexed.ticks.size(), log.ticks.size());
+}
+
+// A finished bag cut short (a full disk, an interrupted copy): its index points past its end.
+// `dronebee review` reviews what is left, says how to repair it (exit 4), and --recover writes an
+// indexed copy that every tool reads.
+TEST(MissionRecorder, ATruncatedBagIsReviewedWithTheRepairCommandAndRecovered) {
+  test::prepareRosToolEnvironment();
+  const RecordedNominal rec = recordNominal("to_truncate.bag");
+  const auto size = std::filesystem::file_size(rec.bag);
+  std::filesystem::resize_file(rec.bag, size * 6 / 10);
+
+  const MissionLog log = readMissionBag(rec.bag);
+  ASSERT_TRUE(log.damage.has_value());
+  EXPECT_FALSE(log.damage->problem.empty());
+  EXPECT_LE(log.damage->lost_chunks, 1u);
+  EXPECT_LT(log.damage->readable_bytes, log.damage->file_bytes + 1);
+  ASSERT_GT(log.transitions.size(), 100u);
+  EXPECT_LT(log.transitions.size(), rec.trace.size());
+  expectPrefixOfNominal(log);
+
+  int rc = -1;
+  const std::string review = test::capture(std::string(DRONEBEE_CLI) + " review " + rec.bag + " 2>&1", &rc);
+  EXPECT_EQ(rc, 4) << review;
+  EXPECT_NE(review.find("`rosbag reindex " + rec.bag + "`"), std::string::npos) << review;
+  const std::string fixed = test::scratchPath("truncated.repaired.bag");
+  EXPECT_NE(review.find("`dronebee review " + rec.bag + " --recover "), std::string::npos) << review;
+  EXPECT_NE(review.find("Timeline"), std::string::npos) << review;
+  EXPECT_NE(review.find("bag damaged"), std::string::npos) << review;
+
+  const std::string recover =
+      test::capture(std::string(DRONEBEE_CLI) + " review " + rec.bag + " --recover " + fixed + " 2>&1", &rc);
+  EXPECT_EQ(rc, 0) << recover;
+  EXPECT_NE(recover.find("wrote " + fixed), std::string::npos) << recover;
+  const MissionLog repaired = readMissionBag(fixed);
+  EXPECT_FALSE(repaired.damage.has_value());
+  EXPECT_EQ(repaired.transitions.size(), log.transitions.size());
+  EXPECT_EQ(repaired.blackboard.size(), log.blackboard.size());
+  EXPECT_EQ(repaired.tree_hash, log.tree_hash);
+  test::capture("rosbag info " + fixed + " 2>&1", &rc);
+  EXPECT_EQ(rc, 0);
+
+  // An intact bag: exit 0, no warning.
+  const RecordedNominal whole = recordNominal("intact.bag");
+  const std::string ok = test::capture(std::string(DRONEBEE_CLI) + " review " + whole.bag + " 2>&1", &rc);
+  EXPECT_EQ(rc, 0) << ok;
+  EXPECT_EQ(ok.find("warning"), std::string::npos) << ok;
+  // Not a bag at all: exit 2, says so.
+  const std::string junk = test::scratchPath("junk.bag");
+  std::ofstream(junk) << "not a bag\n";
+  const std::string bad = test::capture(std::string(DRONEBEE_CLI) + " review " + junk + " 2>&1", &rc);
+  EXPECT_EQ(rc, 2) << bad;
+  EXPECT_NE(bad.find(junk + ": not a rosbag"), std::string::npos) << bad;
 }
 
 }  // namespace
