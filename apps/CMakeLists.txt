@@ -4,7 +4,7 @@
 find_package(CLI11 CONFIG REQUIRED)  # Debian: libcli11-dev (header-only)
 file(GLOB DRONEBEE_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 add_executable(dronebee main.cpp cli_common.cpp command_registry.cpp config_lookup.cpp harvest_trials.cpp
-                        option_checks.cpp suggest.cpp tree_session.cpp ${DRONEBEE_COMMAND_SOURCES})
+                        option_checks.cpp tree_session.cpp ${DRONEBEE_COMMAND_SOURCES})
 target_include_directories(dronebee PRIVATE ${PROJECT_SOURCE_DIR})
 # The source tree is where configs and trees are found last (runtime/data_files.hpp).
 target_compile_definitions(dronebee PRIVATE DRONEBEE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

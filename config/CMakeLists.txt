@@ -3,5 +3,5 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 dronebee_library(dronebee_config
-  SOURCES yaml_reader.cpp
+  SOURCES bounds.cpp suggest.cpp yaml_reader.cpp
   PUBLIC_LIBS Eigen3::Eigen yaml-cpp)

@@ -24,6 +24,11 @@ const char* toString(ThrustLawKind kind) {
 FlightControllerConfig loadFlightControllerConfig(const std::string& path) {
   const config::YamlReader yaml(path);
   FlightControllerConfig c;
+  // A controller file is whole: each part of the controller is given, none left to a built-in
+  // default by omission (the keys inside a part may be).
+  for (const char* part :
+       {"thrust_law", "limits", "tmaf", "da_style", "trajectory", "outer_loop.horizontal", "outer_loop.vertical"})
+    yaml.require(part);
 
   std::string law = "tmaf";
   yaml.read("thrust_law", law);
@@ -82,6 +87,7 @@ FlightControllerConfig loadFlightControllerConfig(const std::string& path) {
 
   c.tmaf.limits = c.limits;
   c.da_style.limits = c.limits;
+  yaml.finish();
   return c;
 }
 

@@ -13,13 +13,16 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-RigidPart readPart(const Section& s, const std::string& name) {
+using config::Bound;
+
+/// A part with mass; its inertia about its CoM must be > 0 on every axis where `solid` (the
+/// airframe: the rigid body's inertia must be invertible), >= 0 otherwise (a slender arm).
+RigidPart readPart(const Section& s, const std::string& name, bool solid) {
   RigidPart p;
   p.name = name;
-  p.mass = s.number("mass", 0.0, 100.0);
+  p.mass = s.number("mass", Bound::aboveUpTo(0.0, 100.0));
   p.com = s.vec3("com");
-  p.inertia = s.vec3("inertia").asDiagonal();
-  if ((p.inertia.diagonal().array() < 0).any()) s.fail("inertia", "must be non-negative");
+  p.inertia = s.vec3("inertia", solid ? Bound::aboveUpTo(0.0, 100.0) : Bound::closed(0.0, 100.0)).asDiagonal();
   return p;
 }
 
@@ -30,8 +33,8 @@ VehicleParams loadVehicleParams(const std::string& path) {
   const Section root = file.root();
   VehicleParams v;
   v.source = path;
-  v.airframe = readPart(root.section("airframe"), "airframe");
-  v.gripper = readPart(root.section("gripper"), "gripper");
+  v.airframe = readPart(root.section("airframe"), "airframe", true);
+  v.gripper = readPart(root.section("gripper"), "gripper", false);
 
   const Section r = root.section("rotors");
   v.rotors.positions = r.points("positions", 3);
@@ -40,8 +43,12 @@ VehicleParams loadVehicleParams(const std::string& path) {
     v.rotors.spin.push_back(static_cast<int>(s));
   }
   if (v.rotors.spin.size() != v.rotors.positions.size()) r.fail("spin", "one entry per rotor position");
+  for (std::size_t i = 0; i < v.rotors.positions.size(); ++i)
+    if (v.rotors.positions[i].head<2>().norm() < 0.01)
+      r.fail("positions", "rotor " + std::to_string(i) +
+                              " sits on the centre (an arm length under 1 cm gives no roll or pitch torque)");
   v.rotors.thrust_coeff = r.number("thrust_coeff", 1e-9, 1.0);
-  v.rotors.torque_coeff = r.number("torque_coeff", 0.0, 1.0);
+  v.rotors.torque_coeff = r.number("torque_coeff", Bound::aboveUpTo(0.0, 1.0));  // 0: no yaw torque
   v.rotors.max_speed = r.number("max_speed", 1.0, 1e5);
   v.rotors.idle_speed = r.number("idle_speed", 0.0, v.rotors.max_speed);
   v.rotors.tau_up = r.number("tau_up", 1e-4, 10.0);
@@ -67,16 +74,17 @@ VehicleParams loadVehicleParams(const std::string& path) {
   }
 
   const Section a = root.section("aero");
-  v.aero.air_density = a.number("air_density", 0.0, 10.0);
-  v.aero.drag_area = a.vec3("drag_area");
+  v.aero.air_density = a.number("air_density", Bound::aboveUpTo(0.0, 10.0));
+  v.aero.drag_area = a.vec3("drag_area", Bound::closed(0.0, 100.0));
 
   const Section ap = root.section("autopilot");
   v.autopilot.max_tilt = ap.number("max_tilt_deg", 1.0, 89.0) * kDeg;
   v.autopilot.max_yaw_rate = ap.number("max_yaw_rate_deg", 1.0, 2000.0) * kDeg;
-  v.autopilot.attitude_kp = ap.vec3("attitude_kp");
-  v.autopilot.rate_kp = ap.vec3("rate_kp");
-  v.autopilot.rate_ki = ap.vec3("rate_ki");
-  v.autopilot.rate_kd = ap.vec3("rate_kd", Eigen::Vector3d::Zero());
+  // Without a proportional term on every axis the inner loop cannot hold the attitude.
+  v.autopilot.attitude_kp = ap.vec3("attitude_kp", Bound::aboveUpTo(0.0, 1000.0));
+  v.autopilot.rate_kp = ap.vec3("rate_kp", Bound::aboveUpTo(0.0, 1000.0));
+  v.autopilot.rate_ki = ap.vec3("rate_ki", Bound::closed(0.0, 1000.0));
+  v.autopilot.rate_kd = ap.has("rate_kd") ? ap.vec3("rate_kd", Bound::closed(0.0, 1000.0)) : Eigen::Vector3d::Zero();
   v.autopilot.integrator_limit = ap.number("integrator_limit", 0.0, 100.0);
 
   const Section j = root.section("jaw");
@@ -101,11 +109,12 @@ VehicleParams loadVehicleParams(const std::string& path) {
 
   const Section g = root.section("ground");
   v.ground.feet = g.points("feet", 3);
-  v.ground.stiffness = g.number("stiffness", 0.0, 1e8);
+  v.ground.stiffness = g.number("stiffness", Bound::aboveUpTo(0.0, 1e8));  // 0: the feet sink through the floor
   v.ground.damping = g.number("damping", 0.0, 1e6);
   v.ground.friction = g.number("friction", 0.0, 5.0);
   v.ground.friction_damping = g.number("friction_damping", 0.0, 1e6);
   v.imu_position = root.vec3("imu_position", Eigen::Vector3d::Zero());
+  file.finish();
   return v;
 }
 
@@ -183,7 +192,7 @@ SensorParams loadSensorParams(const std::string& path) {
   p.stereo.enabled = st.boolean("enabled", true);
   p.stereo.draw_vehicle = st.boolean("draw_vehicle", false);
   p.stereo.rate_hz = st.number("rate_hz", 0.1, 1000.0);
-  p.stereo.skew = st.number("skew", -1.0, 1.0);
+  p.stereo.skew = st.number("skew", StereoParams::kSkewBound);
   const double stereo_noise = st.number("read_noise", 0.0, 100.0);
   p.stereo.cam0 = readCamera(st.section("cam0"), stereo_noise);
   p.stereo.cam1 = readCamera(st.section("cam1"), stereo_noise);
@@ -196,11 +205,12 @@ SensorParams loadSensorParams(const std::string& path) {
   const Section d = rg.section("depth");
   p.rgbd.depth.coeff = d.number("coeff", 0.0, 10.0);
   p.rgbd.depth.min_depth = d.number("min_depth", 0.0, 100.0);
-  p.rgbd.depth.max_depth = d.number("max_depth", p.rgbd.depth.min_depth, 1000.0);
+  p.rgbd.depth.max_depth = d.number("max_depth", Bound::aboveUpTo(p.rgbd.depth.min_depth, 1000.0));
   p.rgbd.depth.edge_threshold = d.number("edge_threshold", 0.0, 100.0);
   p.rgbd.depth.edge_invalid_prob = d.number("edge_invalid_prob", 0.0, 1.0);
   p.rgbd.depth.edge_flying_prob = d.number("edge_flying_prob", 0.0, 1.0 - p.rgbd.depth.edge_invalid_prob);
   p.rgbd.depth.dropout_prob = d.number("dropout_prob", 0.0, 1.0);
+  file.finish();
   return p;
 }
 

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "config/bounds.hpp"
 #include "services/sensor_data.hpp"
 
 namespace dronebee::description {
@@ -47,6 +48,8 @@ struct CameraParams {
 };
 
 struct StereoParams {
+  /// skew's range, for the sensors YAML and `sim record --skew` alike.
+  static constexpr config::Bound kSkewBound = config::Bound::closed(-1.0, 1.0);
   bool enabled = true;
   bool draw_vehicle = false;  // draw the own arm and jaw (in view by geometry; off: SLAM masks it)
   double rate_hz = 30.0;

@@ -10,6 +10,8 @@ namespace dronebee::estimation {
 EkfConfig loadEkfConfig(const std::string& path) {
   const config::YamlReader yaml(path);
   EkfConfig c;
+  // The noise model and the initial uncertainty are given, not left to built-in defaults.
+  for (const char* part : {"imu", "initial"}) yaml.require(part);
   yaml.readInRange("imu.accel_noise_density", c.accel_noise_density, 0.0, 10.0);
   yaml.readInRange("imu.gyro_noise_density", c.gyro_noise_density, 0.0, 10.0);
   yaml.readInRange("imu.accel_random_walk", c.accel_random_walk, 0.0, 10.0);
@@ -33,12 +35,13 @@ EkfConfig loadEkfConfig(const std::string& path) {
   yaml.readInRange("history", c.history, 0.0, 10.0);
   yaml.readInRange("gate_chi2", c.gate_chi2, -1.0, 1e6);
   double rejections = c.divergence_rejections;
-  yaml.readInRange("divergence_rejections", rejections, 1.0, 1e6);
+  yaml.readInRange("divergence_rejections", rejections, config::Bound::wholeIn(1.0, 1e6));
   c.divergence_rejections = static_cast<int>(rejections);
   yaml.readInRange("max_position_sigma", c.max_position_sigma, 1e-3, 1e3);
   yaml.readInRange("stale_pose", c.stale_pose, 1e-3, 100.0);
   yaml.readInRange("max_imu_gap", c.max_imu_gap, 1e-4, 10.0);
   yaml.read("reinitialize_when_diverged", c.reinitialize_when_diverged);
+  yaml.finish();
   return c;
 }
 

@@ -25,24 +25,29 @@ std::string resolveConfigPath(const std::string& relative, const std::string& co
 }
 
 MissionConfig loadMissionConfig(const std::string& path) {
+  namespace b = mission_bounds;
   config::YamlReader yaml(path);
   MissionConfig c;
   c.source = path;
-  std::string vehicle = "configs/vehicle/drone_bee.yaml", world = "configs/worlds/nominal.yaml",
-              sensors = "configs/sensors/default.yaml", controller = "configs/control/flight_controller.yaml",
-              estimator = "configs/estimation/ekf.yaml", tree = "trees/harvest.xml";
-  yaml.read("vehicle", vehicle);
-  yaml.read("world", world);
-  yaml.read("sensors", sensors);
-  yaml.read("controller", controller);
-  yaml.read("estimator", estimator);
-  yaml.read("tree", tree);
-  c.vehicle = resolveConfigPath(vehicle, path, "vehicle");
-  c.world = resolveConfigPath(world, path, "world");
-  c.sensors = resolveConfigPath(sensors, path, "sensors");
-  c.controller = resolveConfigPath(controller, path, "controller");
-  c.estimator = resolveConfigPath(estimator, path, "estimator");
-  c.tree = resolveConfigPath(tree, path, "tree");
+  // One block per part of the file; each key is read (and checked) in its block, and finish()
+  // at the end rejects any key no block asked for.
+
+  // The files the mission is made of: every one named (no silent default), each found as
+  // resolveConfigPath finds it.
+  const auto file = [&](const char* key, std::string& resolved) {
+    yaml.require(key);
+    std::string given;
+    yaml.read(key, given);
+    resolved = resolveConfigPath(given, path, key);
+  };
+  file("vehicle", c.vehicle);
+  file("world", c.world);
+  file("sensors", c.sensors);
+  file("controller", c.controller);
+  file("estimator", c.estimator);
+  file("tree", c.tree);
+
+  // The onboard stack.
   yaml.read("detector", c.detector);
   if (c.detector != "color")
     yaml.fail("detector", yaml.find("detector"), "unknown detector '" + c.detector + "' (available: color)");
@@ -50,25 +55,36 @@ MissionConfig loadMissionConfig(const std::string& path) {
   if (c.localization != "slam_like_pose_sensor")
     yaml.fail("localization", yaml.find("localization"),
               "unknown localization '" + c.localization + "' (available: slam_like_pose_sensor)");
-  yaml.read("seed", c.seed);
-  yaml.readInRange("rates.tick_hz", c.tick_hz, 1.0, 1000.0);
-  yaml.readInRange("rates.control_hz", c.control_hz, 10.0, 1000.0);
   yaml.read("stereo_images", c.stereo_images);
-  yaml.readInRange("battery_soc", c.battery_soc, 0.0, 1.0);
-  yaml.readInRange("time_limit_s", c.time_limit_s, 1.0, 1e6);
-  yaml.read("kill_switch_at_s", c.kill_switch_at_s);
-  yaml.read("pose_outage_at_s", c.pose_outage_at_s);
-  yaml.read("pose_outage_s", c.pose_outage_s);
-  yaml.read("rgbd_outage_at_s", c.rgbd_outage_at_s);
-  yaml.read("rgbd_outage_s", c.rgbd_outage_s);
-  yaml.read("pose_bias_at_s", c.pose_bias_at_s);
-  yaml.read("pose_bias_x", c.pose_bias_x);
-  yaml.read("fruit_map_random_walk", c.fruit_map_random_walk);
-  // Scenario overrides (what a campaign varies), so that any campaign mission can be re-flown
-  // alone from a config file.
-  yaml.read("apple_count", c.apple_count);
-  yaml.readInRange("mean_wind_x", c.mean_wind_x, -5.0, 5.0);
+  yaml.readInRange("fruit_map_random_walk", c.fruit_map_random_walk, b::kRandomWalk);
+
+  // rates:
+  yaml.readInRange("rates.tick_hz", c.tick_hz, b::kTickHz);
+  yaml.readInRange("rates.control_hz", c.control_hz, b::kControlHz);
+
+  // The scenario (what `dronebee run` options and campaigns vary), so that any campaign mission
+  // can be re-flown alone from a config file.
+  yaml.read("seed", c.seed);
+  if (!b::kSeed.admits(static_cast<double>(c.seed)))
+    yaml.fail("seed", yaml.find("seed"), b::kSeed.check(static_cast<double>(c.seed)));
+  yaml.readInRange("battery_soc", c.battery_soc, b::kBatterySoc);
+  yaml.readInRange("time_limit_s", c.time_limit_s, b::kTimeLimit);
+  yaml.readInRange("kill_switch_at_s", c.kill_switch_at_s, b::kKillSwitchAt);
+  double apples = c.apple_count;
+  yaml.readInRange("apple_count", apples, b::kAppleCount.orExactly(-1, "the world file's count"));
+  c.apple_count = static_cast<int>(apples);
+  yaml.readInRange("mean_wind_x", c.mean_wind_x, b::kMeanWindX);
   yaml.read("turbulence", c.turbulence);
+
+  // Failure injection.
+  yaml.readInRange("pose_outage_at_s", c.pose_outage_at_s, b::kInjectionAt);
+  yaml.readInRange("pose_outage_s", c.pose_outage_s, b::kDuration);
+  yaml.readInRange("rgbd_outage_at_s", c.rgbd_outage_at_s, b::kInjectionAt);
+  yaml.readInRange("rgbd_outage_s", c.rgbd_outage_s, b::kDuration);
+  yaml.readInRange("pose_bias_at_s", c.pose_bias_at_s, b::kInjectionAt);
+  yaml.readInRange("pose_bias_x", c.pose_bias_x, b::kPoseBiasX);
+
+  yaml.finish();
   return c;
 }
 

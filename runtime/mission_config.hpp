@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include "config/bounds.hpp"
+
 namespace dronebee::runtime {
 
 struct MissionConfig {
@@ -17,7 +19,7 @@ struct MissionConfig {
   bool stereo_images = false;
   double battery_soc = 1.0;
   double time_limit_s = 900.0;
-  double kill_switch_at_s = -1.0;
+  double kill_switch_at_s = -1.0;  // -1: never
   // Scenario overrides of the world file (experiments and campaigns); negative = keep the file's.
   int apple_count = -1;
   double mean_wind_x = 0.0;  // m/s, added to the world's mean wind
@@ -39,8 +41,32 @@ struct MissionConfig {
   double fruit_map_random_walk = -1.0;
 };
 
+/// The bounds of the mission YAML's numbers, declared once: loadMissionConfig() checks the file's
+/// keys against them, and `dronebee run` the options that override the same keys (--seed,
+/// --battery, --time-limit, --kill-switch-at, --apples), so both accept the same values.
+namespace mission_bounds {
+using config::Bound;
+inline constexpr Bound kSeed = Bound::wholeIn(0);                                   // seed
+inline constexpr Bound kTickHz = Bound::closed(1.0, 1000.0);                        // rates.tick_hz
+inline constexpr Bound kControlHz = Bound::closed(10.0, 1000.0);                    // rates.control_hz
+inline constexpr Bound kBatterySoc = Bound::closed(0.0, 1.0);                       // battery_soc
+inline constexpr Bound kTimeLimit = Bound::above(0.0);                              // time_limit_s
+inline constexpr Bound kKillSwitchAt = Bound::atLeast(0.0).orExactly(-1, "never");  // kill_switch_at_s
+/// apple_count: how many apples to place (the option --apples); the YAML key also takes -1,
+/// "the world file's count", its default.
+inline constexpr Bound kAppleCount = Bound::wholeIn(0, 1000);
+inline constexpr Bound kMeanWindX = Bound::closed(-5.0, 5.0);                      // mean_wind_x
+inline constexpr Bound kInjectionAt = Bound::atLeast(0.0).orExactly(-1, "never");  // *_outage_at_s, pose_bias_at_s
+inline constexpr Bound kDuration = Bound::atLeast(0.0);                            // *_outage_s
+inline constexpr Bound kPoseBiasX = Bound::closed(-100.0, 100.0);                  // pose_bias_x
+inline constexpr Bound kRandomWalk = Bound::atLeast(0.0).orExactly(-1, "the map's default");  // fruit_map_random_walk
+}  // namespace mission_bounds
+
 /// Reads a mission YAML (`path` as given: callers look it up with findDataFile). The paths it
-/// names resolve as resolveConfigPath does. Throws std::runtime_error naming the file, key and line.
+/// names resolve as resolveConfigPath does, and must all be given (vehicle, world, sensors,
+/// controller, estimator, tree). Throws std::runtime_error (config::ConfigError) naming the file,
+/// the line and the key: a value out of its mission_bounds, an unknown key (with the nearest
+/// known one), a duplicate key, a missing file key, an empty or non-mapping file.
 MissionConfig loadMissionConfig(const std::string& path);
 
 /// `relative` as given (working directory), else beside `config_file` or in a folder above it,

@@ -109,6 +109,7 @@ WorldParams loadWorldParams(const std::string& path) {
     w.wash.fluctuation = r.number("fluctuation", 0.0, 10.0);
   }
   for (const Section& s : root.list("force_pulses")) w.pulses.push_back(readForcePulse(s));
+  file.finish();
   return w;
 }
 

@@ -40,6 +40,7 @@ Trajectory Trajectory::load(const std::string& name, const WorldParams& w) {
     wps.push_back(Waypoint{s.number("t", 0.0, 1e6), s.vec3("position"), s.number("yaw_deg", 0.0) * M_PI / 180});
   }
   if (wps.empty()) file.root().fail("waypoints", "missing or empty (or use hover, approach, survey)");
+  file.finish();
   return Trajectory(std::move(wps));
 }
 

@@ -1,4 +1,5 @@
 // Loading the controller YAML: the shipped file, and errors that name the file, key and line.
+#include <algorithm>
 #include <fstream>
 #include <string>
 
@@ -26,14 +27,19 @@ TEST(ControlConfig, ShippedFileLoads) {
 }
 
 TEST(ControlConfig, ErrorsNameFileKeyAndLine) {
-  const std::string path = writeTemp("bad_ctl.yaml", "tmaf:\n  alpha: fast\n");
+  // The shipped file with one bad value (a controller file is whole: every part is required).
+  std::ifstream in(DRONEBEE_SOURCE_DIR "/configs/control/flight_controller.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("  alpha: 0.6"), 12, "  alpha: fast");
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + text.find("alpha: fast"), '\n'));
+  const std::string path = writeTemp("bad_ctl.yaml", text);
   try {
     loadFlightControllerConfig(path);
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find(path), std::string::npos) << what;
-    EXPECT_NE(what.find(":2:"), std::string::npos) << what;
+    EXPECT_NE(what.find(":" + std::to_string(line) + ":"), std::string::npos) << what;
     EXPECT_NE(what.find("tmaf.alpha"), std::string::npos) << what;
   }
   EXPECT_THROW(loadFlightControllerConfig(writeTemp("r.yaml", "limits:\n  max_tilt_deg: 80\n")), std::runtime_error);

@@ -18,7 +18,7 @@ TEST(EkfConfig, ShippedFileLoads) {
 
 TEST(EkfConfig, BadValuesAreReportedWithTheirLine) {
   const std::string path = ::testing::TempDir() + "bad_ekf.yaml";
-  std::ofstream(path) << "history: 0.5\nimu:\n  imu_to_body_rpy_deg: [1, 2]\n";
+  std::ofstream(path) << "history: 0.5\nimu:\n  imu_to_body_rpy_deg: [1, 2]\ninitial: {}\n";
   try {
     loadEkfConfig(path);
     FAIL() << "expected an error";

@@ -58,17 +58,40 @@ TEST(SimConfig, MissingAndOutOfRangeKeysAreNamed) {
   std::string no_count = text;
   no_count.replace(no_count.find("  count: 12"), 11, "  cuont: 12");
   std::string e = errorOf([&] { loadWorldParams(writeTemp("w1.yaml", no_count)); });
-  EXPECT_NE(e.find("apples.count: missing"), std::string::npos) << e;
+  EXPECT_NE(e.find("apples.count: missing (is 'cuont' at line 32 a misspelling of it?)"), std::string::npos) << e;
   std::string big = text;
   big.replace(big.find("  radius_min: 0.03"), 18, "  radius_min: 9.00");
   e = errorOf([&] { loadWorldParams(writeTemp("w2.yaml", big)); });
   EXPECT_NE(e.find("w2.yaml:"), std::string::npos) << e;
   EXPECT_NE(e.find("apples.radius_min"), std::string::npos) << e;
-  EXPECT_NE(e.find("outside"), std::string::npos) << e;
+  EXPECT_NE(e.find("must be in [0.005, 0.5], got 9"), std::string::npos) << e;
   std::string word = text;
   word.replace(word.find("  height: 1.5 "), 14, "  height: tall");
   e = errorOf([&] { loadWorldParams(writeTemp("w3.yaml", word)); });
   EXPECT_NE(e.find("rig.height: expected a number"), std::string::npos) << e;
+}
+
+TEST(SimConfig, UnknownAndDuplicateKeysAreErrors) {
+  std::ifstream in(testing::repoPath("configs/worlds/nominal.yaml"));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string typo = text;
+  typo.replace(typo.find("  min_separation:"), 17, "  min_seperation:");
+  std::string e = errorOf([&] { loadWorldParams(writeTemp("w4.yaml", typo)); });
+  // A required key misspelt is missing, and the misspelling named.
+  EXPECT_NE(e.find("apples.min_separation: missing (is 'min_seperation' at line 37 a misspelling of it?)"),
+            std::string::npos)
+      << e;
+  std::string extra = text;
+  extra.replace(extra.find("  min_separation:"), 17, "  max_separation: 1\n  min_separation:");
+  e = errorOf([&] { loadWorldParams(writeTemp("w7.yaml", extra)); });
+  EXPECT_NE(e.find("w7.yaml:37: apples.max_separation: unknown key; did you mean 'min_separation'?"), std::string::npos)
+      << e;
+  std::string twice = text;
+  twice.replace(twice.find("  count: 12"), 11, "  count: 12\n  count: 30");
+  e = errorOf([&] { loadWorldParams(writeTemp("w5.yaml", twice)); });
+  EXPECT_NE(e.find("w5.yaml:33: apples.count: duplicate key (first at line 32"), std::string::npos) << e;
+  e = errorOf([&] { loadWorldParams(writeTemp("w6.yaml", "")); });
+  EXPECT_NE(e.find("w6.yaml: the file is empty"), std::string::npos) << e;
 }
 
 }  // namespace

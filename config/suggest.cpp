@@ -1,8 +1,8 @@
-#include "apps/suggest.hpp"
+#include "config/suggest.hpp"
 
 #include <algorithm>
 
-namespace dronebee::apps {
+namespace dronebee::config {
 
 std::size_t editDistance(std::string_view a, std::string_view b) {
   // Optimal string alignment: Levenshtein plus a swap of two neighbours ("--sede" for "--seed").
@@ -42,4 +42,4 @@ std::optional<std::string> nearestName(const std::string& word, const std::vecto
   return std::nullopt;
 }
 
-}  // namespace dronebee::apps
+}  // namespace dronebee::config
