@@ -1,9 +1,12 @@
 #include "apps/option_checks.hpp"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <utility>
 
@@ -61,7 +64,7 @@ CLI::Validator count() {
 }
 
 CLI::Validator seed() {
-  return wholeNumber(0);
+  return bounded(config::Bound::wholeIn(0));
 }
 
 CLI::Validator number(double lo, double hi, bool lo_open, bool hi_open) {
@@ -86,6 +89,88 @@ CLI::Validator nonNegative() {
 
 CLI::Validator fraction() {
   return number(0, 1);
+}
+
+CLI::Validator bounded(const config::Bound& bound) {
+  const std::string bounds = bound.describe();
+  // --help shows the type beside it (UINT:>= 0), which says "whole" already.
+  const std::string whole = "a whole number ";
+  const std::string help = bounds.rfind(whole, 0) == 0 ? bounds.substr(whole.size()) : bounds;
+  return CLI::Validator(
+      [bound, bounds](std::string& s) -> std::string {
+        char* end = nullptr;
+        errno = 0;
+        const double x = std::strtod(s.c_str(), &end);
+        // nan and inf parse as numbers but are never inside a Bound: said as for any other word.
+        if (s.empty() || end == s.c_str() || *end != '\0' || errno != 0 || !std::isfinite(x))
+          return "must be " + (bound.whole ? bounds : "a number " + bounds) + ", got '" + s + "'";
+        if (!bound.admits(x)) return "must be " + bounds + ", got " + s;
+        return {};
+      },
+      help);
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+bool writableFolder(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_directory(dir, ec) && ::access(dir.c_str(), W_OK | X_OK) == 0;
+}
+
+/// Why `path` cannot be written as a file, or "".
+std::string whyNotWritable(const std::string& path) {
+  if (path.empty()) return "an empty path";
+  std::error_code ec;
+  const fs::path p(path);
+  if (fs::is_directory(p, ec)) return "it is a folder";
+  if (fs::exists(p, ec)) return ::access(p.c_str(), W_OK) == 0 ? "" : "the file is not writable";
+  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  if (!fs::exists(dir, ec)) return "no folder " + dir.string();
+  if (!fs::is_directory(dir, ec)) return dir.string() + " is not a folder";
+  if (!writableFolder(dir)) return "the folder " + dir.string() + " is not writable";
+  return "";
+}
+
+/// Why `path` cannot be used (or made) as a folder to write into, or "".
+std::string whyNotFolder(const std::string& path) {
+  if (path.empty()) return "an empty path";
+  std::error_code ec;
+  fs::path p = fs::absolute(path, ec);
+  if (fs::exists(p, ec)) {
+    if (!fs::is_directory(p, ec)) return "it is a file, not a folder";
+    return writableFolder(p) ? "" : "the folder is not writable";
+  }
+  // Made if missing: the nearest existing folder above it must be writable.
+  for (p = p.parent_path(); !p.empty(); p = p.parent_path()) {
+    if (fs::exists(p, ec)) {
+      if (!fs::is_directory(p, ec)) return p.string() + " is a file, not a folder";
+      return writableFolder(p) ? "" : "cannot make it: " + p.string() + " is not writable";
+    }
+    if (p == p.root_path()) break;
+  }
+  return "cannot make it";
+}
+
+}  // namespace
+
+CLI::Validator outputFile() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        const std::string why = whyNotWritable(s);
+        return why.empty() ? std::string() : "cannot write " + s + ": " + why;
+      },
+      "");
+}
+
+CLI::Validator outputFolder() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        const std::string why = whyNotFolder(s);
+        return why.empty() ? std::string() : "cannot write into the folder " + s + ": " + why;
+      },
+      "");
 }
 
 CLI::Validator oneOf(std::vector<std::string> names) {

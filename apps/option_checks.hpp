@@ -9,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "config/bounds.hpp"
+
 namespace dronebee::apps::checks {
 
 /// A whole number in [lo, hi].
@@ -26,6 +28,18 @@ CLI::Validator positive();
 CLI::Validator nonNegative();
 /// A number in [0, 1]: a battery charge.
 CLI::Validator fraction();
+
+/// A number within `bound`: the range a config key declares (runtime/mission_config.hpp's
+/// mission_bounds, ...), for the option that overrides the key, so both check alike.
+CLI::Validator bounded(const config::Bound& bound);
+
+/// A file the command will write: its folder exists and is writable, and it is not a folder
+/// itself ("cannot write /x/y.bag: no folder /x"). Checked when the line is parsed, before
+/// anything runs, so that a bad path never costs a flight.
+CLI::Validator outputFile();
+/// A folder the command will write into, made if missing: it is a folder (or can be made: the
+/// nearest existing folder above it is writable).
+CLI::Validator outputFolder();
 
 /// One of `names`.
 CLI::Validator oneOf(std::vector<std::string> names);

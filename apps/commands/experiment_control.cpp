@@ -45,8 +45,8 @@ CommandRun defineControl(CLI::App& app) {
       ->delimiter(',')
       ->check(checks::oneOf({"hover", "pulses", "grasp", "attach", "servo", "bound"}));
   app.add_option("--seed", o.seed, "random seed")->check(checks::seed());
-  app.add_option("--out", c->out, "the folder for traces, summary.csv and plots");
-  app.add_option("--json", c->json, "write the results as JSON (FILE)");
+  app.add_option("--out", c->out, "the folder for traces, summary.csv and plots")->check(checks::outputFolder());
+  app.add_option("--json", c->json, "write the results as JSON (FILE)")->check(checks::outputFile());
   app.add_option("--hover-seconds", o.hover_seconds, "length of each hover, s")->check(checks::positive());
   // Six pulses, 15 s apart, need 100 s.
   app.add_option("--pulse-seconds", o.pulse_seconds, "length of the force-pulse run, s")

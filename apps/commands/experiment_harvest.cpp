@@ -120,7 +120,8 @@ CommandRun defineHarvest(CLI::App& app) {
   auto h = std::make_shared<HarvestOptions>();
   addTrialListOptions(app, h->list, "trials per paper experiment (default 5), or per axis with --servo (default 3)");
   CLI::Option* servo = app.add_flag("--servo", h->servo, "Exp \"servo\" instead (options below)");
-  CLI::Option* jsonl = app.add_option("--jsonl", h->jsonl, "append each mission's result as it finishes (OUT.jsonl)");
+  CLI::Option* jsonl = app.add_option("--jsonl", h->jsonl, "append each mission's result as it finishes (OUT.jsonl)")
+                           ->check(checks::outputFile());
   app.add_option("--shard", h->shard,
                  "fly only part I of N of the trials (every N-th from the I-th; merge the parts "
                  "with `experiment merge`)")
@@ -132,7 +133,8 @@ CommandRun defineHarvest(CLI::App& app) {
       ->needs(jsonl)
       ->excludes(servo);
   app.add_option("--jobs", h->jobs, "missions flown at once (default: the number of cores)")->check(checks::count());
-  app.add_option("--json", h->json, "write the results and group summaries as JSON (OUT.json)");
+  app.add_option("--json", h->json, "write the results and group summaries as JSON (OUT.json)")
+      ->check(checks::outputFile());
   app.add_flag("--quiet", h->quiet, "no line per mission");
   const std::string servo_group = "Exp \"servo\" (with --servo)";
   experiments::ServoExperimentParams& p = h->servo_params;
@@ -146,7 +148,9 @@ CommandRun defineHarvest(CLI::App& app) {
   app.add_option("--map-walk", p.map_random_walk, "m/sqrt(s), the fruit map's motion prior")
       ->check(checks::nonNegative())
       ->group(servo_group);
-  app.add_option("--csv", h->csv, "write the deviations as CSV (OUT.csv)")->group(servo_group);
+  app.add_option("--csv", h->csv, "write the deviations as CSV (OUT.csv)")
+      ->check(checks::outputFile())
+      ->group(servo_group);
   return [h] { return experimentHarvest(*h); };
 }
 

@@ -12,6 +12,7 @@
 
 #include "apps/command_registry.hpp"
 #include "apps/harvest_trials.hpp"
+#include "apps/option_checks.hpp"
 #include "experiments/harvest/campaign_shards.hpp"
 #include "experiments/harvest/harvest_experiments.hpp"
 
@@ -70,7 +71,8 @@ int merge(const MergeOptions& m) {
 CommandRun defineMerge(CLI::App& app) {
   auto m = std::make_shared<MergeOptions>();
   app.add_option("PARTS", m->parts, "the --jsonl files of the shards (PARTS.jsonl...)")->default_str("")->required();
-  app.add_option("--json", m->json, "write the results and group summaries as `experiment harvest --json` does (OUT)");
+  app.add_option("--json", m->json, "write the results and group summaries as `experiment harvest --json` does (OUT)")
+      ->check(checks::outputFile());
   addTrialListOptions(app, m->list, "trials per paper experiment, as in the run (default 5)");
   app.footer(
       "Without --campaign or --trials the missions are put in the order of their seeds, the order one\n"

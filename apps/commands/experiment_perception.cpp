@@ -43,7 +43,7 @@ CommandRun definePerception(CLI::App& app) {
   auto p = std::make_shared<PerceptionOptions>();
   experiments::PerceptionExperimentOptions& o = p->experiment;
   app.add_option("--world", p->world, "nominal, crowded, edges, sparse (configs/worlds/) or a YAML file");
-  app.add_option("--json", p->json, "write the figures as JSON (FILE)");
+  app.add_option("--json", p->json, "write the figures as JSON (FILE)")->check(checks::outputFile());
   app.add_option("--seed", o.seed, "random seed")->check(checks::seed());
   app.add_option("--speed", o.speed, "m/s along each row")->check(checks::number(0, 2, true));
   app.add_option("--pose", p->pose, "where the camera pose comes from: the pose sensor or the ground truth")

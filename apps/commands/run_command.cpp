@@ -14,7 +14,9 @@
 #include "bt_core/loggers/jsonl_trace_logger.hpp"
 #include "runtime/data_files.hpp"
 #include "runtime/sim/sim_mission.hpp"
+#include "runtime/sim/sim_setup.hpp"
 #include "runtime/sim/telemetry_csv.hpp"
+#include "sim/world.hpp"
 #ifdef DRONEBEE_HAVE_ROS
 #include "ros/mission_recorder.hpp"
 #include "ros/telemetry_log.hpp"
@@ -37,6 +39,23 @@ struct RunCommandOptions {
   bool realtime = false, quiet = false;
 };
 
+/// Fewer apples on the rig than asked (the region full at the world's min_separation) is an
+/// error: a mission flown on fewer apples than the user named is not the one asked for.
+void checkApplesFit(const runtime::MissionConfig& config, bool from_option) {
+  sim::WorldParams world = runtime::simulatorConfigFor(config).world;
+  world.rig.leaf_count = 0;  // the apples are placed first, from their own random stream
+  const std::size_t placed = sim::World(world, config.seed).apples().size();
+  const auto asked = static_cast<std::size_t>(world.apples.count);
+  if (placed >= asked) return;
+  const std::string key = from_option               ? std::string("--apples")
+                          : config.apple_count >= 0 ? config.source + ": apple_count"
+                                                    : config.world + ": apples.count";
+  throw CliError(key + ": " + std::to_string(asked) + " apples asked for, only " + std::to_string(placed) +
+                 " fit on the rig (seed " + std::to_string(config.seed) + ", apples.min_separation " +
+                 config::showNumber(world.apples.min_separation) + " m in the world file); ask for at most " +
+                 std::to_string(placed));
+}
+
 /// The mission YAML with the command line's overrides, or a configuration error (exit 2).
 runtime::MissionConfig loadConfig(const RunCommandOptions& o) {
   runtime::MissionConfig config = runtime::loadMissionConfig(runtime::findDataFile(o.config));
@@ -53,6 +72,7 @@ runtime::MissionConfig loadConfig(const RunCommandOptions& o) {
   if (*o.time_limit_given) config.time_limit_s = o.time_limit;
   if (*o.kill_switch_given) config.kill_switch_at_s = o.kill_switch_at;
   if (*o.apples_given) config.apple_count = o.apples;
+  checkApplesFit(config, static_cast<bool>(*o.apples_given));
   return config;
 }
 
@@ -163,29 +183,37 @@ CommandRun defineRun(CLI::App& app) {
   app.add_option("--tree", o->tree, "a tree file instead of the config's");
   app.add_option("--main-tree", o->main_tree, "the BehaviorTree ID to run (default: the file's main tree)");
   app.add_option("--world", o->world, "a world instead of the config's: a name in configs/worlds/ or a YAML file");
+  // The bounds are the mission YAML's (runtime::mission_bounds): an option accepts what its key does.
+  namespace b = runtime::mission_bounds;
   o->seed_given = app.add_option("--seed", o->seed, "random seed (default: the config's; 1 in harvest_sim.yaml)")
                       ->default_str("")
-                      ->check(checks::seed());
-  o->apples_given = app.add_option("--apples", o->apples, "apples on the rig (default: the world's)")
-                        ->default_str("")
-                        ->check(checks::wholeNumber(0, 1000));
+                      ->check(checks::bounded(b::kSeed));
+  o->apples_given =
+      app.add_option("--apples", o->apples, "apples on the rig (default: the world's); all must fit, or it is an error")
+          ->default_str("")
+          ->check(checks::bounded(b::kAppleCount));
   o->battery_given = app.add_option("--battery", o->battery, "start charge, 0..1 (default: the config's; 1.0)")
                          ->default_str("")
-                         ->check(checks::fraction());
+                         ->check(checks::bounded(b::kBatterySoc));
   o->kill_switch_given =
       app.add_option("--kill-switch-at", o->kill_switch_at,
-                     "press the kill switch at this simulated time, s; negative: never (default: the config's; -1)")
-          ->default_str("");
+                     "press the kill switch at this simulated time, s; -1: never (default: the config's; -1)")
+          ->default_str("")
+          ->check(checks::bounded(b::kKillSwitchAt));
   o->time_limit_given = app.add_option("--time-limit", o->time_limit,
                                        "simulated seconds before the run is stopped (default: the config's; 900)")
                             ->default_str("")
-                            ->check(checks::positive());
+                            ->check(checks::bounded(b::kTimeLimit));
   app.add_flag("--realtime", o->realtime, "pace the simulation to the wall clock (for watching)");
   app.add_flag("--quiet", o->quiet, "no progress lines");
-  app.add_option("--json", o->json, "write the mission report as JSON (OUT.json)");
-  app.add_option("--trace", o->trace, "write one JSON line per tree status change (OUT.jsonl)");
-  app.add_option("--bag", o->bag, "record the mission into a rosbag (OUT.bag; needs the ROS layer)");
-  app.add_option("--telemetry", o->telemetry, "write the flight as CSV for plotting (OUT.csv)");
+  // Output paths are checked when the line is parsed: a bad one fails before anything flies.
+  app.add_option("--json", o->json, "write the mission report as JSON (OUT.json)")->check(checks::outputFile());
+  app.add_option("--trace", o->trace, "write one JSON line per tree status change (OUT.jsonl)")
+      ->check(checks::outputFile());
+  app.add_option("--bag", o->bag, "record the mission into a rosbag (OUT.bag; needs the ROS layer)")
+      ->check(checks::outputFile());
+  app.add_option("--telemetry", o->telemetry, "write the flight as CSV for plotting (OUT.csv)")
+      ->check(checks::outputFile());
   app.add_option("--telemetry-period", o->telemetry_period, "seconds between telemetry rows")
       ->check(checks::positive());
   return [o] { return runMission(*o); };

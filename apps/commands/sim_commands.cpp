@@ -35,7 +35,7 @@ void addWorldOptions(CLI::App& app, WorldOptions& o) {
   app.add_option("--world", o.world, "world: a name in configs/worlds/ or a YAML file");
   app.add_option("--vehicle", o.vehicle, "vehicle: a name in configs/vehicle/ or a YAML file");
   app.add_option("--sensors", o.sensors, "sensors: a name in configs/sensors/ or a YAML file");
-  app.add_option("--out", o.out, "the folder to write (made if missing)")->required();
+  app.add_option("--out", o.out, "the folder to write (made if missing)")->required()->check(checks::outputFolder());
   app.add_option("--seed", o.seed, "random seed")->check(checks::seed());
 }
 
@@ -171,8 +171,9 @@ CommandRun defineRecord(CLI::App& app) {
       app.add_option("--duration", o->duration, "seconds to record (default: the trajectory's, at most 40)")
           ->default_str("")
           ->check(checks::positive());
-  o->skew_given =
-      app.add_option("--skew", o->skew, "stereo time skew, s (default: the sensors file's)")->default_str("");
+  o->skew_given = app.add_option("--skew", o->skew, "stereo time skew, s (default: the sensors file's)")
+                      ->default_str("")
+                      ->check(checks::bounded(description::StereoParams::kSkewBound));
   app.add_flag("--no-rgbd", o->no_rgbd, "no RGB-D frames (stereo and IMU only)");
   app.add_flag("--quiet", o->quiet, "no progress line");
   return [o] { return runRecord(*o); };

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/command_registry.hpp"
+#include "apps/option_checks.hpp"
 #include "apps/tree_session.hpp"
 #include "bt_core/factory.hpp"
 #include "bt_core/loggers/console_logger.hpp"
@@ -109,7 +110,7 @@ int run(const RunOptions& o) {
 CommandRun defineRun(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   addTreeSessionOptions(app, o->session);
-  app.add_option("--trace", o->trace, "write one JSON line per status change (OUT.jsonl)");
+  app.add_option("--trace", o->trace, "write one JSON line per status change (OUT.jsonl)")->check(checks::outputFile());
   app.add_flag("--quiet", o->quiet, "no transitions on the console");
   app.add_flag("--show-idle", o->show_idle, "print transitions to IDLE too");
   return [o] { return run(*o); };

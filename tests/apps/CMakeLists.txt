@@ -101,6 +101,55 @@ cli_expect(cli_resume_needs_jsonl EXIT 2 ARGS experiment harvest --resume MATCH 
 cli_expect(cli_experiments_list_checked EXIT 2 ARGS experiment control --experiments hover,hovr
   MATCH "--experiments: must be one of hover\\|pulses")
 
+# Every output path is checked when the line is parsed (its folder exists and is writable), so a
+# bad one fails at once, exit 2, naming the option: nothing is flown or computed first.
+set(NODIR /nonexistent-dronebee-dir)
+foreach(spec
+    "run_bag|run;--bag;${NODIR}/x.bag|--bag"
+    "run_json|run;--json;${NODIR}/x.json|--json"
+    "run_trace|run;--trace;${NODIR}/x.jsonl|--trace"
+    "run_telemetry|run;--telemetry;${NODIR}/x.csv|--telemetry"
+    "run_json_is_a_folder|run;--json;${CMAKE_CURRENT_SOURCE_DIR}/data|--json"
+    "harvest_jsonl|experiment;harvest;--jsonl;${NODIR}/x.jsonl|--jsonl"
+    "harvest_json|experiment;harvest;--json;${NODIR}/x.json|--json"
+    "harvest_csv|experiment;harvest;--servo;--csv;${NODIR}/x.csv|--csv"
+    "merge_json|experiment;merge;${NODIR}/p.jsonl;--json;${NODIR}/x.json|--json"
+    "perception_json|experiment;perception;--json;${NODIR}/x.json|--json"
+    "control_json|experiment;control;--json;${NODIR}/x.json|--json"
+    "control_out|experiment;control;--out;${SRC}/CMakeLists.txt/out|--out"
+    "sim_render_out|sim;render;--out;${SRC}/CMakeLists.txt|--out"
+    "tree_run_trace|tree;run;${SRC}/trees/harvest.xml;--trace;${NODIR}/x.jsonl|--trace")
+  string(REPLACE "|" ";" parts "${spec}")
+  list(GET parts 0 name)
+  list(GET parts -1 option)
+  list(REMOVE_AT parts 0 -1)
+  cli_expect(cli_output_checked_first_${name} EXIT 2 MATCH "${option}: cannot write" NOMATCH "Harvest summary|result:"
+             ARGS ${parts})
+endforeach()
+
+# The options that override a mission key take the key's bounds (runtime::mission_bounds), NaN
+# and infinities never.
+cli_expect(cli_check_kill_switch_nan EXIT 2 ARGS run --kill-switch-at nan
+  MATCH "--kill-switch-at: must be a number -1 \\(never\\) or >= 0, got 'nan'")
+cli_expect(cli_check_kill_switch_negative EXIT 2 ARGS run --kill-switch-at -0.5
+  MATCH "--kill-switch-at: must be -1 \\(never\\) or >= 0, got -0.5")
+cli_expect(cli_check_battery_nan EXIT 2 ARGS run --battery nan MATCH "--battery: must be a number in \\[0, 1\\], got 'nan'")
+cli_expect(cli_check_battery_negative EXIT 2 ARGS run --battery -0.5 MATCH "--battery: must be in \\[0, 1\\], got -0.5")
+cli_expect(cli_check_battery_above_one EXIT 2 ARGS run --battery 2 MATCH "--battery: must be in \\[0, 1\\], got 2")
+cli_expect(cli_check_time_limit_inf EXIT 2 ARGS run --time-limit inf MATCH "--time-limit: must be a number > 0, got 'inf'")
+cli_expect(cli_check_time_limit_negative EXIT 2 ARGS run --time-limit -3 MATCH "--time-limit: must be > 0, got -3")
+cli_expect(cli_check_apples_negative EXIT 2 ARGS run --apples -1 MATCH "--apples: must be a whole number in \\[0, 1000\\], got -1")
+cli_expect(cli_check_seed_negative EXIT 2 ARGS run --seed -1 MATCH "--seed: must be a whole number >= 0, got -1")
+cli_expect(cli_check_skew EXIT 2 ARGS sim record --out x --skew 2 MATCH "--skew: must be in \\[-1, 1\\], got 2")
+# Apples that do not fit are an error naming what asked for them and how many fit.
+cli_expect(cli_apples_that_do_not_fit EXIT 2 ARGS run --apples 1000 --quiet
+  MATCH "--apples: 1000 apples asked for, only [0-9]+ fit on the rig" NOMATCH "Harvest summary")
+cli_expect(cli_world_apples_that_do_not_fit EXIT 2 ARGS run --world ${CMAKE_CURRENT_SOURCE_DIR}/data/apart_world.yaml --quiet
+  MATCH "apart_world.yaml: apples.count: 12 apples asked for, only 1 fit on the rig" NOMATCH "Harvest summary")
+# A config's unknown key: file, line, key and the nearest valid one.
+cli_expect(cli_config_unknown_key EXIT 2 ARGS run --config ${CMAKE_CURRENT_SOURCE_DIR}/data/misspelt_mission.yaml
+  MATCH "misspelt_mission.yaml:10: seeed: unknown key; did you mean 'seed'\\?" NOMATCH "Harvest summary")
+
 # ---- Files found wherever the user stands ------------------------------------------------------
 # cli_elsewhere(NAME EXIT CODES... [MATCH R] [NOMATCH R] [CONFIG_SEED N] ARGS ARGS...): as
 # cli_expect, run from a fresh folder outside the repository (run_elsewhere.cmake).
