@@ -43,7 +43,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DronebeeTargets)
 
 # ---- One folder, one library (see ARCHITECTURE.md); order follows the dependency arrows ------
-foreach(component bt_core config services description control estimation sim perception leaf_support conditions actions runtime experiments ros apps)
+foreach(component bt_core config services description control estimation sim perception planning leaf_support conditions actions runtime experiments ros apps)
   if(component STREQUAL "ros" AND NOT DRONEBEE_WITH_ROS)
     continue()
   endif()
