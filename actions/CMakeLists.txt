@@ -22,4 +22,5 @@ dronebee_library(dronebee_actions
     land.cpp
     disarm.cpp
     mark_target.cpp
+    next_viewpoint.cpp
   PUBLIC_LIBS dronebee_bt dronebee_services dronebee_leaf_support)

@@ -5,10 +5,9 @@
 namespace dronebee::actions {
 
 bt::PortsList ReturnToHover::providedPorts() {
-  bt::PortsList ports{
-      bt::InputPort<std::vector<double>>("observation", "{observation_pose}",
-                                         "observation pose x;y;z [m] world; yaw [rad] (Hover writes it)"),
-      bt::OptionalInputPort<double>("altitude", "overrides the observation pose's z [m]")};
+  bt::PortsList ports{bt::InputPort<std::vector<double>>(
+      "observation", "{observation_pose}",
+      "observation pose x;y;z [m] world; yaw [rad] (Hover, NextViewpoint write it)")};
   for (auto& p : flyToPorts(0.05, 30.0)) ports.push_back(std::move(p));
   return ports;
 }
@@ -20,13 +19,7 @@ std::optional<FlyToAction::Goal> ReturnToHover::goal() {
                 : "observation must be x;y;z;yaw, got " + std::to_string(obs->size()) + " numbers");
     return std::nullopt;
   }
-  Goal g{{(*obs)[0], (*obs)[1], (*obs)[2]}, (*obs)[3]};
-  if (const bt::PortBinding* b = binding("altitude"); b && (b->entry || !b->text.empty())) {
-    const auto altitude = input<double>("altitude");
-    if (!altitude) return std::nullopt;
-    g.position.z() = *altitude;
-  }
-  return g;
+  return Goal{{(*obs)[0], (*obs)[1], (*obs)[2]}, (*obs)[3]};
 }
 
 }  // namespace dronebee::actions

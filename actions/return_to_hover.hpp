@@ -4,8 +4,8 @@
 namespace dronebee::actions {
 
 /// Flies back to the observation pose: x, y, z and yaw from `observation` (by default
-/// {observation_pose}, which Hover writes where it settled), with z replaced by `altitude` when
-/// that port is set. FAILURE when no observation pose is known (no Hover ran and none was given).
+/// {observation_pose}, which Hover writes where it settled and NextViewpoint where to look from
+/// next). FAILURE when no observation pose is known (no Hover ran and none was given).
 /// Halt or timeout holds position.
 class ReturnToHover final : public LeafAction<ReturnToHover, FlyToAction> {
  public:

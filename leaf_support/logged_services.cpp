@@ -20,6 +20,7 @@ constexpr ServiceName kServiceNames[] = {
     {kNeedGripper, "gripper", "gripper"},
     {kNeedKillSwitch, "kill_switch", "kill switch"},
     {kNeedBattery, "battery", "battery monitor"},
+    {kNeedSearch, "search", "rig search"},
 };
 
 std::string commandText(const services::FlightCommandResult& r) {
@@ -72,6 +73,7 @@ ServiceSet missingServices(const services::MissionServices& s, ServiceSet needs)
   if ((needs & kNeedGripper) && !s.gripper) missing |= kNeedGripper;
   if ((needs & kNeedKillSwitch) && !s.kill_switch) missing |= kNeedKillSwitch;
   if ((needs & kNeedBattery) && !s.battery) missing |= kNeedBattery;
+  if ((needs & kNeedSearch) && !s.search) missing |= kNeedSearch;
   return missing;
 }
 
@@ -309,6 +311,37 @@ services::BatteryState LoggedServices::battery() const {
     return std::pair{std::string(), formatNumber(b.state_of_charge * 100.0) + " % " + formatNumber(b.voltage) + " V"};
   });
   return b;
+}
+
+// ---- rig search -----------------------------------------------------------------------------
+
+void LoggedServices::configureSearch(const services::RigRegion& r, const services::SearchParams& p) {
+  s_.search->configure(r, p);
+  log("search/configure", true, [&] {
+    return std::pair{"face x " + formatNumber(r.face_x) + " y " + formatNumber(r.y_min) + ".." + formatNumber(r.y_max) +
+                         " z " + formatNumber(r.z_min) + ".." + formatNumber(r.z_max) + " standoff " +
+                         formatNumber(p.standoff),
+                     std::string()};
+  });
+}
+
+void LoggedServices::observeFrom(const services::Pose& vehicle) {
+  s_.search->observeFrom(vehicle);
+  log("search/observe", true, [&] {
+    return std::pair{formatVector(vehicle.position), "coverage " + formatNumber(s_.search->status().coverage)};
+  });
+}
+
+std::optional<services::Viewpoint> LoggedServices::nextViewpoint(const services::Pose& from) {
+  auto v = s_.search->nextViewpoint(from);
+  log("search/next_viewpoint", true, [&] {
+    return std::pair{formatVector(from.position), v ? formatVector(v->position) : "none: " + s_.search->status().ended};
+  });
+  return v;
+}
+
+services::SearchStatus LoggedServices::searchStatus() const {
+  return s_.search->status();
 }
 
 }  // namespace dronebee::leaf_support

@@ -24,6 +24,7 @@ constexpr ServiceSet kNeedPerception = 1u << 3;
 constexpr ServiceSet kNeedGripper = 1u << 4;
 constexpr ServiceSet kNeedKillSwitch = 1u << 5;
 constexpr ServiceSet kNeedBattery = 1u << 6;
+constexpr ServiceSet kNeedSearch = 1u << 7;
 
 /// The MissionServices field names of the set services, e.g. {"flight", "localization"}.
 std::vector<std::string> serviceNames(ServiceSet needs);
@@ -79,6 +80,12 @@ class LoggedServices {
   // safety
   bool killSwitchPressed() const;
   services::BatteryState battery() const;
+
+  // rig search
+  void configureSearch(const services::RigRegion& region, const services::SearchParams& params);
+  void observeFrom(const services::Pose& vehicle);
+  std::optional<services::Viewpoint> nextViewpoint(const services::Pose& from);
+  services::SearchStatus searchStatus() const;
 
  private:
   template <class Describe>

@@ -11,6 +11,6 @@ dronebee_library(dronebee_runtime
     harvest_leaves.cpp
     mission_core.cpp
   PUBLIC_LIBS dronebee_bt dronebee_services
-  PRIVATE_LIBS dronebee_config dronebee_description dronebee_actions dronebee_conditions dronebee_control dronebee_estimation dronebee_perception yaml-cpp)
+  PRIVATE_LIBS dronebee_config dronebee_description dronebee_actions dronebee_conditions dronebee_control dronebee_estimation dronebee_perception dronebee_planning yaml-cpp)
 
 add_subdirectory(sim)

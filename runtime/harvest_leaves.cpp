@@ -9,6 +9,7 @@
 #include "actions/hover.hpp"
 #include "actions/land.hpp"
 #include "actions/mark_target.hpp"
+#include "actions/next_viewpoint.hpp"
 #include "actions/open_gripper.hpp"
 #include "actions/preshape_jaw.hpp"
 #include "actions/release.hpp"
@@ -44,6 +45,7 @@ std::vector<leaf_support::LeafSpec> registerHarvestNodesWithSpecs(bt::BehaviorTr
       registerLeaf<Disarm>(f, "Disarm", s),
       registerLeaf<MarkTarget>(f, "MarkTarget", s),
       registerLeaf<HoldStandoff>(f, "HoldStandoff", s),
+      registerLeaf<NextViewpoint>(f, "NextViewpoint", s),
   };
   for (auto& c : conditions::registerHarvestConditions(f, s)) specs.push_back(std::move(c));
   return specs;

@@ -15,12 +15,26 @@
 #include "perception/color_apple_detector.hpp"
 #include "perception/color_tracker.hpp"
 #include "perception/perception_pipeline.hpp"
+#include "planning/rig_search_planner.hpp"
 #include "runtime/harvest_leaves.hpp"
 
 // Nothing here may include sim/: the core runs on the drone's (or the ROS node's) inputs as well.
 namespace dronebee::runtime {
 
 namespace {
+
+/// The search's model of what the colour camera sees, from the same description as perception's:
+/// the arm tube from the central frame to the jaw, and the jaw as wide as its open fingertip circle.
+planning::ViewModelParams viewModel(const OnboardGeometry& g) {
+  planning::ViewModelParams p;
+  p.intrinsics = g.color_intrinsics;
+  p.camera_body = g.camera_position_body;
+  p.body_to_camera = g.body_to_camera;
+  p.arm_root = Eigen::Vector3d(0.10, g.jaw_center_body.y(), g.jaw_center_body.z());
+  p.arm_tip = g.jaw_center_body;
+  p.jaw_radius = g.jaw_open_radius + 0.01;  // fingertips and their spokes
+  return p;
+}
 
 perception::CameraMount cameraMount(const OnboardGeometry& g) {
   perception::CameraMount m;
@@ -148,7 +162,8 @@ struct MissionCore::Impl {
                   p.stroke_max = g.stroke_max;
                   return p;
                 }()),
-        kill_switch(*clock, c.kill_switch_at_s < 0 ? -1 : bt::fromSeconds(c.kill_switch_at_s)) {
+        kill_switch(*clock, c.kill_switch_at_s < 0 ? -1 : bt::fromSeconds(c.kill_switch_at_s)),
+        search(planning::ViewModel(viewModel(g))) {
     services.flight = &controller;
     services.localization = &localization;
     services.fruit_map = &fruit_map;
@@ -156,6 +171,7 @@ struct MissionCore::Impl {
     services.gripper = &gripper;
     services.kill_switch = &kill_switch;
     services.battery = &battery;
+    services.search = &search;
     services.logger = &logger_slot;
     services.geometry.jaw_center_body = g.jaw_center_body;
     services.geometry.camera_body = g.camera_position_body;
@@ -175,6 +191,7 @@ struct MissionCore::Impl {
   CommandedGripper gripper;
   KillSwitchInput kill_switch;
   BatteryInput battery;
+  planning::RigSearchPlanner search;
   ServiceCallLoggerSlot logger_slot;
   services::MissionServices services;
 
@@ -330,8 +347,13 @@ OnboardReport MissionCore::onboardReport(const std::string& outcome) const {
   const double takeoff = m.events.takeOffStart();
   const double touchdown = m.events.touchDown();
   if (takeoff >= 0) r.flight_time_s = (touchdown >= 0 ? touchdown : r.sim_time_s) - takeoff;
-  for (const auto& f : m.fruit_map.instances()) r.fruit_positions.push_back(f.position);
+  for (const auto& f : m.fruit_map.instances()) {
+    r.fruit_positions.push_back(f.position);
+    r.fruit_left += f.state != services::FruitState::kDelivered;
+  }
   r.attempts = m.events.attempts();
+  r.search = m.search.status();
+  r.search_flight_s = m.events.searchFlight();
   r.notes = m.notes;
   return r;
 }

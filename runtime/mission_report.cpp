@@ -15,6 +15,11 @@ void MissionEventLog::onStatusChange(const bt::StatusChange& c) {
   if (c.node.children().empty() && c.current == NodeStatus::RUNNING) active_leaf_ = c.node.path();
   if (id == "TakeOff" && c.current == NodeStatus::RUNNING && takeoff_start_ < 0) takeoff_start_ = t;
   if (id == "Land" && c.current == NodeStatus::SUCCESS) touchdown_ = t;
+  if (id == "NextViewpoint" && c.current == NodeStatus::SUCCESS) viewpoint_chosen_ = t;
+  if (id == "DetectFruit" && c.previous == NodeStatus::IDLE && viewpoint_chosen_ >= 0) {
+    search_flight_ += t - viewpoint_chosen_;
+    viewpoint_chosen_ = -1;
+  }
   if (id == "SelectTarget" && c.current == NodeStatus::SUCCESS) {
     OnboardAttempt a;
     a.start_s = t;
@@ -137,10 +142,26 @@ MissionReport assembleReport(const OnboardReport& onboard, const TruthReport* tr
       r.dropped += a.status == services::AppleStatus::kDropped || inJaw(a.status);
     }
     r.fruit_detected_real = realFruit(onboard.fruit_positions, truth->apples_start);
+    r.apples_left_seen = r.apples_left_unseen = 0;
+    for (std::size_t i = 0; i < truth->apples_end.size() && i < truth->apples_start.size(); ++i) {
+      if (truth->apples_end[i].status != services::AppleStatus::kOnStem) continue;
+      const bool found = realFruit(onboard.fruit_positions, {truth->apples_start[i]}) > 0;
+      ++(found ? r.apples_left_seen : r.apples_left_unseen);
+    }
   } else {
     r.delivered = delivered_attempts;
     r.fruit_detected_real = r.fruit_detected;  // nothing to check against
   }
+  r.search = onboard.search;
+  r.search_flight_s = onboard.search_flight_s;
+  if (r.searchUnfinished())
+    r.rig = "not searched";
+  else if (r.fruit_detected == 0)
+    r.rig = "nothing found";
+  else if (truth)
+    r.rig = r.apples_left_unseen > 0 ? "apples left unseen" : (r.apples_left_seen > 0 ? "apples left" : "cleared");
+  else
+    r.rig = onboard.fruit_left > 0 ? "apples left" : "cleared";
   // Throughput: the flight (take-off to touch-down) shared by the fruit it delivered.
   r.mission_time_per_fruit_s = r.delivered ? r.flight_time_s / r.delivered : 0.0;
   return r;
@@ -176,6 +197,20 @@ void MissionReport::print(std::ostream& out) const {
   std::snprintf(buf, sizeof buf, "flight            %.1f s, %.2f Wh, battery %.0f %% -> %.0f %%\n", flight_time_s,
                 energy_wh, 100 * battery_start, 100 * battery_end);
   out << buf;
+  if (search.started) {
+    std::snprintf(
+        buf, sizeof buf,
+        "search            %.0f %% of the region seen from %d view%s (goal %.0f %%), %s; %.1f s flying between views\n",
+        100 * search.coverage, search.views, search.views == 1 ? "" : "s", 100 * search.coverage_goal,
+        search.ended.empty() ? "not finished" : ("ended: " + search.ended).c_str(), search_flight_s);
+    out << buf;
+  }
+  if (apples_left_unseen >= 0)
+    std::snprintf(buf, sizeof buf, "rig               %s (%d left on the rig: %d seen, %d never seen)\n", rig.c_str(),
+                  apples_left_seen + apples_left_unseen, apples_left_seen, apples_left_unseen);
+  else
+    std::snprintf(buf, sizeof buf, "rig               %s\n", rig.c_str());
+  out << buf;
   for (const auto& n : notes) out << "  note: " << n << "\n";
   for (std::size_t i = 0; i < attempts.size(); ++i) {
     const auto& a = attempts[i];
@@ -198,7 +233,12 @@ std::string MissionReport::toJson() const {
     << ",\"delivered\":" << delivered << ",\"dropped\":" << dropped << ",\"time_per_fruit_s\":" << time_per_fruit_s
     << ",\"ticks\":" << ticks << ",\"has_truth\":" << (has_truth ? "true" : "false")
     << ",\"fruit_detected_real\":" << fruit_detected_real << ",\"tree_delivered\":" << tree_delivered
-    << ",\"mission_time_per_fruit_s\":" << mission_time_per_fruit_s << ",\"notes\":[";
+    << ",\"mission_time_per_fruit_s\":" << mission_time_per_fruit_s << ",\"rig\":" << bt::jsonQuote(rig)
+    << ",\"apples_left_seen\":" << apples_left_seen << ",\"apples_left_unseen\":" << apples_left_unseen
+    << ",\"search\":{\"started\":" << (search.started ? "true" : "false") << ",\"coverage\":" << search.coverage
+    << ",\"coverage_goal\":" << search.coverage_goal << ",\"views\":" << search.views
+    << ",\"max_views\":" << search.max_views << ",\"ended\":" << bt::jsonQuote(search.ended) << "}"
+    << ",\"search_flight_s\":" << search_flight_s << ",\"notes\":[";
   for (std::size_t i = 0; i < notes.size(); ++i) j << (i ? "," : "") << bt::jsonQuote(notes[i]);
   j << "],\"attempts\":[";
   for (std::size_t i = 0; i < attempts.size(); ++i) {

@@ -15,6 +15,7 @@
 #include "bt_core/observer.hpp"
 #include "bt_core/tree_node.hpp"
 #include "runtime/mission_truth.hpp"
+#include "services/rig_search.hpp"
 
 namespace dronebee::runtime {
 
@@ -39,6 +40,9 @@ struct OnboardReport {
   std::vector<OnboardAttempt> attempts;
   std::vector<std::string> notes;
   std::uint64_t ticks = 0;
+  int fruit_left = 0;             // map instances not delivered at the end (seen, targeted, failed)
+  services::SearchStatus search;  // the rig search, if the tree ran one
+  double search_flight_s = 0;     // flying from one viewpoint to the next
 };
 
 struct AttemptRecord {
@@ -71,6 +75,16 @@ struct MissionReport {
   int dropped = 0;                      // released outside the basket, or still in the jaw at the end
   double time_per_fruit_s = 0;          // mean over delivered attempts, target selection to delivery
   double mission_time_per_fruit_s = 0;  // throughput: flight time / delivered
+  // The search of the rig (from the tree's NextViewpoint; none when the tree flies one hover point).
+  services::SearchStatus search;
+  double search_flight_s = 0;   // flying between viewpoints
+  int apples_left_seen = -1;    // truth: apples still on the rig that the map had found; -1: unknown
+  int apples_left_unseen = -1;  // truth: apples still on the rig that the map never found; -1: unknown
+  /// What is left on the rig: "cleared", "apples left", "apples left unseen", "nothing found", or
+  /// "not searched" (a search was asked for and did not end). Truth decides where there is any.
+  std::string rig;
+  /// A search was asked for and the mission ended before it did (dronebee run exits non-zero).
+  bool searchUnfinished() const { return search.started && !search.complete(); }
   std::vector<AttemptRecord> attempts;
   std::vector<std::string> notes;  // timed events worth a reader's eye (localization health, ...)
   std::uint64_t ticks = 0;
@@ -96,6 +110,9 @@ class MissionEventLog final : public bt::TreeObserver {
   const std::string& activeLeaf() const { return active_leaf_; }
   double takeOffStart() const { return takeoff_start_; }
   double touchDown() const { return touchdown_; }
+  /// Time spent flying from one viewpoint of the rig search to the next (NextViewpoint's success
+  /// to the next DetectFruit).
+  double searchFlight() const { return search_flight_; }
   /// True once after each time Grasp finished (for the composition that samples the truth).
   bool graspJustFinished() {
     bool f = grasp_finished_;
@@ -109,6 +126,8 @@ class MissionEventLog final : public bt::TreeObserver {
   std::string active_leaf_;
   bool grasp_finished_ = false;
   double takeoff_start_ = -1, touchdown_ = -1;
+  double viewpoint_chosen_ = -1;  // NextViewpoint's success, until the next DetectFruit starts
+  double search_flight_ = 0;
 };
 
 }  // namespace dronebee::runtime

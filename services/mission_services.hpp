@@ -7,6 +7,7 @@
 #include "services/fruit_perception.hpp"
 #include "services/gripper.hpp"
 #include "services/localization.hpp"
+#include "services/rig_search.hpp"
 #include "services/safety.hpp"
 #include "services/service_call_logger.hpp"
 #include "services/vehicle_geometry.hpp"
@@ -21,6 +22,7 @@ struct MissionServices {
   Gripper* gripper = nullptr;
   KillSwitch* kill_switch = nullptr;
   BatteryMonitor* battery = nullptr;
+  RigSearch* search = nullptr;
   VehicleGeometry geometry;
   /// Where leaves log the calls they make; never null (the null logger by default).
   ServiceCallLogger* logger = &nullServiceCallLogger();

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- The harvesting mission (Kumar & Behera, RA-L 2024, state machine of Fig. 2): arm, take off,
-     hover at 1 m, then detect, select, pick and deliver apples until none is left; land and
-     disarm. Reactive guards (kill switch, battery, localization health) are checked on every
+     hover at 1 m, then detect, select, pick and deliver apples until none is left, from one
+     viewpoint after another until the rig has been searched; land and disarm. Reactive guards (kill switch, battery, localization health) are checked on every
      tick and land the drone safely when one fails. -->
 <root BTCPP_format="4" main_tree_to_execute="Harvest">
   <include path="harvest_nodes.xml"/>
@@ -36,9 +36,29 @@
     </Sequence>
   </BehaviorTree>
 
-  <!-- Detect and pick until SelectTarget finds no apple left: KeepRunningUntilFailure loops on
-       success, and the Inverter turns "no target left" into this subtree's SUCCESS. -->
+  <!-- The search of the rig: harvest what this view shows, then fly to the viewpoint that sees
+       the most of the harvesting region not seen yet, until the region is covered (NextViewpoint
+       fails, saying why, and the Inverter turns the end of the search into SUCCESS). The region is
+       the rig's front face, face_x;y_min;y_max;z_min;z_max in the world frame (the paper's rig:
+       2.20 m x 0.70 m from 0.80 m up, 1.8 m ahead of the take-off point). max_views="1" keeps the
+       paper's single hover point. -->
   <BehaviorTree ID="HarvestLoop">
+    <Inverter>
+      <KeepRunningUntilFailure>
+        <Sequence name="view">
+          <SubTree ID="HarvestView" _autoremap="true"/>
+          <NextViewpoint region="1.8;-1.1;1.1;0.8;1.5" standoff="1.8" altitude_min="0.9" altitude_max="1.3"
+                         coverage_goal="0.95" max_views="8" viewpoint="{observation_pose}"/>
+          <ReturnToHover name="fly_to_viewpoint"/>
+        </Sequence>
+      </KeepRunningUntilFailure>
+    </Inverter>
+  </BehaviorTree>
+
+  <!-- Detect and pick until SelectTarget finds no apple left in reach of this view:
+       KeepRunningUntilFailure loops on success, and the Inverter turns "no target left" into
+       this subtree's SUCCESS. -->
+  <BehaviorTree ID="HarvestView">
     <Inverter>
       <KeepRunningUntilFailure>
         <Sequence name="next_fruit">

@@ -167,7 +167,15 @@ int runMission(const RunCommandOptions& o) {
     }
 #endif
     if (json_file.is_open()) json_file << report.toJson() << "\n";
-    return report.outcome == "SUCCESS" ? kExitSuccess : kExitFailure;
+    if (report.outcome != "SUCCESS") return kExitFailure;
+    if (report.searchUnfinished()) {
+      // The tree succeeded without finishing the search it was asked for (a fallback, a guard):
+      // the rig was not searched, which a SUCCESS must not hide.
+      std::cerr << "run: the mission ended before the rig search did ("
+                << static_cast<int>(100 * report.search.coverage) << " % of the region seen)\n";
+      return kExitFailure;
+    }
+    return kExitSuccess;
   } catch (const bt::BuildError& e) {
     std::cerr << e.what() << "\n";
     return kExitUsage;

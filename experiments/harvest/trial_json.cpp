@@ -40,6 +40,16 @@ void attemptFields(Attempt& a, F& f) {
   f("miss", a.miss);
 }
 
+template <class Search, class F>
+void searchFields(Search& s, F& f) {
+  f("started", s.started);
+  f("coverage", s.coverage);
+  f("coverage_goal", s.coverage_goal);
+  f("views", s.views);
+  f("max_views", s.max_views);
+  f("ended", s.ended);
+}
+
 template <class Report, class F>
 void reportFields(Report& r, F& f) {
   f("outcome", r.outcome);
@@ -64,6 +74,11 @@ void reportFields(Report& r, F& f) {
   f("fruit_detected_real", r.fruit_detected_real);
   f("tree_delivered", r.tree_delivered);
   f("mission_time_per_fruit_s", r.mission_time_per_fruit_s);
+  f("rig", r.rig);
+  f("apples_left_seen", r.apples_left_seen);
+  f("apples_left_unseen", r.apples_left_unseen);
+  f("search", r.search);
+  f("search_flight_s", r.search_flight_s);
   f("notes", r.notes);
   f("attempts", r.attempts);
 }
@@ -107,6 +122,10 @@ class Writer {
       object(v[i], [](const auto& a, Writer& w) { attemptFields(a, w); });
     }
     out_ += ']';
+  }
+  void operator()(const char* key, const services::SearchStatus& s) {
+    name(key);
+    object(s, [](const auto& x, Writer& w) { searchFields(x, w); });
   }
   void operator()(const char* key, const runtime::MissionReport& r) {
     name(key);
@@ -199,6 +218,10 @@ class Reader {
       Reader sub(x[i], where_ + key + "[" + std::to_string(i) + "].");
       attemptFields(v[i], sub);
     }
+  }
+  void operator()(const char* key, services::SearchStatus& s) {
+    Reader sub(at(key), where_ + key + ".");
+    searchFields(s, sub);
   }
   void operator()(const char* key, runtime::MissionReport& r) {
     Reader sub(at(key), where_ + key + ".");

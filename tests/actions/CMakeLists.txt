@@ -8,6 +8,7 @@ dronebee_gtest(test_actions
     test_fruit_leaves.cpp
     test_visual_servo.cpp
     test_hold_standoff.cpp
+    test_next_viewpoint.cpp
     test_registration.cpp
   LIBS dronebee_runtime dronebee_actions dronebee_conditions tinyxml2::tinyxml2
   LABELS actions)

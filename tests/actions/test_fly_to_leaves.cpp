@@ -178,16 +178,6 @@ TEST_F(FlyToLeaves, ReturnToHoverGoesWhereHoverSettled) {
   EXPECT_EQ(s, NodeStatus::SUCCESS);
 }
 
-TEST_F(FlyToLeaves, ReturnToHoverAltitudeOverridesTheObservationHeight) {
-  tree = bt::Tree();
-  auto bb = bt::Blackboard::create();
-  bb->set<std::vector<double>>("observation_pose", {1.0, 2.0, 1.0, 0.0});
-  EXPECT_CALL(flight, goTo(Near3(Eigen::Vector3d(1.0, 2.0, 1.4), 1e-12), DoubleNear(0.0, 1e-12)))
-      .WillOnce(Return(FlightCommandResult::ok()));
-  tree = factory.createTreeFromText(wrap("<ReturnToHover altitude=\"1.4\"/>"), bb);
-  EXPECT_EQ(tick(), NodeStatus::RUNNING);
-}
-
 TEST_F(FlyToLeaves, ReturnToHoverFailsWithoutAnObservationPose) {
   EXPECT_CALL(flight, goTo(_, _)).Times(0);
   build("<ReturnToHover/>");

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "bt_core/model_export.hpp"
+#include "bt_core/type_info.hpp"
 #include "tests/mocks/leaf_test_fixture.hpp"
 
 namespace dronebee::testing {
@@ -27,38 +28,20 @@ TEST_F(Registration, RegistersEveryHarvestingLeafWithTheServicesItNeeds) {
     EXPECT_NE(s.services, 0u) << s.id;
     EXPECT_NE(f.manifest(s.id), nullptr) << s.id;
   }
-  for (const char* id : {"ArmMotors",
-                         "TakeOff",
-                         "Hover",
-                         "DetectFruit",
-                         "SelectTarget",
-                         "OpenGripper",
-                         "PreshapeJaw",
-                         "VisualServo",
-                         "Grasp",
-                         "Retreat",
-                         "Deliver",
-                         "Release",
-                         "ReturnToHover",
-                         "Land",
-                         "Disarm",
-                         "MarkTarget",
-                         "HoldStandoff",
-                         "IsHoverStable",
-                         "HasTarget",
-                         "TargetReached",
-                         "IsGrasped",
-                         "BatteryAbove",
-                         "KillSwitchReleased",
-                         "LocalizationHealthy"})
+  for (const char* id :
+       {"ArmMotors",          "TakeOff",     "Hover",         "DetectFruit", "SelectTarget", "OpenGripper",
+        "PreshapeJaw",        "VisualServo", "Grasp",         "Retreat",     "Deliver",      "Release",
+        "ReturnToHover",      "Land",        "Disarm",        "MarkTarget",  "HoldStandoff", "NextViewpoint",
+        "IsHoverStable",      "HasTarget",   "TargetReached", "IsGrasped",   "BatteryAbove", "KillSwitchReleased",
+        "LocalizationHealthy"})
     EXPECT_TRUE(ids.count(id)) << id;
-  EXPECT_EQ(ids.size(), 24u);
+  EXPECT_EQ(ids.size(), 25u);
 }
 
 TEST_F(Registration, EveryAsynchronousLeafHasATimeoutAndEveryPortADescription) {
   for (const auto& m : factory.manifests()) {
     if (m.builtin) continue;
-    const bool sync = m.kind == bt::NodeKind::Condition || m.id == "MarkTarget";
+    const bool sync = m.kind == bt::NodeKind::Condition || m.id == "MarkTarget" || m.id == "NextViewpoint";
     EXPECT_EQ(m.findPort("timeout") != nullptr, !sync) << m.id;
     EXPECT_FALSE(m.description.empty()) << m.id;
     for (const auto& p : m.ports) EXPECT_FALSE(p.description.empty()) << m.id << "." << p.name;
@@ -94,14 +77,19 @@ TEST_F(Registration, ALeafWhoseServiceIsMissingFailsTheBuildNamingTheLeafTheServ
 TEST_F(Registration, TheMissionTreeBuildsOnTheRegisteredLeavesAndNotWithoutAService) {
   EXPECT_NO_THROW(factory.createTreeFromFile(kSource + "/trees/harvest.xml"));
   {
-    // ReturnToHover (in PickFruit, two autoremapped subtrees down) reads the very entry Hover writes.
+    // Both ReturnToHovers (the flight to the next viewpoint, and the one in PickFruit, three
+    // autoremapped subtrees down) read the very entry Hover and NextViewpoint write.
     bt::Tree t = factory.createTreeFromFile(kSource + "/trees/harvest.xml");
     const auto hover = t.findNodesById("Hover");
+    const auto next = t.findNodesById("NextViewpoint");
     const auto back = t.findNodesById("ReturnToHover");
     ASSERT_EQ(hover.size(), 1u);
-    ASSERT_EQ(back.size(), 1u);
-    ASSERT_NE(hover[0]->binding("observation")->entry, nullptr);
-    EXPECT_EQ(hover[0]->binding("observation")->entry, back[0]->binding("observation")->entry);
+    ASSERT_EQ(next.size(), 1u);
+    ASSERT_EQ(back.size(), 2u);
+    const auto* pose = hover[0]->binding("observation")->entry;
+    ASSERT_NE(pose, nullptr);
+    EXPECT_EQ(next[0]->binding("viewpoint")->entry, pose);
+    for (const auto* b : back) EXPECT_EQ(b->binding("observation")->entry, pose);
   }
   services::MissionServices partial = services;
   partial.kill_switch = nullptr;
@@ -136,8 +124,13 @@ std::map<std::string, DeclaredModel> readDeclaredModels(const std::string& path)
   for (const auto* e = models->FirstChildElement(); e; e = e->NextSiblingElement()) {
     DeclaredModel& m = out[e->Attribute("ID")];
     m.kind = e->Name();
-    m.description = e->Attribute("description") ? e->Attribute("description") : "";
+    // As BT.CPP 4.10 writes it (and Groot2 reads it): the description under <MetadataFields>.
+    m.description = "";
+    if (const auto* fields = e->FirstChildElement("MetadataFields"))
+      for (const auto* f = fields->FirstChildElement("Metadata"); f; f = f->NextSiblingElement("Metadata"))
+        if (const char* d = f->Attribute("description")) m.description = d;
     for (const auto* p = e->FirstChildElement(); p; p = p->NextSiblingElement()) {
+      if (std::string(p->Name()) == "MetadataFields") continue;
       DeclaredPort& port = m.ports[p->Attribute("name")];
       port.direction = p->Name();
       port.type = p->Attribute("type") ? p->Attribute("type") : "";
@@ -171,7 +164,8 @@ TEST_F(Registration, RegisteredModelsAgreeWithTreesHarvestNodesXml) {
         continue;
       }
       EXPECT_EQ(dp->second.direction, std::string(bt::toString(p.direction)) + "_port") << s.id << "." << p.name;
-      EXPECT_EQ(dp->second.type, p.typeName()) << s.id << "." << p.name;
+      // Type names as BT.CPP prints them (std::vector<double, std::allocator<double> >).
+      EXPECT_EQ(dp->second.type, p.type ? bt::btcppTypeName(p.type->index) : p.typeName()) << s.id << "." << p.name;
       EXPECT_EQ(dp->second.default_text, p.default_text) << s.id << "." << p.name;
       EXPECT_EQ(dp->second.description, p.description) << s.id << "." << p.name;
     }

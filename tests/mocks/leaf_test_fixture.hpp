@@ -20,6 +20,7 @@
 #include "tests/mocks/mock_gripper.hpp"
 #include "tests/mocks/mock_kill_switch.hpp"
 #include "tests/mocks/mock_localization.hpp"
+#include "tests/mocks/mock_rig_search.hpp"
 #include "tests/mocks/mock_service_call_logger.hpp"
 
 namespace dronebee::testing {
@@ -57,6 +58,7 @@ class LeafTest : public ::testing::Test {
     services.gripper = &gripper;
     services.kill_switch = &kill_switch;
     services.battery = &battery;
+    services.search = &search;
     services.logger = &log;
     factory.setClock(clock);
     runtime::registerHarvestNodes(factory, services);
@@ -90,6 +92,7 @@ class LeafTest : public ::testing::Test {
   NiceMock<mocks::MockGripper> gripper;
   NiceMock<mocks::MockKillSwitch> kill_switch;
   NiceMock<mocks::MockBatteryMonitor> battery;
+  NiceMock<mocks::MockRigSearch> search;
   mocks::RecordingServiceCallLogger log;
   services::MissionServices services;
   std::shared_ptr<bt::SimClock> clock = std::make_shared<bt::SimClock>();

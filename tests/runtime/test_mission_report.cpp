@@ -165,6 +165,30 @@ TEST_F(EventLogTest, AttemptsRunFromSelectTargetToMarkTargetWithTheFirstFailureA
   EXPECT_EQ(a[1].failure, "Servo failed: track lost");
 }
 
+TEST(EventLog, SearchFlightRunsFromEachChosenViewpointToTheNextDetection) {
+  // Detect, choose a viewpoint, fly 3 ticks, detect, choose, fly 2 ticks, detect; 20 ms a tick.
+  constexpr const char* kSearch = R"(
+<root BTCPP_format="4"><BehaviorTree ID="T"><Sequence>
+  <DetectFruit/><NextViewpoint/><Fly ticks="3"/>
+  <DetectFruit/><NextViewpoint/><Fly ticks="2"/>
+  <DetectFruit/>
+</Sequence></BehaviorTree></root>)";
+  auto clock = std::make_shared<bt::SimClock>();
+  bt::BehaviorTreeFactory factory;
+  factory.setClock(clock);
+  for (const char* id : {"DetectFruit", "NextViewpoint", "Fly"}) factory.registerNodeType<ScriptedLeaf>(id);
+  bt::Tree tree = factory.createTreeFromText(kSearch);
+  MissionEventLog log;
+  tree.addObserver(log);
+  bt::NodeStatus s = bt::NodeStatus::RUNNING;
+  for (int i = 0; i < 20 && s == bt::NodeStatus::RUNNING; ++i) {
+    clock->advance(bt::fromMillis(20));
+    s = tree.tickOnce();
+  }
+  ASSERT_EQ(s, bt::NodeStatus::SUCCESS);
+  EXPECT_NEAR(log.searchFlight(), 0.06 + 0.04, 1e-9);
+}
+
 // ---- MissionTruthLog ----------------------------------------------------------------------------
 
 PeriodTruth period(double t_s, std::vector<AppleStatus> statuses) {
@@ -369,6 +393,61 @@ TEST(AssembleReport, WithoutTruthTheReportIsTheOnboardView) {
   EXPECT_DOUBLE_EQ(r.energy_wh, 1.0);
   EXPECT_DOUBLE_EQ(r.battery_start, 0.95);
   EXPECT_DOUBLE_EQ(r.battery_end, 0.85);
+}
+
+TEST(AssembleReport, TheRigSaysWhatIsLeftOnItSeenAndNeverSeen) {
+  // Apples 3 and 5 are still on the rig: the map found apple 3 (9 cm), never apple 5 (11 cm).
+  TruthReport t = truth();
+  MissionReport r = assembleReport(onboard(), &t, 0);
+  EXPECT_EQ(r.apples_left_seen, 1);
+  EXPECT_EQ(r.apples_left_unseen, 1);
+  EXPECT_EQ(r.rig, "apples left unseen");
+  EXPECT_NE(r.toJson().find("\"rig\":\"apples left unseen\",\"apples_left_seen\":1,\"apples_left_unseen\":1"),
+            std::string::npos);
+  t.apples_end[5].status = AppleStatus::kDelivered;
+  r = assembleReport(onboard(), &t, 0);
+  EXPECT_EQ(r.apples_left_unseen, 0);
+  EXPECT_EQ(r.rig, "apples left");
+  t.apples_end[3].status = AppleStatus::kDropped;
+  EXPECT_EQ(assembleReport(onboard(), &t, 0).rig, "cleared");
+}
+
+TEST(AssembleReport, NothingFoundIsNotAClearedRig) {
+  OnboardReport o = onboard();
+  o.fruit_positions.clear();
+  o.attempts.clear();
+  TruthReport t = truth();
+  t.grasps.clear();
+  t.apples_end = t.apples_start;
+  const MissionReport r = assembleReport(o, &t, 0);
+  EXPECT_EQ(r.rig, "nothing found");
+  EXPECT_EQ(r.apples_left_unseen, 6);
+  EXPECT_EQ(r.apples_left_seen, 0);
+}
+
+TEST(AssembleReport, ASearchThatDidNotEndIsNotSearchedWhateverTheTreeSays) {
+  OnboardReport o = onboard();
+  const TruthReport t = truth();
+  EXPECT_FALSE(assembleReport(o, &t, 0).searchUnfinished()) << "no search asked for: one hover point";
+  o.search.started = true;
+  o.search.coverage = 0.4;
+  MissionReport r = assembleReport(o, &t, 0);
+  EXPECT_TRUE(r.searchUnfinished());
+  EXPECT_EQ(r.rig, "not searched");
+  o.search.ended = "covered";
+  r = assembleReport(o, &t, 0);
+  EXPECT_FALSE(r.searchUnfinished());
+  EXPECT_EQ(r.rig, "apples left unseen");
+}
+
+TEST(AssembleReport, WithoutTruthTheRigIsWhatTheMapStillHolds) {
+  OnboardReport o = onboard();
+  o.fruit_left = 2;
+  MissionReport r = assembleReport(o, nullptr, 0);
+  EXPECT_EQ(r.rig, "apples left");
+  EXPECT_EQ(r.apples_left_unseen, -1) << "unknown without truth";
+  o.fruit_left = 0;
+  EXPECT_EQ(assembleReport(o, nullptr, 0).rig, "cleared");
 }
 
 TEST(AssembleReport, NothingDeliveredGivesZeroTimesNotADivisionByZero) {

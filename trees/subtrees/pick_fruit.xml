@@ -34,7 +34,7 @@
           <Script code="failed_attempts += 1"/>
         </Sequence>
       </Fallback>
-      <ReturnToHover altitude="1.0"/>
+      <ReturnToHover/>
     </Sequence>
   </BehaviorTree>
 
