@@ -5,9 +5,10 @@
 namespace dronebee::actions {
 
 bt::PortsList Deliver::providedPorts() {
-  bt::PortsList ports{bt::InputPort<std::vector<double>>("spot", "-0.5;-1.0;1.0", "x;y;z [m], world"),
-                      bt::InputPort<double>("radius", 0.0, "stop this far short of the spot, horizontally [m]"),
-                      bt::InputPort<double>("arrival_speed", 0.10, "arrived once slower than this [m/s]")};
+  bt::PortsList ports{
+      bt::InputPort<std::vector<double>>("spot", "-0.5;-1.0;1.0", "x;y;z [m], world"),
+      bt::InputPort<double>("radius", 0.0, "stop this far short of the spot, horizontally [m]").atLeast(0.0),
+      bt::InputPort<double>("arrival_speed", 0.10, "arrived once slower than this [m/s]").above(0.0)};
   for (auto& p : flyToPorts(0.10, 30.0)) ports.push_back(std::move(p));
   return ports;
 }

@@ -5,8 +5,8 @@
 namespace dronebee::actions {
 
 bt::PortsList DetectFruit::providedPorts() {
-  return {bt::InputPort<double>("min_confidence", 0.5, "detector score threshold [0..1]"),
-          bt::InputPort<double>("observe_time", 1.0, "time to observe before counting [s]"),
+  return {bt::InputPort<double>("min_confidence", 0.5, "detector score threshold [0..1]").range(0.0, 1.0),
+          bt::InputPort<double>("observe_time", 1.0, "time to observe before counting [s]").atLeast(0.0),
           bt::InputPort<int>("min_frames", 5, "RGB-D frames to process before counting"),
           bt::OutputPort<int>("count", "confirmed apples in the map that are not harvested yet"), timeoutPort(5.0)};
 }

@@ -3,7 +3,8 @@
 namespace dronebee::actions {
 
 bt::PortsList FlyToAction::flyToPorts(double tolerance, double timeout) {
-  return {bt::InputPort<double>("tolerance", tolerance, "arrival position tolerance [m]"), timeoutPort(timeout)};
+  return {bt::InputPort<double>("tolerance", tolerance, "arrival position tolerance [m]").above(0.0),
+          timeoutPort(timeout)};
 }
 
 std::optional<services::SetpointTolerance> FlyToAction::arrival() {

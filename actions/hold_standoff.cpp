@@ -6,18 +6,21 @@
 namespace dronebee::actions {
 
 bt::PortsList HoldStandoff::providedPorts() {
-  return {bt::InputPort<int>("target", "instance id of the apple"),
-          bt::InputPort<double>("standoff", 0.20, "keep the jaw centre this far before the apple centre [m]"),
-          bt::InputPort<double>("below", 0.0,
-                                "keep the jaw centre this far below the apple centre, e.g. so that the camera sees "
-                                "the apple past the jaw [m]"),
-          bt::InputPort<double>("lead", 0.0,
-                                "also extrapolate the apple this far ahead at its estimated velocity, for the lag of "
-                                "its estimate [s]"),
-          bt::InputPort<double>("duration", 30.0, "hold this long, then succeed [s]"),
-          bt::InputPort<double>("max_lost", 1.0, "fail when the apple has not been seen for this long [s]"),
-          bt::OutputPort<int>("tracked", "instance id followed last (another when the map split the apple off)"),
-          timeoutPort(120.0)};
+  return {
+      bt::InputPort<int>("target", "instance id of the apple"),
+      bt::InputPort<double>("standoff", 0.20, "keep the jaw centre this far before the apple centre [m]").atLeast(0.0),
+      bt::InputPort<double>("below", 0.0,
+                            "keep the jaw centre this far below the apple centre, e.g. so that the camera sees "
+                            "the apple past the jaw [m]")
+          .finite(),
+      bt::InputPort<double>("lead", 0.0,
+                            "also extrapolate the apple this far ahead at its estimated velocity, for the lag of "
+                            "its estimate [s]")
+          .atLeast(0.0),
+      bt::InputPort<double>("duration", 30.0, "hold this long, then succeed [s]").atLeast(0.0),
+      bt::InputPort<double>("max_lost", 1.0, "fail when the apple has not been seen for this long [s]").atLeast(0.0),
+      bt::OutputPort<int>("tracked", "instance id followed last (another when the map split the apple off)"),
+      timeoutPort(120.0)};
 }
 
 bt::NodeStatus HoldStandoff::start() {

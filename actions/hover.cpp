@@ -5,9 +5,9 @@
 namespace dronebee::actions {
 
 bt::PortsList Hover::providedPorts() {
-  return {bt::InputPort<double>("altitude", 1.0, "hover altitude, world z [m]"),
-          bt::InputPort<double>("tolerance", 0.05, "position tolerance [m]"),
-          bt::InputPort<double>("stable_time", 2.0, "time within tolerance [s]"),
+  return {bt::InputPort<double>("altitude", 1.0, "hover altitude, world z [m]").above(0.0),
+          bt::InputPort<double>("tolerance", 0.05, "position tolerance [m]").above(0.0),
+          bt::InputPort<double>("stable_time", 2.0, "time within tolerance [s]").atLeast(0.0),
           bt::OutputPort<std::vector<double>>("observation", "{observation_pose}",
                                               "where it settled: x;y;z [m] world; yaw [rad]"),
           timeoutPort(20.0)};

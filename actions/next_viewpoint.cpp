@@ -60,10 +60,11 @@ NextViewpoint::NextViewpoint(const std::string& name, bt::NodeConfig config, con
 bt::PortsList NextViewpoint::providedPorts() {
   return {bt::InputPort<std::vector<double>>("region", "1.8;-1.1;1.1;0.8;1.5",
                                              "the rig's harvesting region: face_x;y_min;y_max;z_min;z_max [m] world"),
-          bt::InputPort<double>("standoff", 1.8, "viewpoints this far in front of the face [m]"),
-          bt::InputPort<double>("altitude_min", 0.8, "lowest viewpoint, world z [m]"),
-          bt::InputPort<double>("altitude_max", 1.4, "highest viewpoint, world z [m]"),
-          bt::InputPort<double>("coverage_goal", 0.95, "fraction of the region to see before the search ends"),
+          bt::InputPort<double>("standoff", 1.8, "viewpoints this far in front of the face [m]").atLeast(0.0),
+          bt::InputPort<double>("altitude_min", 0.8, "lowest viewpoint, world z [m]").above(0.0),
+          bt::InputPort<double>("altitude_max", 1.4, "highest viewpoint, world z [m]").above(0.0),
+          bt::InputPort<double>("coverage_goal", 0.95, "fraction of the region to see before the search ends")
+              .range(0.0, 1.0),
           bt::InputPort<int>("max_views", 8, "observation poses in all, this one included (1: one hover point)"),
           bt::OutputPort<std::vector<double>>("viewpoint", "{observation_pose}",
                                               "where to look from next: x;y;z [m] world; yaw [rad]")};
@@ -82,7 +83,13 @@ bt::NodeStatus NextViewpoint::tick() {
   const auto hi = getInput<double>("altitude_max");
   const auto goal = getInput<double>("coverage_goal");
   const auto max_views = getInput<int>("max_views");
-  if (!region_values || !standoff || !lo || !hi || !goal || !max_views) return fail("a port could not be read");
+  // The first port that cannot be read says why (a missing entry, a value out of its range).
+  if (!region_values) return fail(region_values.error());
+  if (!standoff) return fail(standoff.error());
+  if (!lo) return fail(lo.error());
+  if (!hi) return fail(hi.error());
+  if (!goal) return fail(goal.error());
+  if (!max_views) return fail(max_views.error());
   std::string why;
   const auto region = toRegion(*region_values, why);
   if (!region) return fail(why);

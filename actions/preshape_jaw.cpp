@@ -9,8 +9,9 @@ constexpr double kStrokeTolerance = 0.003;  // m: settled this close to the comm
 
 bt::PortsList PreshapeJaw::providedPorts() {
   return {bt::InputPort<int>("target", "instance id of the apple to fit"),
-          bt::InputPort<double>("margin", 0.03, "fingertip circle radius beyond the apple's [m]"),
-          bt::InputPort<double>("min_distance", 0.15, "open fully instead when the jaw is this close to the apple [m]"),
+          bt::InputPort<double>("margin", 0.03, "fingertip circle radius beyond the apple's [m]").finite(),
+          bt::InputPort<double>("min_distance", 0.15, "open fully instead when the jaw is this close to the apple [m]")
+              .atLeast(0.0),
           timeoutPort(5.0)};
 }
 

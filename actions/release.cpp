@@ -3,7 +3,8 @@
 namespace dronebee::actions {
 
 bt::PortsList Release::providedPorts() {
-  return {bt::InputPort<double>("opened_by", 0.0, "succeed once the stroke opened this much [m]; 0: when fully open"),
+  return {bt::InputPort<double>("opened_by", 0.0, "succeed once the stroke opened this much [m]; 0: when fully open")
+              .atLeast(0.0),
           timeoutPort(5.0)};
 }
 

@@ -6,9 +6,10 @@ namespace dronebee::actions {
 
 bt::PortsList Retreat::providedPorts() {
   bt::PortsList ports{
-      bt::InputPort<double>("distance", 0.30, "backward distance along -body x [m]"),
-      bt::InputPort<double>("stuck_time", 2.5, "time after which a pull that has not moved fails [s]; 0: never"),
-      bt::InputPort<double>("stuck_distance", 0.02, "least airframe motion by stuck_time [m]")};
+      bt::InputPort<double>("distance", 0.30, "backward distance along -body x [m]").atLeast(0.0),
+      bt::InputPort<double>("stuck_time", 2.5, "time after which a pull that has not moved fails [s]; 0: never")
+          .atLeast(0.0),
+      bt::InputPort<double>("stuck_distance", 0.02, "least airframe motion by stuck_time [m]").atLeast(0.0)};
   for (auto& p : flyToPorts(0.05, 10.0)) ports.push_back(std::move(p));
   return ports;
 }

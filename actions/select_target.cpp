@@ -6,7 +6,7 @@ namespace dronebee::actions {
 
 bt::PortsList SelectTarget::providedPorts() {
   return {bt::InputPort<std::string>("policy", "nearest", "nearest | lowest_first | left_to_right"),
-          bt::InputPort<double>("max_range", 2.5, "largest vehicle-to-apple distance [m]"),
+          bt::InputPort<double>("max_range", 2.5, "largest vehicle-to-apple distance [m]").above(0.0),
           bt::OutputPort<int>("target", "instance id of the chosen apple"), timeoutPort(3.0)};
 }
 

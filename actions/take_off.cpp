@@ -3,7 +3,8 @@
 namespace dronebee::actions {
 
 bt::PortsList TakeOff::providedPorts() {
-  return {bt::InputPort<double>("altitude", 1.0, "target altitude above the take-off point [m]"), timeoutPort(20.0)};
+  return {bt::InputPort<double>("altitude", 1.0, "target altitude above the take-off point [m]").above(0.0),
+          timeoutPort(20.0)};
 }
 
 bt::NodeStatus TakeOff::start() {

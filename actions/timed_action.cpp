@@ -9,7 +9,8 @@ TimedAction::TimedAction(const std::string& name, bt::NodeConfig config, const s
     : bt::StatefulActionNode(name, std::move(config)), services_(services, *this, needs) {}
 
 bt::PortInfo TimedAction::timeoutPort(double default_seconds) {
-  return bt::InputPort<double>("timeout", default_seconds, "give up (vehicle left safe) after this long [s]");
+  return bt::InputPort<double>("timeout", default_seconds, "give up (vehicle left safe) after this long [s]")
+      .atLeast(0.0);
 }
 
 bt::NodeStatus TimedAction::fail(std::string why) {

@@ -13,24 +13,28 @@ constexpr double kNearMargin = 0.02;  // m: a jaw this much beyond approach_dist
 bt::PortsList VisualServo::providedPorts() {
   return {
       bt::InputPort<int>("target", "instance id of the apple"),
-      bt::InputPort<double>("standoff", 0.0, "stop the jaw this far before the apple centre [m]"),
-      bt::InputPort<double>("approach_speed", 0.15, "largest forward (x) speed [m/s]"),
-      bt::InputPort<double>("tolerance", 0.02, "per-axis jaw position tolerance [m]"),
-      bt::InputPort<double>("stable_time", 0.3, "time the jaw stays within tolerance [s]"),
-      bt::InputPort<double>("gain", kApproachGain, "x speed per metre of x error near the goal [1/s]"),
+      bt::InputPort<double>("standoff", 0.0, "stop the jaw this far before the apple centre [m]").atLeast(0.0),
+      bt::InputPort<double>("approach_speed", 0.15, "largest forward (x) speed [m/s]").above(0.0),
+      bt::InputPort<double>("tolerance", 0.02, "per-axis jaw position tolerance [m]").above(0.0),
+      bt::InputPort<double>("stable_time", 0.3, "time the jaw stays within tolerance [s]").atLeast(0.0),
+      bt::InputPort<double>("gain", kApproachGain, "x speed per metre of x error near the goal [1/s]").above(0.0),
       bt::InputPort<double>(
           "z_gain", 0.0,
-          "climb rate per metre of z error [1/s], capped at approach_speed; 0: hold z with the position loop"),
-      bt::InputPort<double>("finger_reach", 0.04, "how far the fingers reach past the jaw centre [m]"),
+          "climb rate per metre of z error [1/s], capped at approach_speed; 0: hold z with the position loop")
+          .atLeast(0.0),
+      bt::InputPort<double>("finger_reach", 0.04, "how far the fingers reach past the jaw centre [m]").atLeast(0.0),
       bt::InputPort<double>("tip_clearance", -1.0,
-                            "keep the fingertips this far short of the apple's far side [m]; < 0: off"),
-      bt::InputPort<double>("max_standoff", 0.025, "largest standoff tip_clearance may ask for [m]"),
+                            "keep the fingertips this far short of the apple's far side [m]; < 0: off")
+          .finite(),
+      bt::InputPort<double>("max_standoff", 0.025, "largest standoff tip_clearance may ask for [m]").atLeast(0.0),
       bt::InputPort<double>(
           "approach_distance", -1.0,
           "fly a straight line to this far short of the goal first, then servo [m]; < 0: servo all the way"),
-      bt::InputPort<double>("replan_distance", 0.03, "re-plan that line when the target estimate moves this far [m]"),
-      bt::InputPort<double>("handover", 0.04, "servo once the airframe is this close to the line's end [m]"),
-      bt::InputPort<double>("handover_speed", 0.15, "... and slower than this [m/s]"),
+      bt::InputPort<double>("replan_distance", 0.03, "re-plan that line when the target estimate moves this far [m]")
+          .atLeast(0.0),
+      bt::InputPort<double>("handover", 0.04, "servo once the airframe is this close to the line's end [m]")
+          .atLeast(0.0),
+      bt::InputPort<double>("handover_speed", 0.15, "... and slower than this [m/s]").above(0.0),
       timeoutPort(20.0)};
 }
 

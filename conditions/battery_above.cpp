@@ -3,7 +3,7 @@
 namespace dronebee::conditions {
 
 bt::PortsList BatteryAbove::providedPorts() {
-  return {bt::InputPort<double>("percent", 25, "threshold [%] of state of charge")};
+  return {bt::InputPort<double>("percent", 25, "threshold [%] of state of charge").range(0.0, 100.0)};
 }
 
 bt::NodeStatus BatteryAbove::tick() {

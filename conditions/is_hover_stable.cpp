@@ -3,8 +3,8 @@
 namespace dronebee::conditions {
 
 bt::PortsList IsHoverStable::providedPorts() {
-  return {bt::InputPort<double>("tolerance", 0.05, "position tolerance [m]"),
-          bt::InputPort<double>("stable_time", 1.0, "time within tolerance [s]")};
+  return {bt::InputPort<double>("tolerance", 0.05, "position tolerance [m]").above(0.0),
+          bt::InputPort<double>("stable_time", 1.0, "time within tolerance [s]").atLeast(0.0)};
 }
 
 bt::NodeStatus IsHoverStable::tick() {

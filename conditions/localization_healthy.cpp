@@ -3,8 +3,8 @@
 namespace dronebee::conditions {
 
 bt::PortsList LocalizationHealthy::providedPorts() {
-  return {bt::InputPort<double>("max_sigma", 0.5, "largest accepted position standard deviation [m]"),
-          bt::InputPort<double>("grace", 0.0, "how long a loss is tolerated before FAILURE [s]")};
+  return {bt::InputPort<double>("max_sigma", 0.5, "largest accepted position standard deviation [m]").above(0.0),
+          bt::InputPort<double>("grace", 0.0, "how long a loss is tolerated before FAILURE [s]").atLeast(0.0)};
 }
 
 bt::NodeStatus LocalizationHealthy::tick() {

@@ -6,8 +6,8 @@ namespace dronebee::conditions {
 
 bt::PortsList TargetReached::providedPorts() {
   return {bt::InputPort<int>("target", "instance id of the apple"),
-          bt::InputPort<double>("standoff", 0.0, "jaw this far before the apple centre [m]"),
-          bt::InputPort<double>("tolerance", 0.02, "per-axis jaw position tolerance [m]")};
+          bt::InputPort<double>("standoff", 0.0, "jaw this far before the apple centre [m]").atLeast(0.0),
+          bt::InputPort<double>("tolerance", 0.02, "per-axis jaw position tolerance [m]").above(0.0)};
 }
 
 bt::NodeStatus TargetReached::tick() {

@@ -1,5 +1,8 @@
 // NextViewpoint: the tree's step of the rig search, on a mocked RigSearch.
+#include <sstream>
 #include <vector>
+
+#include "bt_core/loggers/jsonl_trace_logger.hpp"
 
 #include "tests/mocks/leaf_test_fixture.hpp"
 
@@ -57,6 +60,17 @@ TEST_F(NextViewpointTest, FailsWithoutTouchingTheSearchWhileLocalizationIsLost) 
   EXPECT_THAT(failureReason("NextViewpoint"), HasSubstr("localization is"));
 }
 
+TEST_F(NextViewpointTest, TheTraceSaysWhyALeafFailed) {
+  ON_CALL(localization, estimate())
+      .WillByDefault(Return(estimateAt({0.0, 0.0, 1.0}, 0.0, services::LocalizationHealth::kDiverged)));
+  std::ostringstream out;
+  bt::JsonlTraceLogger trace(out);
+  build("<NextViewpoint/>");
+  tree.addObserver(trace);
+  EXPECT_EQ(tick(), NodeStatus::FAILURE);
+  EXPECT_THAT(out.str(), HasSubstr(R"("status":"FAILURE","why":"localization is )"));
+}
+
 TEST_F(NextViewpointTest, ALiteralRegionThatCannotBeSearchedFailsTheBuild) {
   EXPECT_THROW(build(R"(<NextViewpoint region="1.8;1.1;-1.1;0.8;1.5"/>)"), bt::BuildError);  // y_max < y_min
   EXPECT_THROW(build(R"(<NextViewpoint region="1.8;-1.1;1.1;0.8"/>)"), bt::BuildError);      // four numbers
@@ -67,7 +81,7 @@ TEST_F(NextViewpointTest, BadParametersFromTheBlackboardFailTheTick) {
   EXPECT_CALL(search, configure(_, _)).Times(0);
   build(R"(<Sequence><Script code="goal := 1.5"/><NextViewpoint coverage_goal="{goal}"/></Sequence>)");
   EXPECT_EQ(tick(), NodeStatus::FAILURE);
-  EXPECT_THAT(failureReason("NextViewpoint"), HasSubstr("coverage_goal in (0, 1]"));
+  EXPECT_THAT(failureReason("NextViewpoint"), HasSubstr("coverage_goal"));
 }
 
 }  // namespace
