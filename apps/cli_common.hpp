@@ -10,9 +10,10 @@ namespace dronebee::apps {
 /// The exit codes of `dronebee` (listed by `dronebee --help` and in the README).
 enum ExitCode : int {
   kExitSuccess = 0,
-  kExitFailure = 1,   // the mission or tree ended in FAILURE (or ran out of time), or a check failed
-  kExitUsage = 2,     // a usage or configuration error: bad option, file not found, tree that does not build
-  kExitLostPeer = 3,  // ROS: the peer node never came or was lost (dronebee_mission, dronebee_sim)
+  kExitFailure = 1,     // the mission or tree ended in FAILURE (or ran out of time), or a check failed
+  kExitUsage = 2,       // a usage or configuration error: bad option, file not found, tree that does not build
+  kExitLostPeer = 3,    // ROS: the peer node never came or was lost (dronebee_mission, dronebee_sim)
+  kExitDamagedBag = 4,  // review: the bag was damaged (unindexed, cut short); what it holds was reviewed
 };
 
 /// The exit-code table, as `dronebee --help` prints it.

@@ -16,9 +16,6 @@
 namespace dronebee::apps {
 namespace {
 
-/// Review's own exit code besides 0 and 2: the bag was damaged; what it holds was reviewed.
-constexpr int kExitDamagedBag = 4;
-
 struct ReviewOptions {
   std::string bag;
   std::string recover;

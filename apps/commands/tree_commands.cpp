@@ -35,17 +35,11 @@ int validate(const ValidateOptions& o) {
     try {
       const std::string file = runtime::findDataFile(given);
       factory.registerBehaviorTreeFromFile(file);
-      std::size_t nodes = 0;
-      std::vector<std::string> warnings;
-      for (const std::string& id : factory.registeredBehaviorTrees()) {
-        bt::Tree tree = factory.createTree(id);
-        nodes += tree.nodes().size();
-        for (const auto& w : tree.warnings()) warnings.push_back(id + ": " + w);
-      }
-      for (const auto& w : warnings) std::cerr << file << ": warning: " << w << "\n";
-      if (!o.quiet)
-        std::cout << file << ": OK (" << factory.registeredBehaviorTrees().size() << " trees, " << nodes
-                  << " nodes as instantiated)\n";
+      // Each tree built as few times as it can be (a chain of subtrees once, not once per
+      // reference), so validating a deep file costs what building it once does.
+      const BehaviorTreeFactory::Validation v = factory.validateTrees();
+      for (const auto& w : v.warnings) std::cerr << file << ": warning: " << w << "\n";
+      if (!o.quiet) std::cout << file << ": OK (" << v.trees << " trees, " << v.nodes << " nodes as instantiated)\n";
     } catch (const std::runtime_error& e) {  // a BuildError, or a file found nowhere
       std::cerr << e.what() << "\n";
       ++failures;

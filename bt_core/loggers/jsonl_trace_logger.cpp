@@ -44,7 +44,11 @@ void JsonlTraceLogger::onStatusChange(const StatusChange& c) {
   std::snprintf(t, sizeof t, "%.9f", toSeconds(c.stamp));
   out_ << "{\"t\":" << t << ",\"t_ns\":" << c.stamp << ",\"tick\":" << c.tick << ",\"uid\":" << c.node.uid()
        << ",\"path\":" << jsonQuote(c.node.path()) << ",\"id\":" << jsonQuote(c.node.registrationId()) << ",\"prev\":\""
-       << toString(c.previous) << "\",\"status\":\"" << toString(c.current) << "\"}\n";
+       << toString(c.previous) << "\",\"status\":\"" << toString(c.current) << "\"";
+  // A leaf that fails says why in the trace too (the report's attempts carry the first one only).
+  if (c.current == NodeStatus::FAILURE)
+    if (const std::string why = c.node.failureReason(); !why.empty()) out_ << ",\"why\":" << jsonQuote(why);
+  out_ << "}\n";
   ++lines_;
 }
 

@@ -79,10 +79,13 @@ TEST(Review, GraspFailureTimelineAndCause) {
   EXPECT_EQ(std::vector<std::string>(ids.begin(), ids.begin() + 3), start);
   EXPECT_EQ(std::vector<std::string>(ids.begin() + 3, ids.begin() + 3 + static_cast<long>(first_fruit.size())),
             first_fruit);
-  EXPECT_EQ(std::vector<std::string>(ids.end() - 4, ids.end()),
-            (std::vector<std::string>{"DetectFruit", "SelectTarget:FAILURE", "Land", "Disarm"}));
+  // The mock's search ends after the first view (NextViewpoint fails: "search ended").
+  EXPECT_EQ(
+      std::vector<std::string>(ids.end() - 5, ids.end()),
+      (std::vector<std::string>{"DetectFruit", "SelectTarget:FAILURE", "NextViewpoint:FAILURE", "Land", "Disarm"}));
 
-  ASSERT_EQ(r.failures.size(), 3u);  // both tries on the first apple, then "no target left"
+  // Both tries on the first apple, then "no target left", then the end of the search.
+  ASSERT_EQ(r.failures.size(), 4u);
   for (int k = 0; k < 2; ++k) {
     const FailureReport& grasp = r.failures[static_cast<std::size_t>(k)];
     EXPECT_EQ(node(log, grasp.node).id, "IsGrasped") << k;
