@@ -6,7 +6,7 @@ PACKAGES=(
   libtinyxml2-dev nlohmann-json3-dev libyaml-cpp-dev libeigen3-dev
   libopencv-dev libceres-dev liboctomap-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
-  clang-format clang-tidy
+  clang-format clang-tidy clang libclang-rt-14-dev
   libroscpp-dev librosbag-dev libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev
   libnav-msgs-dev libvisualization-msgs-dev
   ros-std-msgs ros-geometry-msgs ros-sensor-msgs ros-nav-msgs ros-visualization-msgs

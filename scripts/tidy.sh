@@ -17,7 +17,7 @@ if [ "$#" -gt 0 ]; then
   files=("$@")
 else
   mapfile -t files < <(git ls-files 'bt_core/*.cpp' 'config/*.cpp' 'description/*.cpp' 'control/*.cpp' \
-    'estimation/*.cpp' 'sim/*.cpp' 'perception/*.cpp' 'leaf_support/*.cpp' 'actions/*.cpp' 'conditions/*.cpp' \
+    'estimation/*.cpp' 'sim/*.cpp' 'perception/*.cpp' 'planning/*.cpp' 'leaf_support/*.cpp' 'actions/*.cpp' 'conditions/*.cpp' \
     'runtime/*.cpp' 'experiments/*.cpp' 'ros/*.cpp' 'apps/*.cpp')
 fi
 export ROOT BUILD CACHE CLANG_TIDY
