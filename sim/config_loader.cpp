@@ -83,6 +83,13 @@ WorldParams loadWorldParams(const std::string& path) {
   w.apples.standoff = ap.number("standoff", 0.0, 1.0);
 
   w.takeoff = root.vec3("takeoff", Eigen::Vector3d::Zero());
+  // A take-off point outside the room (or in the rig) would fly through walls the simulator does
+  // not model: the mission would "succeed" without ever facing the rig.
+  if (w.takeoff.x() <= w.room.x_min || w.takeoff.x() >= w.room.x_max || w.takeoff.y() <= w.room.y_min ||
+      w.takeoff.y() >= w.room.y_max || w.takeoff.z() < 0.0 || w.takeoff.z() >= w.room.height)
+    root.fail("takeoff", "take-off point is outside the room");
+  if (w.takeoff.x() >= w.rig.front_x - 0.5)
+    root.fail("takeoff", "take-off point must be at least 0.5 m in front of the rig (front_x)");
   w.takeoff_yaw = root.number("takeoff_yaw_deg", 0.0) * kDeg;
   w.delivery = root.vec3("delivery", w.delivery);
   w.delivery_radius = root.number("delivery_radius", w.delivery_radius);

@@ -71,6 +71,19 @@ TEST(SimConfig, MissingAndOutOfRangeKeysAreNamed) {
   EXPECT_NE(e.find("rig.height: expected a number"), std::string::npos) << e;
 }
 
+TEST(SimConfig, ATakeOffPointOutsideTheRoomOrAtTheRigIsAnError) {
+  std::ifstream in(testing::repoPath("configs/worlds/nominal.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string outside = text;
+  outside.replace(outside.find("takeoff: [0.0, 0.0, 0.0]"), 24, "takeoff: [-5.0, 0.0, 0.0]");
+  std::string e = errorOf([&] { loadWorldParams(writeTemp("w_out.yaml", outside)); });
+  EXPECT_NE(e.find("takeoff: take-off point is outside the room"), std::string::npos) << e;
+  std::string at_rig = text;
+  at_rig.replace(at_rig.find("takeoff: [0.0, 0.0, 0.0]"), 24, "takeoff: [1.6, 0.0, 0.0]");
+  e = errorOf([&] { loadWorldParams(writeTemp("w_rig.yaml", at_rig)); });
+  EXPECT_NE(e.find("in front of the rig"), std::string::npos) << e;
+}
+
 TEST(SimConfig, UnknownAndDuplicateKeysAreErrors) {
   std::ifstream in(testing::repoPath("configs/worlds/nominal.yaml"));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
