@@ -1,5 +1,6 @@
 #include "experiments/harvest/harvest_experiments.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -98,6 +99,12 @@ std::vector<GroupSummary> summarize(const std::vector<TrialResult>& results) {
     g.grasped += r.report.grasped_full + r.report.grasped_partial;
     g.delivered += r.report.delivered;
     g.dropped += r.report.dropped;
+    // Sums until the end, where they become means over the group's missions.
+    g.flight_s_mean += r.report.flight_time_s;
+    g.search_flight_s_mean += r.report.search_flight_s;
+    g.rig_cleared += r.report.rig == "cleared";
+    g.unsearched += r.report.searchUnfinished();
+    g.apples_left_unseen += std::max(0, r.report.apples_left_unseen);
     for (const auto& a : r.report.attempts)
       if (a.delivered) times[name].push_back(a.end_s - a.start_s);
   };
@@ -106,6 +113,8 @@ std::vector<GroupSummary> summarize(const std::vector<TrialResult>& results) {
     add("all", r);
   }
   for (auto& g : groups) {
+    g.flight_s_mean /= g.missions;
+    g.search_flight_s_mean /= g.missions;
     const auto& t = times[g.group];
     if (t.empty()) continue;
     double sum = 0, sq = 0;
@@ -119,13 +128,15 @@ std::vector<GroupSummary> summarize(const std::vector<TrialResult>& results) {
 
 void printSummary(const std::vector<GroupSummary>& groups, std::ostream& out) {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%-44s %8s %9s %8s %9s %7s %8s %12s\n", "group", "missions", "attempted", "grasped",
-                "delivered", "dropped", "success", "s per fruit");
+  std::snprintf(buf, sizeof buf, "%-44s %8s %9s %8s %9s %7s %8s %12s %9s %8s %7s %7s\n", "group", "missions",
+                "attempted", "grasped", "delivered", "dropped", "success", "s per fruit", "flight s", "search s",
+                "cleared", "unseen");
   out << buf;
   for (const auto& g : groups) {
-    std::snprintf(buf, sizeof buf, "%-44s %8d %9d %8d %9d %7d %7.0f%% %6.1f +- %.1f\n", g.group.c_str(), g.missions,
-                  g.attempted, g.grasped, g.delivered, g.dropped, 100 * g.grasp_success(), g.time_per_fruit_mean,
-                  g.time_per_fruit_std);
+    std::snprintf(buf, sizeof buf, "%-44s %8d %9d %8d %9d %7d %7.0f%% %6.1f +- %.1f %9.1f %8.1f %7d %7d\n",
+                  g.group.c_str(), g.missions, g.attempted, g.grasped, g.delivered, g.dropped, 100 * g.grasp_success(),
+                  g.time_per_fruit_mean, g.time_per_fruit_std, g.flight_s_mean, g.search_flight_s_mean, g.rig_cleared,
+                  g.apples_left_unseen);
     out << buf;
   }
 }
@@ -139,7 +150,9 @@ std::string trialsToJson(const std::vector<TrialResult>& results, const std::vec
       << ",\"failed_missions\":" << g.failed_missions << ",\"attempted\":" << g.attempted
       << ",\"grasped\":" << g.grasped << ",\"delivered\":" << g.delivered << ",\"dropped\":" << g.dropped
       << ",\"grasp_success\":" << g.grasp_success() << ",\"time_per_fruit_mean_s\":" << g.time_per_fruit_mean
-      << ",\"time_per_fruit_std_s\":" << g.time_per_fruit_std << "}";
+      << ",\"time_per_fruit_std_s\":" << g.time_per_fruit_std << ",\"flight_s_mean\":" << g.flight_s_mean
+      << ",\"search_flight_s_mean\":" << g.search_flight_s_mean << ",\"rig_cleared\":" << g.rig_cleared
+      << ",\"unsearched\":" << g.unsearched << ",\"apples_left_unseen\":" << g.apples_left_unseen << "}";
   }
   j << "],\"trials\":[";
   for (std::size_t i = 0; i < results.size(); ++i) j << (i ? "," : "") << trialToJson(results[i]);

@@ -43,6 +43,10 @@ struct GroupSummary {
   std::string group;
   int missions = 0, attempted = 0, grasped = 0, delivered = 0, dropped = 0, failed_missions = 0;
   double time_per_fruit_mean = 0, time_per_fruit_std = 0;  // over delivered fruit, s
+  // The search of the rig: flight per mission, of it flying between viewpoints; missions that left
+  // the rig cleared, that ended before their search did; apples never seen, over all missions.
+  double flight_s_mean = 0, search_flight_s_mean = 0;
+  int rig_cleared = 0, unsearched = 0, apples_left_unseen = 0;
   double grasp_success() const { return attempted ? static_cast<double>(delivered) / attempted : 0.0; }
 };
 

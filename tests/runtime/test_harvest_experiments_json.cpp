@@ -60,6 +60,9 @@ TEST(HarvestExperimentsJson, TheRunDocumentHoldsEveryTrialLineInOrder) {
 //   b1  time limit  2 attempted (1 full), 1 delivered in 6 s, 1 dropped
 //   a2  error       the mission could not run
 //   a3  SUCCESS     1 attempted (partial), delivered in 3 s
+// and their searches: a1 flew 131 s (4 s between viewpoints) and cleared the rig; b1 flew 40 s and
+// ran out of time mid-search, 2 apples never seen; a3 flew 10 s (2 s between viewpoints), 1 apple
+// never seen; a2 never flew (-1: unknown, counted as none).
 std::vector<TrialResult> fourTrials() {
   TrialResult a1 = trial(1, "a"), b1 = trial(2, "b"), a2 = trial(3, "a"), a3 = trial(4, "a");
   a1.report.attempted = 4, a1.report.grasped_full = 2, a1.report.grasped_partial = 1, a1.report.grasped_trellis = 1;
@@ -72,6 +75,11 @@ std::vector<TrialResult> fourTrials() {
   a2.error = "world file not found";
   a3.report.attempted = 1, a3.report.grasped_partial = 1, a3.report.delivered = 1;
   a3.report.attempts = {attempt(7, 10, true)};
+  a1.report.flight_time_s = 131, a1.report.search_flight_s = 4, a1.report.rig = "cleared";
+  a1.report.search.started = true, a1.report.search.ended = "covered";
+  b1.report.flight_time_s = 40, b1.report.apples_left_unseen = 2, b1.report.search.started = true;
+  a3.report.flight_time_s = 10, a3.report.search_flight_s = 2, a3.report.apples_left_unseen = 1;
+  a3.report.rig = "apples left unseen";
   return {a1, b1, a2, a3};
 }
 
@@ -118,12 +126,19 @@ TEST(HarvestExperimentsJson, GroupSummariesCountAndAverageTheirTrials) {
   // 5, 7, 9, 6, 3 s -> mean 6, sd sqrt((1 + 1 + 9 + 0 + 9) / 5) = 2.
   EXPECT_DOUBLE_EQ(all.time_per_fruit_mean, 6.0);
   EXPECT_DOUBLE_EQ(all.time_per_fruit_std, 2.0);
+  EXPECT_DOUBLE_EQ(all.flight_s_mean, (131 + 40 + 0 + 10) / 4.0);
+  EXPECT_DOUBLE_EQ(all.search_flight_s_mean, (4 + 0 + 0 + 2) / 4.0);
+  EXPECT_EQ(all.rig_cleared, 1);
+  EXPECT_EQ(all.unsearched, 1);  // b1
+  EXPECT_EQ(all.apples_left_unseen, 3);
+  EXPECT_EQ(group(groups, "a").apples_left_unseen, 1);
 
   // The document carries the same numbers.
   const std::string doc = trialsToJson(fourTrials(), groups);
   EXPECT_NE(doc.find("{\"group\":\"all\",\"missions\":4,\"failed_missions\":2,\"attempted\":7,\"grasped\":5,"
                      "\"delivered\":5,\"dropped\":1,\"grasp_success\":0.714286,\"time_per_fruit_mean_s\":6,"
-                     "\"time_per_fruit_std_s\":2}"),
+                     "\"time_per_fruit_std_s\":2,\"flight_s_mean\":45.25,\"search_flight_s_mean\":1.5,"
+                     "\"rig_cleared\":1,\"unsearched\":1,\"apples_left_unseen\":3}"),
             std::string::npos)
       << doc;
 }
