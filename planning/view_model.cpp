@@ -1,7 +1,8 @@
 #include "planning/view_model.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include <utility>
+
+#include "services/segment_geometry.hpp"
 
 namespace dronebee::planning {
 
@@ -34,31 +35,8 @@ bool ViewModel::sees(const services::Pose& vehicle, const Eigen::Vector3d& point
 
 double segmentDistance(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& b0,
                        const Eigen::Vector3d& b1) {
-  // Closest points of two segments (Ericson, Real-Time Collision Detection, 5.1.9).
-  const Eigen::Vector3d d1 = a1 - a0, d2 = b1 - b0, r = a0 - b0;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  double s = 0.0, t = 0.0;
-  if (a <= 1e-12 && e <= 1e-12) return r.norm();
-  if (a <= 1e-12) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= 1e-12) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2), denom = a * e - b * b;
-      s = denom > 1e-12 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0.0) {
-        t = 0.0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1.0) {
-        t = 1.0;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  return ((a0 + d1 * s) - (b0 + d2 * t)).norm();
+  const auto [on_a, on_b] = services::closestPointsOfSegments(a0, a1, b0, b1);
+  return (on_a - on_b).norm();
 }
 
 }  // namespace dronebee::planning

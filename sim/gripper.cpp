@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "services/segment_geometry.hpp"
+
 namespace dronebee::sim {
 
 namespace {
@@ -13,31 +15,7 @@ using services::GraspKind;
 
 Eigen::Vector3d closestOnSecondSegment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
                                        const Eigen::Vector3d& q1) {
-  // Ericson, Real-Time Collision Detection, 5.1.9.
-  const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  double s = 0, t = 0;
-  if (a <= 1e-12 && e <= 1e-12) return q0;
-  if (a <= 1e-12) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= 1e-12) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2), denom = a * e - b * b;
-      s = denom > 1e-12 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0) {
-        t = 0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1) {
-        t = 1;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  return q0 + d2 * t;
+  return services::closestPointsOfSegments(p0, p1, q0, q1).second;
 }
 
 Gripper::Gripper(const description::GripperParams& params, double detach_force, std::uint64_t seed)
