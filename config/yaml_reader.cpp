@@ -216,7 +216,7 @@ Eigen::Vector3d YamlReader::Section::vec3(const std::string& key, const Eigen::V
 }
 
 Eigen::Vector3d YamlReader::Section::vec3(const std::string& key, const Bound& bound) const {
-  const Eigen::Vector3d v = vec3(key);
+  Eigen::Vector3d v = vec3(key);
   for (int i = 0; i < 3; ++i)
     if (!bound.admits(v[i])) fail(key, "each of the 3 numbers " + bound.check(v[i]));
   return v;

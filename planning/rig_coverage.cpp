@@ -5,7 +5,7 @@
 
 namespace dronebee::planning {
 
-RigCoverage::RigCoverage(const services::RigRegion& region, double cell, double depth) : region_(region), cell_(cell) {
+RigCoverage::RigCoverage(const services::RigRegion& region, double cell, double depth) : region_(region) {
   ny_ = std::max(1, static_cast<int>(std::ceil((region.y_max - region.y_min) / cell - 1e-9)));
   nz_ = std::max(1, static_cast<int>(std::ceil((region.z_max - region.z_min) / cell - 1e-9)));
   const double dy = (region.y_max - region.y_min) / ny_, dz = (region.z_max - region.z_min) / nz_;

@@ -26,7 +26,6 @@ class RigCoverage {
 
  private:
   services::RigRegion region_;
-  double cell_;
   int ny_ = 0, nz_ = 0;
   std::vector<Eigen::Vector3d> cells_;  // centres, world
   std::vector<char> seen_;
