@@ -27,6 +27,12 @@ add_test(NAME cli_tree_run_writes_jsonl_trace COMMAND ${CMAKE_COMMAND} -DCMD=${D
   "-DARGS=tree;run;${SRC}/trees/harvest.xml;--mocks;${SRC}/trees/mocks/grasp_fails.json;--quiet;--trace;${CMAKE_CURRENT_BINARY_DIR}/trace.jsonl"
   -DEXPECT=0 -DTRACE=${CMAKE_CURRENT_BINARY_DIR}/trace.jsonl -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 
+# A tree that began the rig search and succeeded without flying it: not a success.
+add_test(NAME cli_run_unfinished_search_exits_1 COMMAND ${CMAKE_COMMAND} -DCMD=${DB}
+  "-DARGS=run;--tree;${CMAKE_CURRENT_SOURCE_DIR}/data/unfinished_search.xml;--quiet" -DEXPECT=1
+  "-DMATCH=rig +not searched.*the mission ended before the rig search did"
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+
 add_test(NAME cli_tree_models_for_groot COMMAND ${DB} tree models ${SRC}/trees/harvest_nodes.xml)
 set_tests_properties(cli_tree_models_for_groot PROPERTIES
   PASS_REGULAR_EXPRESSION "<Action ID=\"VisualServo\"[^>]*>.*<input_port name=\"approach_speed\" type=\"double\" default=\"0.15\">")

@@ -1,6 +1,6 @@
 # Runs CMD ARGS and checks its exit code (EXPECT: one code or a list of the acceptable ones), and:
 # with MATCH / NOMATCH, a regex its stdout and stderr together must / must not match; with TRACE,
-# that the JSONL trace is well formed.
+# that the JSONL trace is well formed (a failing leaf's line may end with its "why").
 cmake_minimum_required(VERSION 3.16)  # IN_LIST, in script mode too
 execute_process(COMMAND ${CMD} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc IN_LIST EXPECT)
@@ -19,7 +19,7 @@ if(TRACE)
     message(FATAL_ERROR "trace has only ${n} lines")
   endif()
   foreach(line IN LISTS lines)
-    if(NOT line MATCHES "^\\{\"t\":[0-9.]+,\"t_ns\":[0-9]+,\"tick\":[0-9]+,\"uid\":[0-9]+,\"path\":\"[^\"]+\",\"id\":\"[^\"]+\",\"prev\":\"[A-Z]+\",\"status\":\"[A-Z]+\"\\}$")
+    if(NOT line MATCHES "^\\{\"t\":[0-9.]+,\"t_ns\":[0-9]+,\"tick\":[0-9]+,\"uid\":[0-9]+,\"path\":\"[^\"]+\",\"id\":\"[^\"]+\",\"prev\":\"[A-Z]+\",\"status\":\"[A-Z]+\"(,\"why\":\"([^\"\\\\]|\\\\.)*\")?\\}$")
       message(FATAL_ERROR "malformed trace line: ${line}")
     endif()
   endforeach()
