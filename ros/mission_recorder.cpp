@@ -363,6 +363,19 @@ void MissionRecorder::logCommand(bt::Nanoseconds stamp, const services::Attitude
   impl_->push("/command/attitude", stamp, std::move(m));
 }
 
+namespace {
+/// The final report and the reports so far share one message type.
+dronebee_msgs::MissionReport reportMsg(bt::Nanoseconds stamp, const std::string& outcome, const std::string& summary,
+                                       const std::string& json) {
+  dronebee_msgs::MissionReport m;
+  m.header.stamp = rosTime(stamp);
+  m.outcome = outcome;
+  m.summary = summary;
+  m.json = json;
+  return m;
+}
+}  // namespace
+
 void MissionRecorder::logBattery(bt::Nanoseconds stamp, const services::BatteryState& battery) {
   auto m = toMsg(battery);
   m.header.stamp = rosTime(stamp);
@@ -371,22 +384,12 @@ void MissionRecorder::logBattery(bt::Nanoseconds stamp, const services::BatteryS
 
 void MissionRecorder::logReport(bt::Nanoseconds stamp, const std::string& outcome, const std::string& summary,
                                 const std::string& json) {
-  dronebee_msgs::MissionReport m;
-  m.header.stamp = rosTime(stamp);
-  m.outcome = outcome;
-  m.summary = summary;
-  m.json = json;
-  impl_->push("/mission_report", stamp, std::move(m));
+  impl_->push("/mission_report", stamp, reportMsg(stamp, outcome, summary, json));
 }
 
 void MissionRecorder::logProgress(bt::Nanoseconds stamp, const std::string& outcome, const std::string& summary,
                                   const std::string& json) {
-  dronebee_msgs::MissionReport m;
-  m.header.stamp = rosTime(stamp);
-  m.outcome = outcome;
-  m.summary = summary;
-  m.json = json;
-  impl_->push("/mission_progress", stamp, std::move(m));
+  impl_->push("/mission_progress", stamp, reportMsg(stamp, outcome, summary, json));
 }
 
 RecorderStats MissionRecorder::stats() const {
