@@ -108,6 +108,11 @@ std::vector<GroupSummary> summarize(const std::vector<TrialResult>& results) {
     for (const auto& a : r.report.attempts)
       if (a.delivered) times[name].push_back(a.end_s - a.start_s);
   };
+  // "all" heads the list (it used to come second, after the first trial's group).
+  if (!results.empty()) {
+    index.emplace("all", 0);
+    groups.push_back(GroupSummary{"all"});
+  }
   for (const auto& r : results) {
     add(r.spec.group, r);
     add("all", r);

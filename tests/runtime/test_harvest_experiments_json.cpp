@@ -115,6 +115,10 @@ TEST(HarvestExperimentsJson, GroupSummariesCountAndAverageTheirTrials) {
   EXPECT_DOUBLE_EQ(b.time_per_fruit_mean, 6.0);
   EXPECT_DOUBLE_EQ(b.time_per_fruit_std, 0.0);
 
+  ASSERT_EQ(groups.size(), 3u);
+  EXPECT_EQ(groups[0].group, "all");  // the whole campaign first, then the groups as met
+  EXPECT_EQ(groups[1].group, "a");
+  EXPECT_EQ(groups[2].group, "b");
   const GroupSummary& all = group(groups, "all");
   EXPECT_EQ(all.missions, 4);
   EXPECT_EQ(all.failed_missions, 2);
