@@ -150,7 +150,7 @@ TEST(EkfEuroc, V101ImuPlusNoisyDecimatedGroundTruthPoses) {
   const bt::Nanoseconds latency = bt::fromMillis(50);
   std::mt19937_64 rng(2024);
   std::normal_distribution<double> n01(0.0, 1.0);
-  const auto noise3 = [&](double s) { return Eigen::Vector3d(n01(rng), n01(rng), n01(rng)) * s; };
+  const auto noise3 = [&](double s) -> Eigen::Vector3d { return Eigen::Vector3d(n01(rng), n01(rng), n01(rng)) * s; };
 
   // 1 s outages every 10 s once flying (the MAV takes off about 5.5 s after the start).
   const bt::Nanoseconds t0 = gt.front().stamp;
