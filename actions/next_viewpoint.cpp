@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "bt_core/convert.hpp"
+
 namespace dronebee::actions {
 
 namespace {
@@ -42,18 +44,10 @@ NextViewpoint::NextViewpoint(const std::string& name, bt::NodeConfig config, con
     : ServiceLeaf(name, std::move(config), s) {
   // A literal region that cannot be searched fails the build, before take-off.
   const bt::PortBinding* b = binding("region");
+  // (The builder has already checked that the text converts to numbers.)
   if (b && !b->entry && !b->text.empty()) {
-    std::vector<double> v;
-    for (std::size_t start = 0; start <= b->text.size();) {
-      const std::size_t end = std::min(b->text.find(';', start), b->text.size());
-      const std::string part = b->text.substr(start, end - start);
-      char* stop = nullptr;
-      v.push_back(std::strtod(part.c_str(), &stop));
-      if (part.empty() || *stop != '\0') throw std::runtime_error("region: '" + part + "' is not a number");
-      start = end + 1;
-    }
     std::string why;
-    if (!toRegion(v, why)) throw std::runtime_error(why);
+    if (!toRegion(bt::convertFromString<std::vector<double>>(b->text), why)) throw std::runtime_error(why);
   }
 }
 
