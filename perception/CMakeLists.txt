@@ -7,6 +7,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 dronebee_library(dronebee_perception
   SOURCES
     color_apple_detector.cpp
+    detector_factory.cpp
     color_tracker.cpp
     depth_centroid.cpp
     perception_pipeline.cpp
