@@ -99,10 +99,14 @@ void writeLabelPreviewPng(const std::string& path, const LabelledRgbdFrame& fram
 void writeOpenCvStereoCalibration(const std::string& path, const description::StereoParams& stereo) {
   cv::FileStorage fs(path, cv::FileStorage::WRITE);
   if (!fs.isOpened()) throw std::runtime_error(path + ": cannot create file");
-  auto k = [](const services::CameraIntrinsics& i) {
+  // The return type is spelled out: deduced, it would be the comma initializer, which points into
+  // a temporary matrix that is gone when the caller writes it (and an empty matrix is written).
+  auto k = [](const services::CameraIntrinsics& i) -> cv::Mat {
     return (cv::Mat_<double>(3, 3) << i.fx, 0, i.cx, 0, i.fy, i.cy, 0, 0, 1);
   };
-  auto d = [](const services::CameraIntrinsics& i) { return (cv::Mat_<double>(1, 5) << i.k1, i.k2, i.p1, i.p2, i.k3); };
+  auto d = [](const services::CameraIntrinsics& i) -> cv::Mat {
+    return (cv::Mat_<double>(1, 5) << i.k1, i.k2, i.p1, i.p2, i.k3);
+  };
   // R, T map points from cam0 to cam1 coordinates (OpenCV stereoCalibrate convention).
   const Eigen::Matrix4d t0 = cameraToBody(stereo.cam0), t1 = cameraToBody(stereo.cam1);
   const Eigen::Matrix4d t10 = t1.inverse() * t0;
