@@ -26,3 +26,7 @@ dronebee_library(dronebee_estimation
   PRIVATE_LIBS dronebee_config yaml-cpp ${OCTOMAP_LIBRARIES})
 # OctoMap's headers stay private: only rig_occupancy.cpp includes them.
 target_include_directories(dronebee_estimation SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+
+# The stereo visual SLAM is a library of its own (OpenCV), so the EKF and the fruit map build
+# without it.
+add_subdirectory(slam)

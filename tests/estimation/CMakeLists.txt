@@ -14,3 +14,6 @@ dronebee_gtest(test_fruit_map
     test_target_selection.cpp
   LIBS dronebee_estimation
   LABELS unit)
+
+# The stereo visual SLAM (its own library).
+add_subdirectory(slam)
