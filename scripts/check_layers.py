@@ -14,7 +14,8 @@ import tempfile
 
 LAYERS = [  # bottom first; a library may depend only on libraries before it
     "dronebee_bt", "dronebee_config", "dronebee_services", "dronebee_description",
-    "dronebee_leaf_support", "dronebee_control", "dronebee_estimation", "dronebee_perception",
+    "dronebee_leaf_support", "dronebee_control", "dronebee_estimation", "dronebee_perception_ffd",
+    "dronebee_perception",
     "dronebee_sim", "dronebee_planning", "dronebee_actions", "dronebee_conditions", "dronebee_runtime",
     "dronebee_runtime_sim", "dronebee_experiments", "dronebee_ros", "dronebee_ros_sim_telemetry",
 ]

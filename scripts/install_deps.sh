@@ -5,6 +5,7 @@ PACKAGES=(
   build-essential cmake ninja-build ccache git pkg-config
   libtinyxml2-dev nlohmann-json3-dev libyaml-cpp-dev libeigen3-dev
   libopencv-dev libceres-dev liboctomap-dev
+  libtorch-dev python3-torch python3-opencv
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   clang-format clang-tidy clang libclang-rt-14-dev
   libroscpp-dev librosbag-dev libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev
