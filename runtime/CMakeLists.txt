@@ -5,6 +5,7 @@ dronebee_library(dronebee_runtime
   SOURCES
     mission_config.cpp
     data_files.cpp
+    detector_model.cpp
     mission_truth.cpp
     onboard_geometry.cpp
     mission_report.cpp

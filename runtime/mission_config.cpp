@@ -1,9 +1,11 @@
 #include "runtime/mission_config.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
 #include "config/yaml_reader.hpp"
+#include "perception/detector_factory.hpp"
 #include "runtime/data_files.hpp"
 
 namespace dronebee::runtime {
@@ -49,8 +51,21 @@ MissionConfig loadMissionConfig(const std::string& path) {
 
   // The onboard stack.
   yaml.read("detector", c.detector);
-  if (c.detector != "color")
-    yaml.fail("detector", yaml.find("detector"), "unknown detector '" + c.detector + "' (available: color)");
+  const std::vector<std::string> detectors = perception::detectorNames();
+  if (std::find(detectors.begin(), detectors.end(), c.detector) == detectors.end()) {
+    std::string known;
+    for (const std::string& n : detectors) known += (known.empty() ? "" : ", ") + n;
+    yaml.fail("detector", yaml.find("detector"), "unknown detector '" + c.detector + "' (available: " + known + ")");
+  }
+  // The learned detector's weights: the file's own, else the committed model, found as the other
+  // files are, so that a missing model is reported here with where it was looked for.
+  std::string model;
+  yaml.read("detector_model", model);
+  if (!model.empty()) {
+    c.detector_model = resolveConfigPath(model, path, "detector_model");
+  } else if (c.detector == "ffd") {
+    c.detector_model = resolveConfigPath(perception::kFfdCommittedModel, path, "detector (the committed FFD model)");
+  }
   yaml.read("localization", c.localization);
   if (c.localization != "slam_like_pose_sensor")
     yaml.fail("localization", yaml.find("localization"),

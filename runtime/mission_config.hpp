@@ -11,7 +11,10 @@ namespace dronebee::runtime {
 struct MissionConfig {
   std::string source;                                                // the YAML file it came from
   std::string vehicle, world, sensors, controller, estimator, tree;  // resolved paths
-  std::string detector = "color";
+  std::string detector = "color";                                    // perception::detectorNames()
+  /// The learned detector's TorchScript file (resolved path): `detector_model:`, else for
+  /// `detector: ffd` the committed model (perception::kFfdCommittedModel); empty for `color`.
+  std::string detector_model;
   std::string localization = "slam_like_pose_sensor";
   std::uint64_t seed = 1;
   double tick_hz = 50.0;

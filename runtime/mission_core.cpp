@@ -14,6 +14,7 @@
 #include "estimation/fruit_map_service.hpp"
 #include "perception/color_apple_detector.hpp"
 #include "perception/color_tracker.hpp"
+#include "perception/detector_factory.hpp"
 #include "perception/perception_pipeline.hpp"
 #include "planning/rig_search_planner.hpp"
 #include "runtime/harvest_leaves.hpp"
@@ -141,8 +142,14 @@ struct MissionCore::Impl {
         controller(control::loadFlightControllerConfig(c.controller), *clock),
         localization(estimation::loadEkfConfig(c.estimator), *clock),
         fruit_map(fruitMapParams(c)),
-        tracker(detector),
-        tap(detector),
+        detector(perception::makeFruitDetector([&] {
+          perception::DetectorChoice d;
+          d.name = c.detector;
+          d.model = c.detector_model;
+          return d;
+        }())),
+        tracker(color_candidates),
+        tap(*detector),
         pipeline(tap, tracker,
                  perception::DepthCentroid(cameraMount(g),
                                            [&] {
@@ -184,7 +191,11 @@ struct MissionCore::Impl {
   control::FlightController controller;
   estimation::EkfLocalization localization;
   estimation::FruitMapService fruit_map;
-  perception::ColorAppleDetector detector;
+  std::unique_ptr<services::FruitDetector> detector;  // the mission config's (colour or FFD)
+  // Servoing follows one apple frame by frame; its candidates come from the colour detector
+  // whichever detector finds the apples: it costs about a tenth of FFD per frame (bench_ffd), and
+  // the tracker judges candidates by their colour anyway.
+  perception::ColorAppleDetector color_candidates;
   perception::ColorTracker tracker;
   DetectionTap tap;
   perception::PerceptionPipeline pipeline;

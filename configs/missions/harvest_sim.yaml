@@ -6,7 +6,7 @@ sensors: configs/sensors/default.yaml
 controller: configs/control/flight_controller.yaml
 estimator: configs/estimation/ekf.yaml
 tree: trees/harvest.xml
-detector: color            # the colour-and-shape detector (perception/); "ffd" once it exists
+detector: color            # color: the colour-and-shape detector; ffd: the learned FFD (detector_model: FILE, default perception/models/ffd_apple.pt)
 seed: 1
 rates:
   tick_hz: 50              # behavior tree

@@ -206,6 +206,31 @@ TEST_F(ConfigFiles, MissionValuesOutOfBoundsAreErrors) {
   EXPECT_DOUBLE_EQ(loadMissionConfig(variant(m, "kill_switch_at_s: -1", "kill_switch_at_s: 0")).kill_switch_at_s, 0.0);
 }
 
+TEST_F(ConfigFiles, DetectorAndItsModel) {
+  const std::string m = "configs/missions/harvest_sim.yaml";
+  EXPECT_EQ(loadMissionConfig(kSrc + "/" + m).detector_model, "");  // colour: no model
+  EXPECT_ERROR(loadMissionConfig(variant(m, "detector: color", "detector: yolo")),
+               "harvest_sim.yaml:9: detector: unknown detector 'yolo' \\(available: color, ffd\\)");
+  EXPECT_ERROR(loadMissionConfig(variant(m, "detector: color", "detector: ffd\ndetector_model: nowhere.pt")),
+               "harvest_sim.yaml: detector_model: no such file: nowhere.pt; looked in");
+  // A model given is found as the other files are: here beside the mission's tree of configs.
+  const std::string model = (fs::path(variant(m, "", "")).parent_path().parent_path() / "my_ffd.pt").string();
+  std::ofstream(model) << "weights";
+  const MissionConfig given =
+      loadMissionConfig(variant(m, "detector: color", "detector: ffd\ndetector_model: my_ffd.pt"));
+  EXPECT_EQ(given.detector, "ffd");
+  EXPECT_EQ(fs::path(given.detector_model), fs::path(model));
+  // Without one, the committed model; until it is committed, that it is missing is the error.
+  const std::string ffd = variant(m, "detector: color", "detector: ffd");
+  if (fs::exists(kSrc + "/perception/models/ffd_apple.pt")) {
+    EXPECT_EQ(fs::path(loadMissionConfig(ffd).detector_model), fs::path(kSrc + "/perception/models/ffd_apple.pt"));
+  } else {
+    EXPECT_ERROR(
+        loadMissionConfig(ffd),
+        "harvest_sim.yaml: detector \\(the committed FFD model\\): no such file: perception/models/ffd_apple.pt");
+  }
+}
+
 TEST_F(ConfigFiles, BoundsDescribeAndAdmitAlike) {
   using config::Bound;
   EXPECT_EQ(mission_bounds::kBatterySoc.describe(), "in [0, 1]");
