@@ -2,7 +2,8 @@
 // `dronebee experiment perception`: the camera flown over the rig in the simulator on a scripted
 // lawn-mower path (the vehicle is placed on the path every millisecond, so the pass is exactly
 // repeatable), with the detector, depth-to-3-D and the instance map running on every RGB-D frame,
-// scored against the simulator's ground truth.
+// scored against the simulator's ground truth. Several detectors can run on the same frames, each
+// with its own depth-to-3-D and map, so that they are compared on exactly the same input.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "experiments/perception/detection_metrics.hpp"
+#include "perception/detector_factory.hpp"
 
 namespace dronebee::experiments {
 
@@ -27,6 +29,9 @@ struct PerceptionExperimentOptions {
   /// s, a frame whose nearest pose reading is further than this in time updates no map (the
   /// stack knows no pose for it; the pose sensor runs at ~15 Hz).
   double max_pose_gap = 0.15;
+  /// The detectors run on every frame (perception::detectorNames()); an FFD without a model
+  /// file runs the committed one (runtime::resolveDetectorModel).
+  std::vector<perception::DetectorChoice> detectors = {perception::DetectorChoice{}};
 };
 
 struct DepthBinError {
@@ -41,6 +46,7 @@ struct StageTime {
 };
 
 struct PerceptionExperimentResult {
+  std::string detector;  // its name()
   std::string world;
   int frames = 0;
   int ignored_boxes = 0;
@@ -65,7 +71,9 @@ struct PerceptionExperimentResult {
   std::vector<StageTime> timing;
 };
 
-/// Throws std::runtime_error (config problems name the file) on bad input.
-PerceptionExperimentResult runPerceptionExperiment(const PerceptionExperimentOptions& options);
+/// One result per detector of `options.detectors`, in that order, from one pass (the same frames
+/// and poses). Throws std::runtime_error (config problems and unreadable models name the file) on
+/// bad input.
+std::vector<PerceptionExperimentResult> runPerceptionExperiments(const PerceptionExperimentOptions& options);
 
 }  // namespace dronebee::experiments

@@ -8,12 +8,14 @@
 
 namespace dronebee::experiments {
 
-void printPerceptionReport(const PerceptionExperimentResult& r, std::ostream& out) {
+namespace {
+
+void printOne(const PerceptionExperimentResult& r, std::ostream& out) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(3);
-  s << "perception experiment, world '" << r.world << "': " << r.frames << " RGB-D frames, " << r.ignored_boxes
-    << " ground-truth boxes ignored (too few visible pixels), " << r.frames_without_pose
-    << " frames with no pose reading near them (not mapped)\n\n";
+  s << "perception experiment, detector '" << r.detector << "', world '" << r.world << "': " << r.frames
+    << " RGB-D frames, " << r.ignored_boxes << " ground-truth boxes ignored (too few visible pixels), "
+    << r.frames_without_pose << " frames with no pose reading near them (not mapped)\n\n";
   s << "detector       gt   dets  precision  recall   AP50   AP50:95\n";
   for (const DetectionScores& d : r.detection) {
     s << std::left << std::setw(12) << d.range << std::right << std::setw(6) << d.ground_truth << std::setw(7)
@@ -46,15 +48,12 @@ void printPerceptionReport(const PerceptionExperimentResult& r, std::ostream& ou
   out << s.str();
 }
 
-void writePerceptionJson(const PerceptionExperimentResult& r, const PerceptionExperimentOptions& o,
-                         const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write '" + path + "'");
-  f << std::setprecision(6);
-  f << "{\n  \"world\": \"" << r.world << "\", \"world_yaml\": \"" << o.world_yaml << "\", \"seed\": " << o.seed
-    << ", \"frames\": " << r.frames << ", \"pose\": \"" << (o.pose_from_sensor ? "sensor" : "truth")
-    << "\", \"depth_noise\": " << (o.depth_noise ? "true" : "false") << ",\n  \"ignored_boxes\": " << r.ignored_boxes
-    << ", \"frames_without_pose\": " << r.frames_without_pose << ",\n  \"detection\": {";
+void writeOne(const PerceptionExperimentResult& r, const PerceptionExperimentOptions& o, std::ostream& f) {
+  f << "{\n  \"detector\": \"" << r.detector << "\", \"world\": \"" << r.world << "\", \"world_yaml\": \""
+    << o.world_yaml << "\", \"seed\": " << o.seed << ", \"frames\": " << r.frames << ", \"pose\": \""
+    << (o.pose_from_sensor ? "sensor" : "truth") << "\", \"depth_noise\": " << (o.depth_noise ? "true" : "false")
+    << ",\n  \"ignored_boxes\": " << r.ignored_boxes << ", \"frames_without_pose\": " << r.frames_without_pose
+    << ",\n  \"detection\": {";
   for (std::size_t i = 0; i < r.detection.size(); ++i) {
     const DetectionScores& d = r.detection[i];
     f << (i ? ", " : "") << "\"" << d.range << "\": {\"ground_truth\": " << d.ground_truth
@@ -83,7 +82,60 @@ void writePerceptionJson(const PerceptionExperimentResult& r, const PerceptionEx
     f << (i ? ", " : "") << "\"" << r.timing[i].stage << "\": {\"median\": " << r.timing[i].median_ms
       << ", \"p95\": " << r.timing[i].p95_ms << "}";
   }
-  f << "}\n}\n";
+  f << "}\n}";
+}
+
+const DetectionScores* scores(const PerceptionExperimentResult& r, const std::string& range) {
+  for (const DetectionScores& d : r.detection)
+    if (d.range == range) return &d;
+  return nullptr;
+}
+
+}  // namespace
+
+void printPerceptionReport(const std::vector<PerceptionExperimentResult>& results, std::ostream& out) {
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    if (i) out << "\n";
+    printOne(results[i], out);
+  }
+  if (results.size() < 2) return;
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(3);
+  s << "\ndetectors side by side (the same " << results.front().frames << " frames, world '" << results.front().world
+    << "')\n";
+  s << "detector   AP50   AP50:95  tiny AP50  precision  recall   map [cm]  instances/apples  dup  false  detect "
+       "median [ms]\n";
+  for (const PerceptionExperimentResult& r : results) {
+    const DetectionScores* all = scores(r, "all");
+    const DetectionScores* tiny = scores(r, "tiny");
+    s << std::left << std::setw(9) << r.detector << std::right << std::setw(6) << (all ? all->ap50 : 0.0)
+      << std::setw(10) << (all ? all->ap50_95 : 0.0) << std::setw(11) << (tiny ? tiny->ap50 : 0.0) << std::setw(11)
+      << (all ? all->precision : 0.0) << std::setw(8) << (all ? all->recall : 0.0) << std::setw(11)
+      << std::setprecision(2) << 100 * r.map_error_mean << std::setw(11) << r.instances << "/" << std::left
+      << std::setw(6) << r.apples_seen << std::right << std::setw(5) << r.duplicates << std::setw(7)
+      << r.false_instances << std::setw(20) << std::setprecision(3) << (r.timing.empty() ? 0.0 : r.timing[0].median_ms)
+      << "\n";
+  }
+  out << s.str();
+}
+
+void writePerceptionJson(const std::vector<PerceptionExperimentResult>& results, const PerceptionExperimentOptions& o,
+                         const std::string& path) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write '" + path + "'");
+  f << std::setprecision(6);
+  // One detector: its object, as before detectors could be compared; several: a list of them.
+  if (results.size() == 1) {
+    writeOne(results.front(), o, f);
+  } else {
+    f << "[";
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      f << (i ? ",\n" : "\n");
+      writeOne(results[i], o, f);
+    }
+    f << "\n]";
+  }
+  f << "\n";
   if (!f) throw std::runtime_error("error writing '" + path + "'");
 }
 
