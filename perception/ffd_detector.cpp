@@ -169,7 +169,9 @@ FfdDetector::FfdDetector(FfdOptions o) : impl_(std::make_unique<Impl>()) {
   m.model_path = o.model;
   if (o.model.empty()) throw std::runtime_error("FfdDetector: no model file given");
   std::error_code ec;
-  if (!fs::is_regular_file(o.model, ec)) throw std::runtime_error(o.model + ": no such model file");
+  if (!fs::is_regular_file(o.model, ec)) {
+    throw std::runtime_error(o.model + (fs::exists(o.model, ec) ? ": not a model file" : ": no such model file"));
+  }
   m.sidecar = loadFfdSidecar(o.model);
   m.threads = o.threads;
   m.min_confidence = o.min_confidence >= 0 ? o.min_confidence : m.sidecar.score_threshold;

@@ -265,7 +265,8 @@ TEST_F(FfdModelFiles, BadImagesAreRefusedClearly) {
 
 TEST_F(FfdModelFiles, MissingModelOrSidecarNamesTheFile) {
   const std::string missing = path("nowhere.pt");
-  EXPECT_NE(runtimeError([&] { FfdDetector({missing}); }).find(missing), std::string::npos);
+  EXPECT_EQ(runtimeError([&] { FfdDetector({missing}); }), missing + ": no such model file");
+  EXPECT_EQ(runtimeError([&] { FfdDetector({dir_.string()}); }), dir_.string() + ": not a model file");
   const std::string no_sidecar = path("no_sidecar.pt");
   testing::writeScriptedModel(no_sidecar, testing::cellRedForward());
   EXPECT_NE(runtimeError([&] { FfdDetector({no_sidecar}); }).find(path("no_sidecar.json")), std::string::npos);
