@@ -1,7 +1,8 @@
 #pragma once
 // The fruit detector contract: one RGB image in, apple boxes with a confidence out. The colour and
-// shape detector (perception/color_apple_detector.hpp) implements it now; the learned FFD detector
-// will implement the same interface, so leaves and the instance map never know which one runs.
+// shape detector (perception/color_apple_detector.hpp) and the learned FFD detector
+// (perception/ffd_detector.hpp) implement it, so leaves and the instance map never know which one
+// runs.
 #include <string>
 #include <vector>
 
