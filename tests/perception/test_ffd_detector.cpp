@@ -228,6 +228,20 @@ TEST_F(FfdModelFiles, ImageIsScaledFedAsRgbAndBoxesMappedBack) {
   EXPECT_TRUE(det.detect(blue).empty());
 }
 
+TEST_F(FfdModelFiles, ShrinkingAveragesAsTrainingDid) {
+  // Every third column red at three times the input size: INTER_AREA averages each 3 x 3 block to
+  // 85 of 255, where a sampling resize (INTER_LINEAR at a 3x reduction) would keep the red column.
+  FfdDetector det({cellRedModel(), 1, 0.2, 0});
+  Image im = rgbImage(960, 720);
+  for (int x = 1; x < 960; x += 3) paint(im, x, 0, x + 1, 720, 255, 0, 0);
+  const auto dets = det.detect(im);
+  ASSERT_EQ(dets.size(), FfdDetector::kMaxDetections);  // 300 cells qualify, the best 100 are kept
+  EXPECT_NEAR(dets.front().confidence, 85.0 / 255.0, 1e-6);
+  EXPECT_NEAR(dets.back().confidence, 85.0 / 255.0, 1e-6);
+  EXPECT_EQ(dets.front().x_min, 0);
+  EXPECT_EQ(dets.front().x_max, 47);  // a 16 px cell, three times as wide in the original
+}
+
 TEST_F(FfdModelFiles, PaddingIsBelowTheImageAtThePadValue) {
   // A black frame: only the 16 padding rows (240..255) carry red, at pad_value 0.5.
   FfdDetector det({cellRedModel(0.5, 0.4), 1, -1.0, 0});
