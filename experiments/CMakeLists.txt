@@ -5,7 +5,7 @@
 #   perception/  detector AP, centroid and instance-map errors
 #   report/      what they share to write results (SVG plots)
 # A library, not a benchmark, so the CLI has them in every build.
-find_package(nlohmann_json 3 REQUIRED)  # reading --jsonl parts back (harvest/trial_json.cpp)
+find_package(nlohmann_json 3 REQUIRED)  # reading --jsonl parts back (harvest/trial_json.cpp), COCO files (perception/coco_json.cpp)
 dronebee_library(dronebee_experiments
   SOURCES
     report/svg_plot.cpp
@@ -16,6 +16,8 @@ dronebee_library(dronebee_experiments
     harvest/trial_json.cpp
     harvest/campaign_shards.cpp
     harvest/servo_experiment.cpp
+    perception/coco_evaluation.cpp
+    perception/coco_json.cpp
     perception/detection_metrics.cpp
     perception/perception_experiment.cpp
     perception/perception_report.cpp
