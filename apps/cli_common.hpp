@@ -28,4 +28,9 @@ class CliError : public std::runtime_error {
 /// `path` opened for writing (truncated, or appended to with `append`), or CliError("cannot write PATH").
 std::ofstream openOutputFile(const std::string& path, bool append = false);
 
+/// Writes `text` to `path` whole or not at all: into a temporary file beside it, then renamed
+/// over it, so that a run cut short leaves the previous file or none, never half of one.
+/// CliError("cannot write PATH: why") when it cannot.
+void writeFileAtomically(const std::string& path, const std::string& text);
+
 }  // namespace dronebee::apps

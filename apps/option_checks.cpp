@@ -173,6 +173,30 @@ CLI::Validator outputFolder() {
       "");
 }
 
+CLI::Validator inputFolder() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        std::error_code ec;
+        if (!fs::exists(s, ec)) return "no folder " + s;
+        if (!fs::is_directory(s, ec)) return s + " is a file, not a folder";
+        if (::access(s.c_str(), R_OK | X_OK) != 0) return "the folder " + s + " is not readable";
+        return {};
+      },
+      "");
+}
+
+CLI::Validator inputFile() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        std::error_code ec;
+        if (!fs::exists(s, ec)) return "no such file " + s;
+        if (fs::is_directory(s, ec)) return s + " is a folder, not a file";
+        if (::access(s.c_str(), R_OK) != 0) return "the file " + s + " is not readable";
+        return {};
+      },
+      "");
+}
+
 CLI::Validator oneOf(std::vector<std::string> names) {
   std::string list;
   for (const std::string& n : names) list += (list.empty() ? "" : "|") + n;

@@ -41,6 +41,11 @@ CLI::Validator outputFile();
 /// nearest existing folder above it is writable).
 CLI::Validator outputFolder();
 
+/// A folder the command reads: it exists and is a folder.
+CLI::Validator inputFolder();
+/// A file the command reads: it exists, is not a folder, and is readable.
+CLI::Validator inputFile();
+
 /// One of `names`.
 CLI::Validator oneOf(std::vector<std::string> names);
 

@@ -74,6 +74,8 @@ cli_expect(cli_help_experiment_harvest EXIT 0 ARGS experiment harvest --help
 cli_expect(cli_help_experiment_merge EXIT 0 ARGS experiment merge --help MATCH "PARTS.*--json.*--campaign")
 cli_expect(cli_help_experiment_control EXIT 0 ARGS experiment control --help MATCH "--pulse-seconds FLOAT:>= 100=120")
 cli_expect(cli_help_experiment_perception EXIT 0 ARGS experiment perception --help MATCH "--pose TEXT:sensor\\|truth=sensor")
+cli_expect(cli_help_detect EXIT 0 ARGS detect --help
+  MATCH "Usage: dronebee detect.*--images TEXT REQUIRED.*--coco.*--model TEXT=ffd.*--threshold FLOAT:in \\[0, 1\\].*--out TEXT REQUIRED.*--show.*exit code is 1")
 
 # Nothing to run: the list of what there is, on stderr, exit 2.
 cli_expect(cli_no_command EXIT 2 ARGS "" MATCH "Subcommands:")
@@ -106,6 +108,26 @@ cli_expect(cli_seed_base_needs_campaign EXIT 2 ARGS experiment harvest --seed-ba
 cli_expect(cli_resume_needs_jsonl EXIT 2 ARGS experiment harvest --resume MATCH "--resume requires --jsonl")
 cli_expect(cli_experiments_list_checked EXIT 2 ARGS experiment control --experiments hover,hovr
   MATCH "--experiments: must be one of hover\\|pulses")
+# detect: what it reads is checked first, and the detector named before any photo is read.
+set(NOIMAGES ${SRC}/tests/data/coco)  # a folder without photos
+set(DETECT_OUT ${CMAKE_CURRENT_BINARY_DIR}/detect.json)
+cli_expect(cli_detect_needs_images EXIT 2 ARGS detect --out ${DETECT_OUT} MATCH "--images is required")
+cli_expect(cli_detect_no_images_folder EXIT 2 ARGS detect --images /nonexistent-dronebee-dir --out ${DETECT_OUT}
+  MATCH "--images: no folder /nonexistent-dronebee-dir")
+cli_expect(cli_detect_folder_without_photos EXIT 2 ARGS detect --images ${NOIMAGES} --model color --out ${DETECT_OUT}
+  MATCH "--images .*/tests/data/coco: no .jpg, .jpeg or .png files")
+cli_expect(cli_detect_threshold_checked EXIT 2 ARGS detect --images ${NOIMAGES} --out ${DETECT_OUT} --threshold 2
+  MATCH "--threshold: must be in \\[0, 1\\], got 2")
+cli_expect(cli_detect_unknown_model EXIT 2 ARGS detect --images ${NOIMAGES} --out ${DETECT_OUT} --model colour
+  MATCH "--model 'colour': neither a detector of this build \\(color.*\\) nor a TorchScript model file \\(.pt\\)")
+cli_expect(cli_detect_model_file_missing EXIT 2 ARGS detect --images ${NOIMAGES} --out ${DETECT_OUT}
+  --model /nonexistent-dronebee-dir/m.pt MATCH "--model /nonexistent-dronebee-dir/m.pt: no such file")
+cli_expect(cli_detect_size_needs_ffd EXIT 2 ARGS detect --images ${NOIMAGES} --out ${DETECT_OUT} --model color --size 320
+  MATCH "--size: the color detector takes no input size")
+cli_expect(cli_detect_coco_missing EXIT 2 ARGS detect --images ${NOIMAGES} --out ${DETECT_OUT} --coco /nonexistent-dronebee-dir/gt.json
+  MATCH "--coco: no such file /nonexistent-dronebee-dir/gt.json")
+cli_expect(cli_detect_coco_not_instances EXIT 2 ARGS detect --images ${NOIMAGES} --out ${DETECT_OUT} --model color
+  --coco ${SRC}/tests/data/coco/boxes_pred_none.json MATCH "--coco: .*boxes_pred_none.json: expected a COCO instances object")
 
 # Every output path is checked when the line is parsed (its folder exists and is writable), so a
 # bad one fails at once, exit 2, naming the option: nothing is flown or computed first.
@@ -124,7 +146,9 @@ foreach(spec
     "control_json|experiment;control;--json;${NODIR}/x.json|--json"
     "control_out|experiment;control;--out;${SRC}/CMakeLists.txt/out|--out"
     "sim_render_out|sim;render;--out;${SRC}/CMakeLists.txt|--out"
-    "tree_run_trace|tree;run;${SRC}/trees/harvest.xml;--trace;${NODIR}/x.jsonl|--trace")
+    "tree_run_trace|tree;run;${SRC}/trees/harvest.xml;--trace;${NODIR}/x.jsonl|--trace"
+    "detect_out|detect;--images;${SRC}/tests/data/coco;--out;${NODIR}/x.json|--out"
+    "detect_show|detect;--images;${SRC}/tests/data/coco;--out;${CMAKE_CURRENT_BINARY_DIR}/x.json;--show;${SRC}/CMakeLists.txt|--show")
   string(REPLACE "|" ";" parts "${spec}")
   list(GET parts 0 name)
   list(GET parts -1 option)
@@ -189,3 +213,10 @@ add_test(NAME cli_experiment_shards_resume_merge
 
 get_property(cli_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${cli_tests} PROPERTIES LABELS cli)
+
+# `dronebee detect` on a folder of synthetic photos made by the test (OpenCV), its results read
+# back with the project's COCO reader: the binary is run as a user would.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+dronebee_gtest(test_detect_command SOURCES test_detect_command.cpp LIBS dronebee_experiments ${OpenCV_LIBS} LABELS cli)
+target_compile_definitions(test_detect_command PRIVATE DRONEBEE_CLI="$<TARGET_FILE:dronebee>")
+add_dependencies(test_detect_command dronebee)
