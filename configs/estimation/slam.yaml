@@ -19,3 +19,22 @@ stereo:
   sad_half_window: 5 # SAD window 11x11 at the feature's level
   sad_search: 4      # px either side of the descriptor match
   mad_k: 3.0         # outlier: SAD cost above median + mad_k * 1.4826 MAD
+tracking:            # frame-to-local-map tracking (estimation/slam/tracking.hpp)
+  search_radius: 15.0  # px around the predicted projection (x the scale of the level)
+  refine_radius: 4.0   # px, second search around the optimised projection
+  max_hamming: 70      # of 256 bits
+  ratio: 0.9           # best / second-best Hamming distance
+  min_inliers: 20      # fewer after the pose optimisation: not tracked
+  pixel_sigma: 1.0     # px at level 0, for the residuals and the covariance
+  local_keyframes: 10  # the reference keyframe's most covisible, for the local map
+  recently_lost_s: 1.0 # untracked this long: lost, the map starts again
+  kf_ratio: 0.8        # new keyframe: inliers < kf_ratio x the reference keyframe's points,
+  kf_min_inliers: 60   #   or < kf_min_inliers,
+  kf_max_interval_s: 1.0  # or this long after the last one
+  max_depth_baselines: 40.0  # stereo points farther than this many baselines are not made
+mapping:             # local mapping on each new keyframe (estimation/slam/local_mapping.hpp)
+  ba_window: 8         # covisible keyframes optimised (the others that see their points: fixed)
+  ba_iterations: 10
+  min_found_ratio: 0.25  # points found in fewer of the frames they were visible in: culled
+  redundant_ratio: 0.9   # keyframes whose points are this much seen by
+  redundant_observers: 3 #   this many other keyframes: culled

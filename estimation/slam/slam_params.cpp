@@ -21,6 +21,16 @@ constexpr config::Bound kRatio = config::Bound::aboveUpTo(0.0, 1.0);
 constexpr config::Bound kSadHalf = config::Bound::wholeIn(1, 15);
 constexpr config::Bound kSadSearch = config::Bound::wholeIn(1, 32);
 constexpr config::Bound kMadK = config::Bound::above(0.0);
+constexpr config::Bound kRadius = config::Bound::aboveUpTo(0.0, 200.0);
+constexpr config::Bound kMinInliers = config::Bound::wholeIn(3, 10000);
+constexpr config::Bound kSigma = config::Bound::aboveUpTo(0.0, 10.0);
+constexpr config::Bound kLocalKfs = config::Bound::wholeIn(1, 100);
+constexpr config::Bound kSeconds = config::Bound::above(0.0);
+constexpr config::Bound kFraction = config::Bound::aboveUpTo(0.0, 1.0);
+constexpr config::Bound kCount = config::Bound::wholeIn(0, 100000);
+constexpr config::Bound kBaselines = config::Bound::aboveUpTo(1.0, 1000.0);
+constexpr config::Bound kIterations = config::Bound::wholeIn(1, 100);
+constexpr config::Bound kObservers = config::Bound::wholeIn(1, 20);
 
 void check(const char* key, double value, const config::Bound& bound) {
   const std::string why = bound.check(value);
@@ -50,6 +60,25 @@ void validate(const SlamParams& p) {
   check("stereo.sad_half_window", s.sad_half_window, kSadHalf);
   check("stereo.sad_search", s.sad_search, kSadSearch);
   check("stereo.mad_k", s.mad_k, kMadK);
+  const TrackingParams& t = p.tracking;
+  check("tracking.search_radius", t.search_radius, kRadius);
+  check("tracking.refine_radius", t.refine_radius, kRadius);
+  check("tracking.max_hamming", t.max_hamming, kHamming);
+  check("tracking.ratio", t.ratio, kRatio);
+  check("tracking.min_inliers", t.min_inliers, kMinInliers);
+  check("tracking.pixel_sigma", t.pixel_sigma, kSigma);
+  check("tracking.local_keyframes", t.local_keyframes, kLocalKfs);
+  check("tracking.recently_lost_s", t.recently_lost_s, kSeconds);
+  check("tracking.kf_ratio", t.kf_ratio, kFraction);
+  check("tracking.kf_min_inliers", t.kf_min_inliers, kCount);
+  check("tracking.kf_max_interval_s", t.kf_max_interval_s, kSeconds);
+  check("tracking.max_depth_baselines", t.max_depth_baselines, kBaselines);
+  const MappingParams& m = p.mapping;
+  check("mapping.ba_window", m.ba_window, kLocalKfs);
+  check("mapping.ba_iterations", m.ba_iterations, kIterations);
+  check("mapping.min_found_ratio", m.min_found_ratio, kFraction);
+  check("mapping.redundant_ratio", m.redundant_ratio, kFraction);
+  check("mapping.redundant_observers", m.redundant_observers, kObservers);
 }
 
 SlamParams loadSlamParams(const std::string& path) {
@@ -80,6 +109,25 @@ SlamParams loadSlamParams(const std::string& path) {
   whole("stereo.sad_half_window", s.sad_half_window, kSadHalf);
   whole("stereo.sad_search", s.sad_search, kSadSearch);
   yaml.readInRange("stereo.mad_k", s.mad_k, kMadK);
+  TrackingParams& t = p.tracking;
+  yaml.readInRange("tracking.search_radius", t.search_radius, kRadius);
+  yaml.readInRange("tracking.refine_radius", t.refine_radius, kRadius);
+  whole("tracking.max_hamming", t.max_hamming, kHamming);
+  yaml.readInRange("tracking.ratio", t.ratio, kRatio);
+  whole("tracking.min_inliers", t.min_inliers, kMinInliers);
+  yaml.readInRange("tracking.pixel_sigma", t.pixel_sigma, kSigma);
+  whole("tracking.local_keyframes", t.local_keyframes, kLocalKfs);
+  yaml.readInRange("tracking.recently_lost_s", t.recently_lost_s, kSeconds);
+  yaml.readInRange("tracking.kf_ratio", t.kf_ratio, kFraction);
+  whole("tracking.kf_min_inliers", t.kf_min_inliers, kCount);
+  yaml.readInRange("tracking.kf_max_interval_s", t.kf_max_interval_s, kSeconds);
+  yaml.readInRange("tracking.max_depth_baselines", t.max_depth_baselines, kBaselines);
+  MappingParams& m = p.mapping;
+  whole("mapping.ba_window", m.ba_window, kLocalKfs);
+  whole("mapping.ba_iterations", m.ba_iterations, kIterations);
+  yaml.readInRange("mapping.min_found_ratio", m.min_found_ratio, kFraction);
+  yaml.readInRange("mapping.redundant_ratio", m.redundant_ratio, kFraction);
+  whole("mapping.redundant_observers", m.redundant_observers, kObservers);
   yaml.finish();
   return p;
 }

@@ -52,9 +52,44 @@ struct StereoMatchParams {
   double mad_k = 3.0;
 };
 
+/// Frame-to-map tracking: the local map's points are projected with the predicted pose and
+/// matched within search_radius (level-0 px, times the pyramid scale at the predicted level;
+/// doubled up to twice when too few match), the pose is optimised, then the search is repeated
+/// within refine_radius around the optimised projections and the pose optimised again.
+struct TrackingParams {
+  double search_radius = 15.0;  // px
+  double refine_radius = 4.0;   // px
+  int max_hamming = 70;         // of 256 bits
+  double ratio = 0.9;           // best / second best; 1 disables
+  int min_inliers = 20;         // fewer after the optimisation: the frame is not tracked
+  double pixel_sigma = 1.0;     // px at level 0 (times the scale at higher levels)
+  int local_keyframes = 10;     // the reference keyframe's most covisible, for the local map
+  double recently_lost_s = 1.0;  // untracked this long: lost (the map starts again)
+  // A new keyframe when the inliers fall under kf_ratio x the reference keyframe's points, or
+  // under kf_min_inliers, or kf_max_interval_s after the last one.
+  double kf_ratio = 0.8;
+  int kf_min_inliers = 60;
+  double kf_max_interval_s = 1.0;
+  double max_depth_baselines = 40.0;  // stereo points farther than this many baselines are not made
+};
+
+/// Local mapping, run on each new keyframe: the window of its most covisible keyframes is
+/// bundle-adjusted with the other keyframes that see the window's points held fixed; points
+/// found in fewer than min_found_ratio of the frames they were visible in are culled, as are
+/// keyframes whose points are nearly all (redundant_ratio) seen by redundant_observers others.
+struct MappingParams {
+  int ba_window = 8;
+  int ba_iterations = 10;
+  double min_found_ratio = 0.25;
+  double redundant_ratio = 0.9;
+  int redundant_observers = 3;
+};
+
 struct SlamParams {
   FrontEndParams front_end;
   StereoMatchParams stereo;
+  TrackingParams tracking;
+  MappingParams mapping;
 };
 
 /// Throws std::invalid_argument naming the first parameter out of its range.

@@ -139,4 +139,11 @@ StereoCalibration loadEurocStereoCalibration(const std::string& cam0_yaml, const
   return c;
 }
 
+std::array<double, 16> loadEurocCameraToBody(const std::string& cam_yaml) {
+  StereoCalibration unused;
+  std::array<double, 16> t{};
+  readEurocCamera(cam_yaml, unused.width, unused.height, unused.k1, unused.d1, t);
+  return t;
+}
+
 }  // namespace dronebee::estimation::slam

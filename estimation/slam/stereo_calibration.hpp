@@ -30,4 +30,7 @@ StereoCalibration loadOpenCvStereoCalibration(const std::string& path);
 /// radial-tangential distortion); R, T = T_BS1^-1 T_BS0. Throws std::runtime_error as above.
 StereoCalibration loadEurocStereoCalibration(const std::string& cam0_yaml, const std::string& cam1_yaml);
 
+/// A EuRoC camera's T_BS (camera to body, row-major 4x4). Throws std::runtime_error as above.
+std::array<double, 16> loadEurocCameraToBody(const std::string& cam_yaml);
+
 }  // namespace dronebee::estimation::slam

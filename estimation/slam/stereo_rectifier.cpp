@@ -34,6 +34,7 @@ StereoRectifier::StereoRectifier(const StereoCalibration& c) : impl_(std::make_u
   g.cx = p1.at<double>(0, 2);
   g.cy = p1.at<double>(1, 2);
   // P2 = [fx 0 cx Tx fx; ...] with Tx = -baseline for a horizontal rig.
+  for (int i = 0; i < 9; ++i) g.rectified_from_raw[static_cast<std::size_t>(i)] = r1.at<double>(i / 3, i % 3);
   g.baseline = std::abs(p2.at<double>(0, 3) / p2.at<double>(0, 0));
   if (std::abs(p2.at<double>(1, 3)) > 1e-9 * std::abs(p2.at<double>(0, 3)))
     throw std::invalid_argument("stereo calibration: the rig is vertical; the matcher needs a horizontal one");

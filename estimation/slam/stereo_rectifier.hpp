@@ -3,6 +3,7 @@
 // along rows. The rectifying rotations and projections come from cv::stereoRectify (zero
 // disparity at infinity, alpha 0: only valid pixels), and the remap tables are built once, in the
 // constructor; rectify() only remaps into buffers owned here.
+#include <array>
 #include <memory>
 
 #include "estimation/slam/image_view.hpp"
@@ -16,6 +17,9 @@ struct RectifiedGeometry {
   int width = 0, height = 0;
   double fx = 0, fy = 0, cx = 0, cy = 0;
   double baseline = 0;  // m
+  /// Row-major rotation from raw cam0 to rectified cam0 coordinates (cv::stereoRectify's R1;
+  /// identity for a pair that came rectified), to carry a rectified pose back to the rig.
+  std::array<double, 9> rectified_from_raw{1, 0, 0, 0, 1, 0, 0, 0, 1};
 };
 
 class StereoRectifier {
