@@ -9,7 +9,7 @@ target_include_directories(dronebee PRIVATE ${PROJECT_SOURCE_DIR})
 # The source tree is where configs and trees are found last (runtime/data_files.hpp).
 target_compile_definitions(dronebee PRIVATE DRONEBEE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(dronebee PRIVATE CLI11::CLI11 dronebee_warnings)
-foreach(lib dronebee_bt dronebee_sim dronebee_control dronebee_estimation dronebee_perception
+foreach(lib dronebee_bt dronebee_slam dronebee_sim dronebee_control dronebee_estimation dronebee_perception
             dronebee_actions dronebee_conditions dronebee_ros dronebee_ros_sim_telemetry dronebee_runtime
             dronebee_runtime_sim dronebee_experiments)
   if(TARGET ${lib})

@@ -13,8 +13,8 @@
 namespace dronebee::estimation::slam {
 
 struct Frame {
-  std::int64_t stamp = 0;  // ns
-  FeatureSet features;     // left image
+  std::int64_t stamp = 0;      // ns
+  FeatureSet features;         // left image
   std::vector<float> right_x;  // per feature: level-0 x of the stereo match, < 0 for none
   std::vector<float> depth;    // per feature: m from the stereo match, 0 for none
   std::vector<int> points;     // per feature: map point id, -1 for none

@@ -103,13 +103,13 @@ std::vector<std::pair<int, int>> Map::covisible(int kf, int min_shared) const {
 std::vector<int> Map::pointsOf(int kf, int min_observations) const {
   std::vector<int> out;
   for (const int p : keyFrame(kf).frame.points)
-    if (p >= 0 && !point(p).bad && static_cast<int>(point(p).observations.size()) >= min_observations)
-      out.push_back(p);
+    if (p >= 0 && !point(p).bad && static_cast<int>(point(p).observations.size()) >= min_observations) out.push_back(p);
   return out;
 }
 
 int Map::goodKeyFrameCount() const {
-  return static_cast<int>(std::count_if(keyframes_.begin(), keyframes_.end(), [](const KeyFrame& k) { return !k.bad; }));
+  return static_cast<int>(
+      std::count_if(keyframes_.begin(), keyframes_.end(), [](const KeyFrame& k) { return !k.bad; }));
 }
 
 int Map::goodPointCount() const {

@@ -19,7 +19,7 @@ namespace dronebee::estimation::slam {
 struct KeyFrame {
   int id = -1;
   Eigen::Isometry3d T_cw = Eigen::Isometry3d::Identity();  // world -> camera
-  Frame frame;  // frame.points: the map point each feature observes
+  Frame frame;                                             // frame.points: the map point each feature observes
   bool bad = false;
   Eigen::Vector3d centre() const { return T_cw.inverse().translation(); }
 };

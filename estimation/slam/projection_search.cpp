@@ -35,9 +35,10 @@ void FeatureGrid::query(double x, double y, double radius, std::vector<int>& out
   std::sort(out.begin(), out.end());
 }
 
-ProjectionSearchStats searchByProjection(const Map& map, const std::vector<int>& point_ids, const Eigen::Isometry3d& T_cw,
-                                         const RectifiedGeometry& cam, const FeatureGrid& grid, Frame& frame,
-                                         const ProjectionSearchParams& params, std::vector<bool>* in_view) {
+ProjectionSearchStats searchByProjection(const Map& map, const std::vector<int>& point_ids,
+                                         const Eigen::Isometry3d& T_cw, const RectifiedGeometry& cam,
+                                         const FeatureGrid& grid, Frame& frame, const ProjectionSearchParams& params,
+                                         std::vector<bool>* in_view) {
   ProjectionSearchStats stats;
   if (in_view) in_view->assign(point_ids.size(), false);
   std::vector<int> best_dist(frame.size(), INT_MAX);  // the distance of the point holding each new match

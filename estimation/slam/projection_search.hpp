@@ -44,8 +44,9 @@ struct ProjectionSearchStats {
 /// Matches `point_ids` (skipping bad ones and those already in frame.points) into `frame`,
 /// writing frame.points for the features it matches (a feature already matched is not taken).
 /// `in_view`, when given, is set per point id index: true if it projected inside the image.
-ProjectionSearchStats searchByProjection(const Map& map, const std::vector<int>& point_ids, const Eigen::Isometry3d& T_cw,
-                                         const RectifiedGeometry& camera, const FeatureGrid& grid, Frame& frame,
-                                         const ProjectionSearchParams& params, std::vector<bool>* in_view = nullptr);
+ProjectionSearchStats searchByProjection(const Map& map, const std::vector<int>& point_ids,
+                                         const Eigen::Isometry3d& T_cw, const RectifiedGeometry& camera,
+                                         const FeatureGrid& grid, Frame& frame, const ProjectionSearchParams& params,
+                                         std::vector<bool>* in_view = nullptr);
 
 }  // namespace dronebee::estimation::slam

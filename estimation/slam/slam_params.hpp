@@ -57,13 +57,13 @@ struct StereoMatchParams {
 /// doubled up to twice when too few match), the pose is optimised, then the search is repeated
 /// within refine_radius around the optimised projections and the pose optimised again.
 struct TrackingParams {
-  double search_radius = 15.0;  // px
-  double refine_radius = 4.0;   // px
-  int max_hamming = 70;         // of 256 bits
-  double ratio = 0.9;           // best / second best; 1 disables
-  int min_inliers = 20;         // fewer after the optimisation: the frame is not tracked
-  double pixel_sigma = 1.0;     // px at level 0 (times the scale at higher levels)
-  int local_keyframes = 10;     // the reference keyframe's most covisible, for the local map
+  double search_radius = 15.0;   // px
+  double refine_radius = 4.0;    // px
+  int max_hamming = 70;          // of 256 bits
+  double ratio = 0.9;            // best / second best; 1 disables
+  int min_inliers = 20;          // fewer after the optimisation: the frame is not tracked
+  double pixel_sigma = 1.0;      // px at level 0 (times the scale at higher levels)
+  int local_keyframes = 10;      // the reference keyframe's most covisible, for the local map
   double recently_lost_s = 1.0;  // untracked this long: lost (the map starts again)
   // A new keyframe when the inliers fall under kf_ratio x the reference keyframe's points, or
   // under kf_min_inliers, or kf_max_interval_s after the last one.

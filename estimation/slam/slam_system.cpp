@@ -19,7 +19,7 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 struct FrameRecord {
   std::int64_t stamp = 0;
   TrackingState state = TrackingState::kNotInitialised;
-  int reference_kf = -1;                                     // -1: `absolute` holds the pose
+  int reference_kf = -1;                                      // -1: `absolute` holds the pose
   Eigen::Isometry3d T_c_ref = Eigen::Isometry3d::Identity();  // camera <- reference keyframe camera
   Eigen::Isometry3d absolute_T_wc = Eigen::Isometry3d::Identity();
 };
@@ -132,8 +132,8 @@ SlamSystem::SlamSystem(const SlamParams& params, const StereoCalibration& calibr
   if (T_body_cam0) {
     // x_rect = R1 x_raw: the rectified camera sits where the raw one does, turned by R1^T.
     Eigen::Isometry3d raw_rect = Eigen::Isometry3d::Identity();
-    raw_rect.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(g.rectified_from_raw.data())
-                            .transpose();
+    raw_rect.linear() =
+        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(g.rectified_from_raw.data()).transpose();
     body = *T_body_cam0 * raw_rect;
   }
   impl_ = std::make_unique<Impl>(params, g, body);

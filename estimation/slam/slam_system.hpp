@@ -37,8 +37,8 @@ struct SlamOutput {
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Identity();
   bool covariance_ok = false;
   int features = 0, stereo_matches = 0, inliers = 0;
-  bool keyframe = false;  // a keyframe was made of this frame
-  bool new_map = false;   // the map started (again) with this frame
+  bool keyframe = false;          // a keyframe was made of this frame
+  bool new_map = false;           // the map started (again) with this frame
   int keyframes = 0, points = 0;  // good ones in the map
 };
 

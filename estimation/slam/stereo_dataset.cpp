@@ -31,9 +31,8 @@ std::vector<std::vector<std::string>> csvRows(const std::string& path) {
     std::vector<std::string> cells;
     std::stringstream s(line);
     std::string cell;
-    while (std::getline(s, cell, ',')) cells.push_back(cell.substr(cell.find_first_not_of(' ') == std::string::npos
-                                                                        ? 0
-                                                                        : cell.find_first_not_of(' ')));
+    while (std::getline(s, cell, ','))
+      cells.push_back(cell.substr(cell.find_first_not_of(' ') == std::string::npos ? 0 : cell.find_first_not_of(' ')));
     rows.push_back(cells);
   }
   return rows;
@@ -174,7 +173,9 @@ services::Image readGreyImage(const std::string& path) {
   im.height = m.rows;
   im.channels = 1;
   im.data.resize(static_cast<std::size_t>(m.cols) * static_cast<std::size_t>(m.rows));
-  for (int y = 0; y < m.rows; ++y) std::copy(m.ptr<std::uint8_t>(y), m.ptr<std::uint8_t>(y) + m.cols, im.data.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(m.cols));
+  for (int y = 0; y < m.rows; ++y)
+    std::copy(m.ptr<std::uint8_t>(y), m.ptr<std::uint8_t>(y) + m.cols,
+              im.data.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(m.cols));
   return im;
 }
 

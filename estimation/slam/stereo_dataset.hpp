@@ -21,10 +21,10 @@
 namespace dronebee::estimation::slam {
 
 struct StereoDataset {
-  std::string format;  // "euroc" or "kitti"
-  std::vector<std::int64_t> stamps;  // ns, per frame
-  std::vector<std::string> left, right;  // image paths, per frame
-  std::optional<StereoCalibration> raw;  // a raw rig (EuRoC) ...
+  std::string format;                          // "euroc" or "kitti"
+  std::vector<std::int64_t> stamps;            // ns, per frame
+  std::vector<std::string> left, right;        // image paths, per frame
+  std::optional<StereoCalibration> raw;        // a raw rig (EuRoC) ...
   std::optional<RectifiedGeometry> rectified;  // ... or one that comes rectified (KITTI)
   std::optional<Eigen::Isometry3d> T_body_cam0;
   std::vector<services::ImuSample> imu;

@@ -29,8 +29,7 @@ template <typename T>
 void stereoResiduals(const RectifiedGeometry& cam, const PixelObservation& obs, const Eigen::Matrix3d& r0,
                      const Eigen::Vector3d& t0, const T* delta, const T* p_w, T* residuals) {
   T base[3];
-  for (int i = 0; i < 3; ++i)
-    base[i] = T(r0(i, 0)) * p_w[0] + T(r0(i, 1)) * p_w[1] + T(r0(i, 2)) * p_w[2] + T(t0(i));
+  for (int i = 0; i < 3; ++i) base[i] = T(r0(i, 0)) * p_w[0] + T(r0(i, 1)) * p_w[1] + T(r0(i, 2)) * p_w[2] + T(t0(i));
   T p[3];
   ceres::AngleAxisRotatePoint(delta, base, p);
   for (int i = 0; i < 3; ++i) p[i] += delta[3 + i];

@@ -30,8 +30,8 @@ TrajectoryScore scoreTrajectory(const Trajectory& estimate, const Trajectory& gt
   std::vector<const StampedPose*> est, ref;
   for (const StampedPose& e : estimate.poses) {
     if (truth.empty()) break;
-    const auto it = std::lower_bound(truth.begin(), truth.end(), e.t,
-                                     [](const StampedPose& p, double t) { return p.t < t; });
+    const auto it =
+        std::lower_bound(truth.begin(), truth.end(), e.t, [](const StampedPose& p, double t) { return p.t < t; });
     const StampedPose* best = nullptr;
     if (it != truth.end()) best = &*it;
     if (it != truth.begin() && (best == nullptr || std::abs(std::prev(it)->t - e.t) <= std::abs(best->t - e.t)))

@@ -16,15 +16,15 @@
 namespace dronebee::estimation::slam {
 
 struct TrajectoryScore {
-  int estimates = 0;  // poses in the estimate
-  int matched = 0;    // associated with ground truth
-  int lost = 0;       // frames the estimate marks lost
+  int estimates = 0;                                 // poses in the estimate
+  int matched = 0;                                   // associated with ground truth
+  int lost = 0;                                      // frames the estimate marks lost
   double ate_rmse = 0, ate_median = 0, ate_max = 0;  // m
   double path_length = 0;                            // m, of the matched ground truth
   double segment_m = 0;                              // the RPE segment used
   int rpe_segments = 0;
-  double rpe_trans_percent = 0;  // translation error per metre travelled, %
-  double rpe_rot_deg_per_m = 0;  // rotation error per metre travelled, deg/m
+  double rpe_trans_percent = 0;                                 // translation error per metre travelled, %
+  double rpe_rot_deg_per_m = 0;                                 // rotation error per metre travelled, deg/m
   Eigen::Isometry3d alignment = Eigen::Isometry3d::Identity();  // estimate -> ground truth
 };
 

@@ -120,8 +120,8 @@ Trajectory readTrajectory(const std::string& path, const std::string& format) {
 void writeTumLine(std::ostream& out, double t, const Eigen::Isometry3d& pose) {
   const Eigen::Quaterniond q(pose.linear());
   const Eigen::Vector3d p = pose.translation();
-  out << std::fixed << std::setprecision(9) << t << std::setprecision(6) << ' ' << p.x() << ' ' << p.y() << ' '
-      << p.z() << ' ' << q.x() << ' ' << q.y() << ' ' << q.z() << ' ' << q.w() << '\n';
+  out << std::fixed << std::setprecision(9) << t << std::setprecision(6) << ' ' << p.x() << ' ' << p.y() << ' ' << p.z()
+      << ' ' << q.x() << ' ' << q.y() << ' ' << q.z() << ' ' << q.w() << '\n';
 }
 
 }  // namespace dronebee::estimation::slam

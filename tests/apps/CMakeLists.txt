@@ -187,5 +187,21 @@ cli_elsewhere(cli_tree_validate_outside EXIT 0 ARGS tree validate trees/harvest.
 add_test(NAME cli_experiment_shards_resume_merge
          COMMAND ${CMAKE_COMMAND} -DCMD=${DB} -DSRC=${SRC} -P ${CMAKE_CURRENT_SOURCE_DIR}/shards.cmake)
 
+# `dronebee slam`: eval scores a known offset as no error, counts the lost frames, and refuses
+# bad input with exit 2; run refuses a folder that is not a dataset.
+cli_expect(cli_slam_help EXIT 0 ARGS slam --help MATCH "Usage: dronebee slam.*eval.*run")
+cli_expect(cli_slam_eval_offset EXIT 0
+  ARGS slam eval --est ${CMAKE_CURRENT_SOURCE_DIR}/data/slam_traj_b.txt --gt ${CMAKE_CURRENT_SOURCE_DIR}/data/slam_traj_a.txt
+  MATCH "ate_rmse_m=0.0000 .*matched=5 of 5 lost=1")
+cli_expect(cli_slam_eval_bad_format EXIT 2
+  ARGS slam eval --est ${CMAKE_CURRENT_SOURCE_DIR}/data/slam_traj_b.txt --gt ${CMAKE_CURRENT_SOURCE_DIR}/data/slam_traj_a.txt --gt-format bag
+  MATCH "--gt-format")
+cli_expect(cli_slam_eval_not_a_trajectory EXIT 2
+  ARGS slam eval --est ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_port.xml --gt ${CMAKE_CURRENT_SOURCE_DIR}/data/slam_traj_a.txt
+  MATCH "bad_port.xml:1: ")
+cli_expect(cli_slam_run_not_a_dataset EXIT 2 ARGS slam run --dataset ${CMAKE_CURRENT_SOURCE_DIR}/data
+  MATCH "--dataset: .*no mav0/cam0")
+
 get_property(cli_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${cli_tests} PROPERTIES LABELS cli)
+

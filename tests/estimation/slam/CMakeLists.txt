@@ -11,11 +11,20 @@ dronebee_gtest(test_slam
     test_stereo_matcher.cpp
     test_stereo_rectifier.cpp
     test_slam_params.cpp
+    test_pose_optimizer.cpp
+    test_bundle_adjustment.cpp
+    test_trajectory_eval.cpp
   LIBS dronebee_slam dronebee_sim ${OpenCV_LIBS}
   LABELS unit)
 
 # Its own binary: it replaces the global operator new to count allocations.
 dronebee_gtest(test_slam_allocations
   SOURCES test_slam_allocations.cpp
+  LIBS dronebee_slam dronebee_sim ${OpenCV_LIBS}
+  LABELS unit)
+
+# The whole SLAM on simulated flights and the real clips: its own binary (it flies the simulator).
+dronebee_gtest(test_slam_system
+  SOURCES test_slam_system.cpp
   LIBS dronebee_slam dronebee_sim ${OpenCV_LIBS}
   LABELS unit)
