@@ -93,6 +93,23 @@ TEST(PoseOptimizer, GrossOutliersAreFlaggedAndTheRobustLossHolds) {
   EXPECT_LT(wrongly, static_cast<int>(s.obs.size() / 20));
 }
 
+TEST(PoseOptimizer, OneRoundWithTheOutliersInStillLandsNearTheTruth) {
+  // No outlier rounds: only the Huber loss keeps a quarter of gross outliers from pulling it.
+  Scene s = makeScene(200, 0.5, 3);
+  std::mt19937 rng(34);
+  std::uniform_real_distribution<double> jump(20.0, 60.0);
+  for (std::size_t i = 0; i < s.obs.size(); i += 4) {
+    s.obs[i].u += jump(rng);
+    s.obs[i].v -= jump(rng);
+  }
+  PoseOptimizerParams one_round;
+  one_round.rounds = 1;
+  one_round.iterations = 50;
+  const PoseOptimizerResult r = optimizePose(s.cam, s.obs, perturbation(0.03, 0.05) * s.truth, one_round);
+  EXPECT_LT((r.T_cw.inverse().translation() - s.truth.inverse().translation()).norm(), 0.02);
+  EXPECT_LT(rotationError(r.T_cw, s.truth), 0.5 * M_PI / 180);
+}
+
 TEST(PoseOptimizer, BadInputIsRefused) {
   Scene s = makeScene(20, 0.0, 4);
   s.obs[0].sigma = 0;
