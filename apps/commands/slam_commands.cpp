@@ -71,13 +71,17 @@ int runSlam(const RunOptions& o) {
     d.groundtruth = o.gt;
     d.groundtruth_format = o.gt_format.empty() ? "tum" : o.gt_format;
   }
-  const slam::SlamParams params =
-      slam::loadSlamParams(o.params.empty() ? runtime::findDataFile("configs/estimation/slam.yaml") : o.params);
+  // The drone's rig by default; KITTI's car rig has its own values.
+  const std::string params_file = !o.params.empty()
+                                      ? o.params
+                                      : runtime::findDataFile(o.format == "kitti" ? "configs/estimation/slam_kitti.yaml"
+                                                                                  : "configs/estimation/slam.yaml");
+  const slam::SlamParams params = slam::loadSlamParams(params_file);
   std::unique_ptr<slam::SlamSystem> system =
       d.raw ? std::make_unique<slam::SlamSystem>(params, *d.raw, d.T_body_cam0)
             : std::make_unique<slam::SlamSystem>(params, *d.rectified, std::nullopt);
   const bool body = d.T_body_cam0.has_value() && d.raw.has_value();
-  std::cerr << "slam: " << d.stamps.size() << " frames (" << d.format << "), poses of the "
+  std::cerr << "slam: " << d.stamps.size() << " frames (" << d.format << "), " << params_file << ", poses of the "
             << (body ? "body (camera-to-body from the calibration)" : "left camera") << "\n";
   std::size_t imu_next = 0;
   int tracked = 0, lost = 0, processed = 0;
@@ -132,7 +136,9 @@ CommandRun defineRun(CLI::App& app) {
   app.add_option("--format", o->format, "euroc or kitti")->check(checks::oneOf({"euroc", "kitti"}));
   app.add_option("--calib", o->calib, "stereo calibration (OpenCV YAML, raw rig) instead of the dataset's")
       ->check(CLI::ExistingFile);
-  app.add_option("--params", o->params, "SLAM parameters (default configs/estimation/slam.yaml)")
+  app.add_option("--params", o->params,
+                 "SLAM parameters (default configs/estimation/slam.yaml, the drone's rig; slam_kitti.yaml for kitti; "
+                 "slam_euroc.yaml for the real EuRoC rig)")
       ->check(CLI::ExistingFile);
   app.add_option("--out", o->out, "write the trajectory (TUM: t x y z qx qy qz qw)")->check(checks::outputFile());
   app.add_option("--every", o->every, "use every Nth frame")->check(checks::count());

@@ -31,9 +31,9 @@ tracking:            # frame-to-local-map tracking (estimation/slam/tracking.hpp
   kf_ratio: 0.8        # new keyframe: inliers < kf_ratio x the reference keyframe's points,
   kf_min_inliers: 60   #   or < kf_min_inliers,
   kf_max_interval_s: 1.0  # or this long after the last one
-  max_depth_baselines: 40.0  # stereo points farther than this many baselines are not made
+  max_depth_baselines: 80.0  # stereo points farther than this many baselines (8 m here) are not made
 mapping:             # local mapping on each new keyframe (estimation/slam/local_mapping.hpp)
-  ba_window: 8         # covisible keyframes optimised (the others that see their points: fixed)
+  ba_window: 12        # covisible keyframes optimised (the others that see their points: fixed)
   ba_iterations: 10
   min_found_ratio: 0.25  # points found in fewer of the frames they were visible in: culled
   redundant_ratio: 0.9   # keyframes whose points are this much seen by

@@ -70,7 +70,9 @@ struct TrackingParams {
   double kf_ratio = 0.8;
   int kf_min_inliers = 60;
   double kf_max_interval_s = 1.0;
-  double max_depth_baselines = 40.0;  // stereo points farther than this many baselines are not made
+  // Stereo points farther than this many baselines are not made: 80 (8 m) for the drone's rig
+  // in a room; a car's (KITTI, 0.54 m) sees far more poor-depth points at 80 and keeps 40.
+  double max_depth_baselines = 80.0;
 };
 
 /// Local mapping, run on each new keyframe: the window of its most covisible keyframes is
@@ -78,7 +80,7 @@ struct TrackingParams {
 /// found in fewer than min_found_ratio of the frames they were visible in are culled, as are
 /// keyframes whose points are nearly all (redundant_ratio) seen by redundant_observers others.
 struct MappingParams {
-  int ba_window = 8;
+  int ba_window = 12;
   int ba_iterations = 10;
   double min_found_ratio = 0.25;
   double redundant_ratio = 0.9;

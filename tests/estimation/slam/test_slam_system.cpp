@@ -155,9 +155,9 @@ std::string sharedData(const std::string& name) {
   return std::string(DRONEBEE_SHARED_DATA_DIR) + "/" + name;
 }
 
-SlamRun runDataset(const StereoDataset& d) {
-  std::unique_ptr<SlamSystem> slam = d.raw ? std::make_unique<SlamSystem>(SlamParams{}, *d.raw, d.T_body_cam0)
-                                           : std::make_unique<SlamSystem>(SlamParams{}, *d.rectified);
+SlamRun runDataset(const StereoDataset& d, const SlamParams& params) {
+  std::unique_ptr<SlamSystem> slam = d.raw ? std::make_unique<SlamSystem>(params, *d.raw, d.T_body_cam0)
+                                           : std::make_unique<SlamSystem>(params, *d.rectified);
   SlamRun run;
   for (std::size_t k = 0; k < d.stamps.size(); ++k) {
     const services::Image l = readGreyImage(d.left[k]), r = readGreyImage(d.right[k]);
@@ -173,7 +173,7 @@ TEST(SlamSystem, KittiClipAteIsUnderOnePercentOfThePath) {
   const std::string dir = sharedData("kitti_stereo_clip");
   if (!fs::is_directory(dir)) GTEST_SKIP() << dir << " is absent (real KITTI clip, not part of the project)";
   const StereoDataset d = openKittiDataset(dir);
-  const SlamRun run = runDataset(d);
+  const SlamRun run = runDataset(d, loadSlamParams(testing::repoPath("configs/estimation/slam_kitti.yaml")));
   const TrajectoryScore s = scoreTrajectory(run.estimate, readKittiPoses(d.groundtruth), 0.02);
   EXPECT_EQ(s.matched, static_cast<int>(d.stamps.size()));
   EXPECT_LT(s.ate_rmse, 0.01 * s.path_length) << s.ate_rmse << " m over " << s.path_length << " m";
@@ -183,7 +183,7 @@ TEST(SlamSystem, EurocMicroClipIsStaticAndTracked) {
   const std::string dir = sharedData("euroc_v101_micro");
   if (!fs::is_directory(dir)) GTEST_SKIP() << dir << " is absent (real EuRoC clip, not part of the project)";
   const StereoDataset d = openEurocDataset(dir);
-  const SlamRun run = runDataset(d);
+  const SlamRun run = runDataset(d, loadSlamParams(testing::repoPath("configs/estimation/slam_euroc.yaml")));
   ASSERT_EQ(run.estimate.poses.size(), d.stamps.size());
   // Before take-off the body moves under 2.5 mm: the estimate must stay within a centimetre.
   const Eigen::Vector3d first = run.estimate.poses.front().pose.translation();
