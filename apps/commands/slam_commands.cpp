@@ -137,8 +137,7 @@ CommandRun defineRun(CLI::App& app) {
   app.add_option("--calib", o->calib, "stereo calibration (OpenCV YAML, raw rig) instead of the dataset's")
       ->check(CLI::ExistingFile);
   app.add_option("--params", o->params,
-                 "SLAM parameters (default configs/estimation/slam.yaml, the drone's rig; slam_kitti.yaml for kitti; "
-                 "slam_euroc.yaml for the real EuRoC rig)")
+                 "SLAM parameters (default configs/estimation/slam.yaml, the drone's rig; slam_kitti.yaml for kitti)")
       ->check(CLI::ExistingFile);
   app.add_option("--out", o->out, "write the trajectory (TUM: t x y z qx qy qz qw)")->check(checks::outputFile());
   app.add_option("--every", o->every, "use every Nth frame")->check(checks::count());

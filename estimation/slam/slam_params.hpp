@@ -71,7 +71,8 @@ struct TrackingParams {
   int kf_min_inliers = 60;
   double kf_max_interval_s = 1.0;
   // Stereo points farther than this many baselines are not made: 80 (8 m) for the drone's rig
-  // in a room; a car's (KITTI, 0.54 m) sees far more poor-depth points at 80 and keeps 40.
+  // in a room (and the EuRoC rig); a car's (KITTI, 0.54 m) gets too many poor-depth points at
+  // 80 and keeps 40 (configs/estimation/slam_kitti.yaml).
   double max_depth_baselines = 80.0;
 };
 

@@ -183,7 +183,7 @@ TEST(SlamSystem, EurocMicroClipIsStaticAndTracked) {
   const std::string dir = sharedData("euroc_v101_micro");
   if (!fs::is_directory(dir)) GTEST_SKIP() << dir << " is absent (real EuRoC clip, not part of the project)";
   const StereoDataset d = openEurocDataset(dir);
-  const SlamRun run = runDataset(d, loadSlamParams(testing::repoPath("configs/estimation/slam_euroc.yaml")));
+  const SlamRun run = runDataset(d, SlamParams{});
   ASSERT_EQ(run.estimate.poses.size(), d.stamps.size());
   // Before take-off the body moves under 2.5 mm: the estimate must stay within a centimetre.
   const Eigen::Vector3d first = run.estimate.poses.front().pose.translation();
