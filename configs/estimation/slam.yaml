@@ -38,3 +38,5 @@ mapping:             # local mapping on each new keyframe (estimation/slam/local
   min_found_ratio: 0.25  # points found in fewer of the frames they were visible in: culled
   redundant_ratio: 0.9   # keyframes whose points are this much seen by
   redundant_observers: 3 #   this many other keyframes: culled
+  triangulation_neighbours: 0  # points also triangulated with this many covisible keyframes (0: stereo
+                               # only; 5 made the ATE worse, docs/slam)

@@ -25,6 +25,7 @@ dronebee_library(dronebee_slam
     pose_optimizer.cpp
     tracking.cpp
     bundle_adjustment.cpp
+    triangulation.cpp
     local_mapping.cpp
     slam_system.cpp
     stereo_dataset.cpp

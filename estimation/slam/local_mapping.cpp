@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "estimation/slam/projection_search.hpp"
+#include "estimation/slam/triangulation.hpp"
 
 namespace dronebee::estimation::slam {
 namespace {
@@ -38,6 +39,11 @@ int LocalMapping::insertKeyFrame(Map& map, const Frame& frame, const Eigen::Isom
     window.push_back(other);
   }
   fuse(map, kf, std::vector<int>(window.begin() + 1, window.end()));
+  const TriangulationParams tri{params_.tracking.max_hamming < 50 ? params_.tracking.max_hamming : 50, 0.8,
+                                params_.tracking.pixel_sigma, params_.front_end.pyramid.scale, 1.0};
+  for (std::size_t n = 1; n < window.size() && static_cast<int>(n) <= params_.mapping.triangulation_neighbours; ++n) {
+    for (const int p : triangulateBetween(map, kf, window[n], camera_, tri)) recent_points_.push_back(p);
+  }
   const int first = firstKeyFrame(map);
   BundleAdjustmentParams ba{params_.mapping.ba_iterations, params_.tracking.pixel_sigma,
                             params_.front_end.pyramid.scale};

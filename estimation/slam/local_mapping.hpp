@@ -6,6 +6,8 @@
 //     max_depth_baselines baselines, become new points;
 //  2. fusion: the points of its most covisible keyframes are searched in it by projection (a
 //     tight window), so that points seen again get the observations that tie the keyframes;
+//     then its features still without a point are triangulated with those of its
+//     triangulation_neighbours most covisible keyframes (triangulation.hpp);
 //  3. local bundle adjustment of it and its ba_window - 1 most covisible keyframes, the map's
 //     first keyframe and those outside the window that see the window's points held fixed;
 //  4. culling of the points made in the last three keyframes that are found in fewer than

@@ -31,6 +31,7 @@ constexpr config::Bound kCount = config::Bound::wholeIn(0, 100000);
 constexpr config::Bound kBaselines = config::Bound::aboveUpTo(1.0, 1000.0);
 constexpr config::Bound kIterations = config::Bound::wholeIn(1, 100);
 constexpr config::Bound kObservers = config::Bound::wholeIn(1, 20);
+constexpr config::Bound kNeighbours = config::Bound::wholeIn(0, 20);
 
 void check(const char* key, double value, const config::Bound& bound) {
   const std::string why = bound.check(value);
@@ -79,6 +80,7 @@ void validate(const SlamParams& p) {
   check("mapping.min_found_ratio", m.min_found_ratio, kFraction);
   check("mapping.redundant_ratio", m.redundant_ratio, kFraction);
   check("mapping.redundant_observers", m.redundant_observers, kObservers);
+  check("mapping.triangulation_neighbours", m.triangulation_neighbours, kNeighbours);
 }
 
 SlamParams loadSlamParams(const std::string& path) {
@@ -128,6 +130,7 @@ SlamParams loadSlamParams(const std::string& path) {
   yaml.readInRange("mapping.min_found_ratio", m.min_found_ratio, kFraction);
   yaml.readInRange("mapping.redundant_ratio", m.redundant_ratio, kFraction);
   whole("mapping.redundant_observers", m.redundant_observers, kObservers);
+  whole("mapping.triangulation_neighbours", m.triangulation_neighbours, kNeighbours);
   yaml.finish();
   return p;
 }

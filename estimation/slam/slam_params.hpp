@@ -86,6 +86,10 @@ struct MappingParams {
   double min_found_ratio = 0.25;
   double redundant_ratio = 0.9;
   int redundant_observers = 3;
+  // Points also triangulated between the new keyframe and this many of its most covisible, for
+  // features without stereo depth (triangulation.hpp). Off: at 5 it made the ATE worse (KITTI clip
+  // 9.6 -> 12.6 cm, simulator survey 7.0 -> 10.4 mm), likely from low-parallax points.
+  int triangulation_neighbours = 0;
 };
 
 struct SlamParams {

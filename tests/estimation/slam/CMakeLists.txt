@@ -14,6 +14,7 @@ dronebee_gtest(test_slam
     test_pose_optimizer.cpp
     test_bundle_adjustment.cpp
     test_trajectory_eval.cpp
+    test_triangulation.cpp
   LIBS dronebee_slam dronebee_sim ${OpenCV_LIBS}
   LABELS unit)
 
