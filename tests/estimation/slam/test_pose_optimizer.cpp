@@ -3,6 +3,7 @@
 // gross outliers, which it flags.
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <random>
 
 #include "estimation/slam/pose_optimizer.hpp"
@@ -69,6 +70,39 @@ TEST(PoseOptimizer, NoisyObservationsLandNearTheTruthWithinTheCovariance) {
   // Not absurdly loose either: the position sigma is millimetres at a few metres.
   EXPECT_LT(std::sqrt(r.covariance(0, 0)), 0.01);
   EXPECT_GT(std::sqrt(r.covariance(0, 0)), 1e-5);
+}
+
+/// The mean NEES e^T P^-1 e of the optimised pose over `draws` noise draws (1 px).
+double meanNees(const PoseOptimizerParams& params, int draws) {
+  double nees = 0;
+  for (int k = 0; k < draws; ++k) {
+    const Scene s = makeScene(120, 1.0, 100 + static_cast<std::uint32_t>(k));
+    const PoseOptimizerResult r = optimizePose(s.cam, s.obs, perturbation(0.02, 0.03) * s.truth, params);
+    EXPECT_TRUE(r.covariance_ok);
+    const Eigen::Isometry3d T_wc = r.T_cw.inverse(), T_wc_true = s.truth.inverse();
+    const Eigen::AngleAxisd rot(T_wc.linear() * T_wc_true.linear().transpose());
+    Eigen::Matrix<double, 6, 1> e;
+    e << T_wc.translation() - T_wc_true.translation(), rot.angle() * rot.axis();
+    nees += e.dot(r.covariance.ldlt().solve(e));
+  }
+  return nees / draws;
+}
+
+TEST(PoseOptimizer, TheCovarianceIsConsistentOverManyNoiseDraws) {
+  // A consistent covariance gives a mean NEES of 6 (6 dof; over 60 draws 6 +- 0.45). A wrong
+  // frame or block order in the covariance would be off by orders of magnitude. The outlier
+  // rounds drop the 5 % largest good residuals, which leaves the covariance a little optimistic
+  // (about 7.6 here); a single round (no trimming) sits nearer 6.
+  const double trimmed = meanNees(PoseOptimizerParams{}, 60);
+  PoseOptimizerParams one_round;
+  one_round.rounds = 1;
+  one_round.iterations = 50;
+  const double untrimmed = meanNees(one_round, 60);
+  std::cout << "mean NEES: " << trimmed << " (4 rounds), " << untrimmed << " (1 round)\n";
+  EXPECT_GT(trimmed, 4.0);
+  EXPECT_LT(trimmed, 9.0);
+  EXPECT_GT(untrimmed, 4.5);
+  EXPECT_LT(untrimmed, 7.5);
 }
 
 TEST(PoseOptimizer, GrossOutliersAreFlaggedAndTheRobustLossHolds) {
