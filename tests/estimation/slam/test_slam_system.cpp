@@ -122,6 +122,32 @@ TEST(SlamSystem, TheSameFramesGiveTheSamePosesBitForBit) {
     EXPECT_TRUE(a.estimate.poses[k].pose.isApprox(b.estimate.poses[k].pose, 0.0)) << k;
 }
 
+TEST(SlamSystem, BlankFramesAreRecentlyLostThenLostAndANewMapTracksAgain) {
+  const Flight& f = approach();
+  ASSERT_GE(f.frames.size(), 120u);
+  SlamSystem slam(SlamParams{}, f.calibration, f.T_body_cam0);
+  const testing::GreyImage blank(f.frames[0].left.width, f.frames[0].left.height, 128);
+  std::vector<SlamOutput> out;
+  for (std::size_t k = 0; k < 120; ++k) {
+    const services::StereoFrame& fr = f.frames[k];
+    const bool covered = k >= 30 && k < 70;  // 1.33 s of a covered lens
+    out.push_back(covered ? slam.processFrame(fr.left.stamp, blank.view(), blank.view())
+                          : slam.processFrame(fr.left.stamp, viewOf(fr.left), viewOf(fr.right)));
+  }
+  for (std::size_t k = 1; k < 30; ++k) EXPECT_EQ(out[k].state, TrackingState::kOk) << k;
+  EXPECT_EQ(out[30].state, TrackingState::kRecentlyLost);
+  // Lost once recently_lost_s (1 s) has passed without a tracked frame: a new map starts there.
+  std::size_t first_lost = 0;
+  for (std::size_t k = 30; k < 70 && first_lost == 0; ++k)
+    if (out[k].state == TrackingState::kLost) first_lost = k;
+  ASSERT_GT(first_lost, 0u);
+  EXPECT_TRUE(out[first_lost].new_map);
+  EXPECT_NEAR(1e-9 * static_cast<double>(out[first_lost].stamp - out[29].stamp), 1.0, 0.05);
+  // The lens uncovered, tracking comes back (on a map started again among the real frames).
+  for (std::size_t k = 110; k < 120; ++k) EXPECT_EQ(out[k].state, TrackingState::kOk) << k;
+  EXPECT_EQ(slam.trajectory().size(), 120u);
+}
+
 TEST(SlamSystem, BadInputIsRefusedClearly) {
   const Flight& f = approach();
   SlamSystem slam(SlamParams{}, f.calibration, f.T_body_cam0);
