@@ -24,7 +24,7 @@
 #include "experiments/perception/coco_json.hpp"
 #include "experiments/perception/image_files.hpp"
 #include "perception/detector_factory.hpp"
-#include "runtime/data_files.hpp"
+#include "runtime/detector_model.hpp"
 
 namespace dronebee::apps {
 namespace {
@@ -33,9 +33,6 @@ namespace fs = std::filesystem;
 using experiments::CocoBox;
 using experiments::CocoResult;
 
-/// The learned detector's committed weights, found as data files are when `--model ffd` names
-/// no file.
-constexpr const char* kCommittedFfdModel = "perception/models/ffd_apple.pt";
 /// The confidence floor with --coco: low, since AP rewards every box ranked above the misses and
 /// COCO keeps only the best 100 of an image anyway.
 constexpr double kApThreshold = 0.05;
@@ -84,7 +81,11 @@ perception::DetectorChoice chooseDetector(const DetectOptions& o) {
                    joined(perception::detectorNames()) + " (--model color runs the colour detector)");
   }
   if (choice.name == "ffd" && choice.model.empty()) {
-    if (auto found = runtime::tryFindDataFile(kCommittedFfdModel)) choice.model = *found;
+    try {
+      choice = runtime::resolveDetectorModel(choice);  // the committed model, found as data files are
+    } catch (const std::runtime_error& e) {
+      throw CliError(std::string("--model ffd: ") + e.what());
+    }
   }
   if (*o.size_given) {
     if (choice.name != "ffd") throw CliError("--size: the " + choice.name + " detector takes no input size (ffd does)");
