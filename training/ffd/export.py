@@ -23,7 +23,7 @@ from model import BACKBONE_STRIDE, FFD  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 INPUT_SIZE = 320
-THRESHOLD = 0.3
+THRESHOLD = 0.5  # on simulator frames: precision 0.94 at 0.5 against 0.57 at 0.3, and no false map instance
 
 
 def detections(scores, boxes, scale, width, height, threshold):
