@@ -122,6 +122,11 @@ cli_expect(cli_detect_unknown_model EXIT 2 ARGS detect --images ${NOIMAGES} --ou
   MATCH "--model 'colour': neither a detector of this build \\(color.*\\) nor a TorchScript model file \\(.pt\\)")
 cli_expect(cli_detect_model_file_missing EXIT 2 ARGS detect --images ${NOIMAGES} --out ${DETECT_OUT}
   --model /nonexistent-dronebee-dir/m.pt MATCH "--model /nonexistent-dronebee-dir/m.pt: no such file")
+# The committed FFD model on the committed simulator frame, through the command as a user runs it:
+# apples found, and the fixture's JSON beside the frame left out as not an image.
+cli_expect(cli_detect_committed_ffd_model EXIT 0
+  ARGS detect --images ${SRC}/tests/data/ffd --model ffd --out ${CMAKE_CURRENT_BINARY_DIR}/ffd_committed_pred.json
+  MATCH "1 other file.*left out.*[1-9][0-9]* apples in 1 images")
 cli_expect(cli_detect_size_needs_ffd EXIT 2 ARGS detect --images ${NOIMAGES} --out ${DETECT_OUT} --model color --size 320
   MATCH "--size: the color detector takes no input size")
 cli_expect(cli_detect_coco_missing EXIT 2 ARGS detect --images ${NOIMAGES} --out ${DETECT_OUT} --coco /nonexistent-dronebee-dir/gt.json

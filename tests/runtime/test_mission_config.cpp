@@ -15,6 +15,7 @@
 #include "control/flight_controller_config.hpp"
 #include "description/description_files.hpp"
 #include "estimation/ekf_config.hpp"
+#include "estimation/slam/slam_params.hpp"
 #include "runtime/data_files.hpp"
 #include "runtime/mission_config.hpp"
 #include "sim/config_loader.hpp"
@@ -88,8 +89,14 @@ TEST_F(ConfigFiles, EveryShippedConfigLoads) {
     EXPECT_EQ(errorOf([&] { sim::loadWorldParams(e.path().string()); }), "") << e.path();
   for (const auto& e : fs::directory_iterator(kSrc + "/configs/control"))
     EXPECT_EQ(errorOf([&] { control::loadFlightControllerConfig(e.path().string()); }), "") << e.path();
-  for (const auto& e : fs::directory_iterator(kSrc + "/configs/estimation"))
-    EXPECT_EQ(errorOf([&] { estimation::loadEkfConfig(e.path().string()); }), "") << e.path();
+  // configs/estimation holds the EKF's files and the stereo SLAM's (slam*.yaml), each read by its own loader.
+  for (const auto& e : fs::directory_iterator(kSrc + "/configs/estimation")) {
+    if (e.path().filename().string().rfind("slam", 0) == 0) {
+      EXPECT_EQ(errorOf([&] { estimation::slam::loadSlamParams(e.path().string()); }), "") << e.path();
+    } else {
+      EXPECT_EQ(errorOf([&] { estimation::loadEkfConfig(e.path().string()); }), "") << e.path();
+    }
+  }
 }
 
 TEST_F(ConfigFiles, ShippedMissionValues) {
@@ -223,7 +230,8 @@ TEST_F(ConfigFiles, DetectorAndItsModel) {
   // Without one, the committed model; until it is committed, that it is missing is the error.
   const std::string ffd = variant(m, "detector: color", "detector: ffd");
   if (fs::exists(kSrc + "/perception/models/ffd_apple.pt")) {
-    EXPECT_EQ(fs::path(loadMissionConfig(ffd).detector_model), fs::path(kSrc + "/perception/models/ffd_apple.pt"));
+    // found relative to the working directory or to the source tree: the same file either way
+    EXPECT_TRUE(fs::equivalent(loadMissionConfig(ffd).detector_model, kSrc + "/perception/models/ffd_apple.pt"));
   } else {
     EXPECT_ERROR(
         loadMissionConfig(ffd),
