@@ -157,7 +157,7 @@ struct FfdDetector::Impl {
   }
 };
 
-FfdDetector::FfdDetector(FfdOptions o) : impl_(std::make_unique<Impl>()) {
+FfdDetector::FfdDetector(const FfdOptions& o) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   if (o.threads < 1 || o.threads > 256)
     throw std::invalid_argument("FfdDetector: threads must be in [1, 256], got " + std::to_string(o.threads));

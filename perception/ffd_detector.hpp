@@ -42,7 +42,7 @@ class FfdDetector : public services::FruitDetector {
   /// but does not return (scores [1, N], boxes [1, N, 4]) fails here and the first frame does not
   /// pay for the optimizer's first run. Throws std::invalid_argument for options out of range and
   /// std::runtime_error naming the file for a missing, unreadable or wrong model or sidecar.
-  explicit FfdDetector(FfdOptions options);
+  explicit FfdDetector(const FfdOptions& options);
   ~FfdDetector() override;
   FfdDetector(const FfdDetector&) = delete;
   FfdDetector& operator=(const FfdDetector&) = delete;

@@ -47,8 +47,8 @@ TrajectoryScore scoreTrajectory(const Trajectory& estimate, const Trajectory& gt
                              " estimates have ground truth within " + std::to_string(max_dt) + " s");
   std::vector<Eigen::Vector3d> src, dst;
   for (std::size_t i = 0; i < est.size(); ++i) {
-    src.push_back(est[i]->pose.translation());
-    dst.push_back(ref[i]->pose.translation());
+    src.emplace_back(est[i]->pose.translation());
+    dst.emplace_back(ref[i]->pose.translation());
   }
   score.alignment = alignRigid(src, dst);
   std::vector<double> err;

@@ -35,7 +35,7 @@ std::vector<double> numbers(std::string line, const std::string& where) {
   return v;
 }
 
-Eigen::Isometry3d poseOf(const Eigen::Vector3d& p, Eigen::Quaterniond q, const std::string& where) {
+Eigen::Isometry3d poseOf(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, const std::string& where) {
   if (std::abs(q.norm() - 1.0) > 1e-3) throw std::runtime_error(where + ": the quaternion is not unit");
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = q.normalized().toRotationMatrix();

@@ -16,7 +16,8 @@ loss; what is ours is said so here and justified in docs/perception/ffd_model_ca
   lets a one-to-one trained detector do without NMS) and a per-query MLP.
 - Heads: a feed-forward class head (one logit, apple) and a box head (distances from the query's
   cell centre to the four sides, in strides). A second class head is trained one-to-many only
-  (more positives per apple, faster convergence) and is not used at inference.
+  (more positives per apple, meant to speed up convergence; the ablation in
+  docs/perception/ffd.md found it did not at 500 iterations) and is not used at inference.
 
 forward() takes RGB in [0, 1], shape [B, 3, H, W] with H and W multiples of 32, and returns
 (scores [B, N] after the sigmoid, boxes [B, N, 4] as x1, y1, x2, y2 in input pixels).
