@@ -48,6 +48,19 @@ bool blankOrComment(const std::string& line) {
   return first == std::string::npos || line[first] == '#';
 }
 
+/// Calls `record(numbers, "path:line")` for every line of `path` that is neither blank nor a
+/// comment, so that each reader only says what its numbers mean.
+template <typename Record>
+void forEachRecord(const std::string& path, Record&& record) {
+  std::ifstream in = openOrThrow(path);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (blankOrComment(line)) continue;
+    const std::string where = path + ":" + std::to_string(n);
+    record(numbers(line, where), where);
+  }
+}
+
 }  // namespace
 
 Trajectory readTum(const std::string& path) {
@@ -78,13 +91,8 @@ Trajectory readTum(const std::string& path) {
 }
 
 Trajectory readKittiPoses(const std::string& path, double dt) {
-  std::ifstream in = openOrThrow(path);
   Trajectory out;
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    if (blankOrComment(line)) continue;
-    const std::string where = path + ":" + std::to_string(n);
-    const std::vector<double> v = numbers(line, where);
+  forEachRecord(path, [&](const std::vector<double>& v, const std::string& where) {
     if (v.size() != 12) throw std::runtime_error(where + ": expected 12 numbers (a 3x4 [R|t], row-major)");
     Eigen::Matrix3d r;
     r << v[0], v[1], v[2], v[4], v[5], v[6], v[8], v[9], v[10];
@@ -92,21 +100,16 @@ Trajectory readKittiPoses(const std::string& path, double dt) {
     t.linear() = Eigen::Quaterniond(r).normalized().toRotationMatrix();
     t.translation() = Eigen::Vector3d(v[3], v[7], v[11]);
     out.poses.push_back({static_cast<double>(out.poses.size()) * dt, t});
-  }
+  });
   return out;
 }
 
 Trajectory readEurocGroundTruth(const std::string& path) {
-  std::ifstream in = openOrThrow(path);
   Trajectory out;
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    if (blankOrComment(line)) continue;
-    const std::string where = path + ":" + std::to_string(n);
-    const std::vector<double> v = numbers(line, where);
+  forEachRecord(path, [&](const std::vector<double>& v, const std::string& where) {
     if (v.size() < 8) throw std::runtime_error(where + ": expected at least 8 numbers (ns, p xyz, q wxyz)");
     out.poses.push_back({v[0] * 1e-9, poseOf({v[1], v[2], v[3]}, Eigen::Quaterniond(v[4], v[5], v[6], v[7]), where)});
-  }
+  });
   return out;
 }
 
