@@ -7,7 +7,8 @@
 #   3. exports the best validation checkpoint to perception/models/ffd_apple.pt (+ .json sidecar)
 #      and the C++ test's fixture (tests/data/ffd/), checking the TorchScript round trip.
 # Needs ../shared/data/applebbch81_dev (or DRONEBEE_APPLE_DATA). Extra arguments go to train.py
-# (e.g. --iters, --max-minutes). About 90 minutes on 2 idle cores.
+# (e.g. --iters, --max-minutes). The shipped run trained for 56 min on a shared 2-core VM (the
+# recordings take a few minutes more); an idle machine has not been timed.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 export PATH="/usr/bin:$PATH"

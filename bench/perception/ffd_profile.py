@@ -19,34 +19,9 @@ sys.path.insert(0, os.path.join(ROOT, "training", "ffd"))
 from model import FFD, multiply_accumulates  # noqa: E402
 
 
-class Backbone(torch.nn.Module):
-    def __init__(self, model: FFD):
-        super().__init__()
-        self.model = model
-
-    def forward(self, x: torch.Tensor):
-        return self.model.backbone((x - self.model.mean) / self.model.std)
-
-
-class Lor(torch.nn.Module):
-    def __init__(self, model: FFD):
-        super().__init__()
-        self.model = model
-
-    def forward(self, c4: torch.Tensor, c5: torch.Tensor):
-        return self.model.lor(c4, c5)
-
-
-class QueryTransform(torch.nn.Module):
-    def __init__(self, model: FFD):
-        super().__init__()
-        self.model = model
-
-    def forward(self, q: torch.Tensor):
-        return self.model.query_transform(q)
-
-
 class Heads(torch.nn.Module):
+    """FFD.decode (a method, not a module) as a module of its own, to time the heads alone."""
+
     def __init__(self, model: FFD):
         super().__init__()
         self.model = model
@@ -87,9 +62,11 @@ def main():
     opt = lambda m: torch.jit.optimize_for_inference(torch.jit.freeze(torch.jit.script(m.eval())))
     whole, whole95 = median_ms(opt(model), (torch.rand(1, 3, h, w),), args.repeats)
     q = torch.rand(1, 128, h // 16, w // 16)
-    inputs = {"backbone": (Backbone(model), (torch.rand(1, 3, h, w),)),
-              "lor": (Lor(model), (torch.rand(1, 128, h // 16, w // 16), torch.rand(1, 256, h // 32, w // 32))),
-              "query_transform": (QueryTransform(model), (q,)), "heads": (Heads(model), (q,))}
+    # the parts as the model holds them (the backbone without the input normalisation, a few
+    # element-wise operations)
+    inputs = {"backbone": (model.backbone, (torch.rand(1, 3, h, w),)),
+              "lor": (model.lor, (torch.rand(1, 128, h // 16, w // 16), torch.rand(1, 256, h // 32, w // 32))),
+              "query_transform": (model.query_transform, (q,)), "heads": (Heads(model), (q,))}
     print(f"whole network: median {whole:.2f} ms, p95 {whole95:.2f} ms per frame (one thread)")
     parts = {}
     for name, (part, x) in inputs.items():

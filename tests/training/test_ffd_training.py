@@ -66,11 +66,10 @@ class BoxTest(unittest.TestCase):
         # an inclusive pixel box 5..9 covers five pixels: edges 5 and 10
         np.testing.assert_allclose(boxes.inclusive_to_xyxy([[5, 5, 9, 7]])[0], [5, 5, 10, 8])
 
-    def test_iou_and_giou(self):
+    def test_giou(self):
         import torch
         a = np.array([[0, 0, 10, 10]], float)
         b = np.array([[5, 0, 15, 10], [20, 20, 30, 30]], float)
-        np.testing.assert_allclose(boxes.iou_matrix(a, b)[0], [50 / 150, 0])
         g = boxes.generalized_iou(torch.tensor(a), torch.tensor(b))[0].numpy()
         self.assertAlmostEqual(g[0], 50 / 150)
         self.assertAlmostEqual(g[1], 0 - (900 - 200) / 900)

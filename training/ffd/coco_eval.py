@@ -5,7 +5,7 @@ greedy matching by descending score, crowd boxes matched by intersection over th
 area and never counted, area ranges by the ground truth's `area` field (small < 32^2 <= medium <
 96^2 <= large). Figures in percent, -1 where a range holds no ground truth.
 """
-from typing import Dict, List
+from typing import Dict
 
 import numpy as np
 
@@ -102,19 +102,3 @@ def evaluate(gt_by_image: Dict[int, dict], dt_by_image: Dict[int, dict], max_det
     return {"AP": pct(results["all"]), "AP50": float(100 * results["all"][0]) if results["all"][0] >= 0 else -1.0,
             "AP75": float(100 * results["all"][5]) if results["all"][0] >= 0 else -1.0,
             "AP_S": pct(results["small"]), "AP_M": pct(results["medium"]), "AP_L": pct(results["large"])}
-
-
-def from_coco(gt_json: dict, results: List[dict]):
-    """The two dicts evaluate() takes, from a COCO instances file and a COCO results list."""
-    gt = {im["id"]: {"boxes": [], "area": [], "crowd": []} for im in gt_json["images"]}
-    for a in gt_json["annotations"]:
-        g = gt[a["image_id"]]
-        g["boxes"].append(a["bbox"])
-        g["area"].append(a.get("area", a["bbox"][2] * a["bbox"][3]))
-        g["crowd"].append(bool(a.get("iscrowd", 0)))
-    dt = {}
-    for r in results:
-        d = dt.setdefault(r["image_id"], {"boxes": [], "scores": []})
-        d["boxes"].append(r["bbox"])
-        d["scores"].append(r["score"])
-    return gt, dt

@@ -21,6 +21,8 @@ from typing import Dict, List, Tuple
 import cv2
 import numpy as np
 
+from boxes import inclusive_to_xyxy
+
 CANVAS = 320          # training input, square; inference keeps the aspect and pads to 32
 PAD_VALUE = 0.5       # grey, in [0, 1]; the same value pads at inference (the model's sidecar)
 MIN_BOX_PX = 3.0      # boxes smaller than this after augmentation are dropped
@@ -78,15 +80,14 @@ class SimFrames:
                         continue
                     if int(row[6]) < min_visible_pixels:
                         continue
-                    x0, y0, x1, y1 = (float(v) for v in row[2:6])
-                    labels[int(row[0])].append([x0, y0, x1 + 1, y1 + 1])  # inclusive px -> edges
+                    labels[int(row[0])].append([float(v) for v in row[2:6]])  # inclusive px
             with open(os.path.join(rgbd, "data.csv")) as f:
                 rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
             for k, row in enumerate(rows):
                 if k % every:
                     continue
                 self.paths.append(os.path.join(rgbd, row[1]))
-                self.boxes.append(np.array(labels.get(int(row[0]), []), dtype=np.float32).reshape(-1, 4))
+                self.boxes.append(inclusive_to_xyxy(labels.get(int(row[0]), [])).astype(np.float32))
         self.cache: Dict[int, np.ndarray] = {}
 
     def __len__(self):

@@ -19,6 +19,7 @@ import numpy as np
 import torch
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from boxes import xyxy_to_xywh  # noqa: E402
 from coco_eval import evaluate  # noqa: E402
 from data import CANVAS, ApplePatches, RealPhotos, SampleMixer, SimFrames, preprocess, split_sources  # noqa: E402
 import losses as losses_module  # noqa: E402
@@ -73,14 +74,14 @@ def predict(model, rgb, input_size=320, max_dets=100):
     b = boxes[order]
     b[:, [0, 2]] = b[:, [0, 2]].clip(0, w)
     b[:, [1, 3]] = b[:, [1, 3]].clip(0, h)
-    return np.stack([b[:, 0], b[:, 1], b[:, 2] - b[:, 0], b[:, 3] - b[:, 1]], 1), scores[order]
+    return xyxy_to_xywh(b), scores[order]
 
 
 def validate(model, photos):
     model.eval()
     gt, dt = {}, {}
     for i, (img, boxes) in enumerate(zip(photos.images, photos.boxes)):
-        xywh = np.stack([boxes[:, 0], boxes[:, 1], boxes[:, 2] - boxes[:, 0], boxes[:, 3] - boxes[:, 1]], 1)
+        xywh = xyxy_to_xywh(boxes)
         gt[i] = {"boxes": xywh, "area": xywh[:, 2] * xywh[:, 3], "crowd": np.zeros(len(xywh), bool)}
         b, s = predict(model, img)
         dt[i] = {"boxes": b, "scores": s}
